@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// Delaunay tetrahedralization of a point set by Bowyer–Watson insertion (DESIGN.md §5).
+
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "delmesh/mesh/tet_mesh.hpp"
+
+namespace delmesh {
+
+struct DelaunayOptions {
+  /// Sort points along a Hilbert curve within BRIO rounds before insertion (default on).
+  bool spatial_sort = true;
+  /// Seed of the randomisation (BRIO rounds, walk face order); equal seeds give equal meshes.
+  std::uint64_t seed = 0x5eed;
+  /// Called with (points inserted, total) now and then during long runs; may be empty.
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct DelaunayStats {
+  std::size_t num_points = 0;      ///< input points
+  std::size_t num_duplicates = 0;  ///< input points equal to an earlier one
+  double sort_seconds = 0;
+  double insert_seconds = 0;
+};
+
+struct DelaunayResult {
+  /// Vertices are the input points, in input order (vertex i = point i). Real tets plus ghost
+  /// tets on kGhost closing the convex hull. Duplicates are vertices of no tet.
+  TetMesh mesh;
+  /// duplicate_of[i] = i for a distinct point, else the index of its first copy.
+  std::vector<VertexId> duplicate_of;
+  DelaunayStats stats;
+};
+
+/// Raised when the points span no volume (fewer than four distinct points, or all coplanar).
+class DegenerateInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Delaunay tetrahedralization of `xyz` (3 doubles per point). Ties (cospherical points) are
+/// broken by Simulation of Simplicity ordered by point index, so the result is unique.
+/// Throws DegenerateInputError when there is no tetrahedron to build.
+DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& options = {});
+
+}  // namespace delmesh
