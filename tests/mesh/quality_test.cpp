@@ -1,0 +1,243 @@
+#include "delmesh/mesh/quality.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "delmesh/geom/measures.hpp"
+
+namespace {
+
+using namespace delmesh;
+
+/// Add a tet, swapping two vertices if needed so that it is positively oriented.
+TetId add_positive_tet(TetMesh& m, VertexId a, VertexId b, VertexId c, VertexId d) {
+  if (geom::tet_signed_volume(m.point(a), m.point(b), m.point(c), m.point(d)) < 0) std::swap(c, d);
+  return m.new_tet(a, b, c, d);
+}
+
+VertexId add_point(TetMesh& m, double x, double y, double z) {
+  const double p[3] = {x, y, z};
+  return m.add_vertex(p);
+}
+
+/// Unit cube [0,1]^3 vertices, index i + 2j + 4k for corner (i, j, k).
+void add_cube_vertices(TetMesh& m) {
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) add_point(m, i, j, k);
+}
+
+/// Kuhn (Freudenthal) split of the cube with corner index base and vertex stride (sx, sy, sz):
+/// six congruent tets around the diagonal (0,0,0)-(1,1,1), one per axis order.
+void add_kuhn_cube(TetMesh& m, VertexId base, VertexId sx, VertexId sy, VertexId sz) {
+  const VertexId step[3] = {sx, sy, sz};
+  const int orders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (const auto& o : orders) {
+    const VertexId v0 = base, v1 = v0 + step[o[0]], v2 = v1 + step[o[1]], v3 = v2 + step[o[2]];
+    add_positive_tet(m, v0, v1, v2, v3);
+  }
+}
+
+TEST(QualityReport, EmptyMesh) {
+  TetMesh m;
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.num_tets, 0u);
+  EXPECT_EQ(r.min_dihedral, 0);
+  EXPECT_NE(format_quality_report(r).find("Tetrahedra: 0"), std::string::npos);
+  EXPECT_NE(quality_report_json(r).find("\"num_tets\":0"), std::string::npos);
+}
+
+TEST(QualityReport, RegularTetWithGhosts) {
+  TetMesh m;
+  add_point(m, 1, 1, 1);
+  add_point(m, 1, -1, -1);
+  add_point(m, -1, 1, -1);
+  add_point(m, -1, -1, 1);
+  add_point(m, 5, 5, 5);  // unused vertex
+  const TetId t = add_positive_tet(m, 0, 1, 2, 3);
+  // Ghosts on the four hull faces (reversed face orientation, kGhost as vertex 3).
+  for (int f = 0; f < 4; ++f) {
+    const auto& fv = kFaceVertex[f];
+    m.new_tet(m.vertex(t, fv[0]), m.vertex(t, fv[2]), m.vertex(t, fv[1]), kGhost);
+  }
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.num_vertices, 5u);
+  EXPECT_EQ(r.num_used_vertices, 4u);
+  EXPECT_EQ(r.num_tets, 1u);
+  EXPECT_EQ(r.num_ghost_tets, 4u);
+  EXPECT_EQ(r.num_inverted, 0u);
+  EXPECT_NEAR(r.min_dihedral, geom::kRegularTetDihedral, 1e-12);
+  EXPECT_NEAR(r.max_dihedral, geom::kRegularTetDihedral, 1e-12);
+  EXPECT_NEAR(r.min_radius_edge, geom::kRegularTetRadiusEdge, 1e-15);
+  EXPECT_NEAR(r.mean_radius_edge, geom::kRegularTetRadiusEdge, 1e-15);
+  EXPECT_NEAR(r.min_radius_ratio, 1.0, 1e-15);
+  EXPECT_NEAR(r.total_volume, 8.0 / 3.0, 1e-15);
+  EXPECT_EQ(r.min_dihedral_histogram[14], 1u);  // [70, 75)
+  EXPECT_EQ(r.max_dihedral_histogram[14], 1u);
+  EXPECT_EQ(r.radius_edge_histogram[0], 1u);    // < 0.7
+  EXPECT_EQ(r.radius_ratio_histogram[9], 1u);   // [0.9, 1]
+  EXPECT_TRUE(r.regions.empty());
+}
+
+TEST(QualityReport, CubeInFiveTets) {
+  TetMesh m;
+  add_cube_vertices(m);
+  // Corners 0 (000), 3 (110), 5 (101), 6 (011) cut off; the middle tet 1 2 4 7 is regular.
+  add_positive_tet(m, 0, 1, 2, 4);
+  add_positive_tet(m, 3, 1, 2, 7);
+  add_positive_tet(m, 5, 1, 4, 7);
+  add_positive_tet(m, 6, 2, 4, 7);
+  add_positive_tet(m, 1, 2, 4, 7);
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.num_tets, 5u);
+  EXPECT_EQ(r.num_used_vertices, 8u);
+  EXPECT_NEAR(r.total_volume, 1.0, 1e-15);
+  EXPECT_NEAR(r.min_volume, 1.0 / 6, 1e-15);
+  EXPECT_NEAR(r.max_volume, 1.0 / 3, 1e-15);
+  // Corner tets: angles 90 at the corner edges and acos(1/sqrt 3) = 54.74 at the others.
+  EXPECT_NEAR(r.min_dihedral, std::acos(1 / std::sqrt(3.0)) * 180 / M_PI, 1e-12);
+  EXPECT_NEAR(r.max_dihedral, 90, 1e-12);
+  // Corner tet: R = sqrt(3)/2, shortest edge 1.
+  EXPECT_NEAR(r.max_radius_edge, std::sqrt(3.0) / 2, 1e-15);
+  EXPECT_NEAR(r.min_radius_edge, geom::kRegularTetRadiusEdge, 1e-15);
+  EXPECT_NEAR(r.mean_radius_edge, (4 * std::sqrt(3.0) / 2 + geom::kRegularTetRadiusEdge) / 5,
+              1e-15);
+  EXPECT_NEAR(r.shortest_edge, 1, 1e-15);
+  EXPECT_NEAR(r.longest_edge, std::sqrt(2.0), 1e-15);
+  EXPECT_EQ(r.min_dihedral_histogram[10], 4u);  // 54.7 in [50, 55)
+  EXPECT_EQ(r.min_dihedral_histogram[14], 1u);
+  EXPECT_EQ(r.max_dihedral_histogram[18], 4u);  // 90 in [90, 95)
+  EXPECT_EQ(r.radius_edge_histogram[2], 4u);    // 0.866 in [0.8, 0.9)
+}
+
+TEST(QualityReport, CubeInSixTetsWithRegionsAndDeletedSlots) {
+  TetMesh m;
+  add_cube_vertices(m);
+  add_kuhn_cube(m, 0, 1, 2, 4);
+  const TetId extra = m.new_tet(0, 1, 2, 7);
+  m.delete_tet(extra);
+  m.tet_region.assign(m.num_tet_slots(), 0);
+  for (TetId t = 0; t < 6; ++t) m.tet_region[t] = t < 2 ? 7 : -3;
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.num_tets, 6u);
+  EXPECT_NEAR(r.total_volume, 1.0, 1e-15);
+  EXPECT_NEAR(r.min_volume, 1.0 / 6, 1e-15);
+  // Kuhn simplex: dihedral angles 45, 60 and 90 degrees.
+  EXPECT_NEAR(r.min_dihedral, 45, 1e-12);
+  EXPECT_NEAR(r.max_dihedral, 90, 1e-12);
+  EXPECT_NEAR(r.max_radius_edge, std::sqrt(3.0) / 2, 1e-15);
+  EXPECT_NEAR(r.min_radius_edge, std::sqrt(3.0) / 2, 1e-15);
+  EXPECT_EQ(r.min_dihedral_histogram[9], 6u);
+  ASSERT_EQ(r.regions.size(), 2u);
+  EXPECT_EQ(r.regions[0].region, -3);
+  EXPECT_EQ(r.regions[0].num_tets, 4u);
+  EXPECT_NEAR(r.regions[0].volume, 4.0 / 6, 1e-15);
+  EXPECT_EQ(r.regions[1].region, 7);
+  EXPECT_EQ(r.regions[1].num_tets, 2u);
+  EXPECT_NEAR(r.regions[1].min_dihedral, 45, 1e-12);
+  const std::string text = format_quality_report(r);
+  EXPECT_NE(text.find("Smallest dihedral"), std::string::npos);
+  EXPECT_NE(text.find("Regions:"), std::string::npos);
+  const std::string json = quality_report_json(r);
+  EXPECT_NE(json.find("\"regions\":[{\"region\":-3,\"num_tets\":4"), std::string::npos) << json;
+}
+
+TEST(QualityReport, SliverAndFlatAndInverted) {
+  TetMesh m;
+  const double h = 1e-3;
+  add_point(m, 1, 0, -h);
+  add_point(m, 0, 1, h);
+  add_point(m, -1, 0, -h);
+  add_point(m, 0, -1, h);
+  add_point(m, 2, 2, 0);
+  add_positive_tet(m, 0, 1, 2, 3);  // sliver
+  const VertexId a = add_point(m, 0, 0, 5), b = add_point(m, 1, 0, 5), c = add_point(m, 0, 1, 5),
+                 d = add_point(m, 1, 1, 5);
+  m.new_tet(a, b, c, d);  // flat
+  const VertexId e = add_point(m, 0, 0, 1);
+  m.new_tet(a, b, c, e);  // inverted corner tet (e below the plane abc)
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.num_tets, 3u);
+  EXPECT_EQ(r.num_flat, 1u);
+  EXPECT_EQ(r.num_inverted, 1u);
+  EXPECT_EQ(r.num_used_vertices, 9u);
+  EXPECT_EQ(r.min_dihedral, 0);
+  EXPECT_EQ(r.max_dihedral, 180);
+  EXPECT_TRUE(std::isinf(r.max_radius_edge));
+  EXPECT_TRUE(std::isfinite(r.mean_radius_edge));
+  EXPECT_EQ(r.min_radius_ratio, 0);
+  EXPECT_LT(r.total_volume, 0);  // the sliver's volume is smaller than the corner tet's
+  EXPECT_EQ(r.radius_edge_histogram.back(), 1u);
+  EXPECT_EQ(r.min_dihedral_histogram[0], 2u);  // sliver and flat
+  const std::string json = quality_report_json(r);
+  EXPECT_NE(json.find("\"max_radius_edge\":null"), std::string::npos) << json;
+  EXPECT_EQ(json.find("inf"), std::string::npos);
+  EXPECT_EQ(json.find("nan"), std::string::npos);
+  EXPECT_NE(format_quality_report(r).find("1 inverted, 1 flat"), std::string::npos);
+}
+
+/// A structured grid of Kuhn cubes: every count and total is known.
+TEST(QualityReport, KuhnGrid) {
+  const int n = 12;
+  TetMesh m;
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) add_point(m, i * 0.5, j * 0.5, k * 0.5);
+  const VertexId sx = 1, sy = n + 1, sz = (n + 1) * (n + 1);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) add_kuhn_cube(m, i * sx + j * sy + k * sz, sx, sy, sz);
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.num_tets, 6u * n * n * n);
+  EXPECT_EQ(r.num_used_vertices, m.num_vertices());
+  EXPECT_NEAR(r.total_volume, std::pow(n * 0.5, 3), 1e-9);
+  EXPECT_NEAR(r.min_dihedral, 45, 1e-12);
+  EXPECT_NEAR(r.max_dihedral, 90, 1e-12);
+  std::size_t hist_total = 0;
+  for (auto c : r.min_dihedral_histogram) hist_total += c;
+  EXPECT_EQ(hist_total, r.num_tets);
+  hist_total = std::accumulate(r.radius_edge_histogram.begin(), r.radius_edge_histogram.end(),
+                               std::size_t(0));
+  EXPECT_EQ(hist_total, r.num_tets);
+  hist_total = std::accumulate(r.radius_ratio_histogram.begin(), r.radius_ratio_histogram.end(),
+                               std::size_t(0));
+  EXPECT_EQ(hist_total, r.num_tets);
+  const std::string text = format_quality_report(r);
+  EXPECT_NE(text.find("45 -  50 degrees:      10368"), std::string::npos) << text;
+}
+
+TEST(QualityReport, JsonIsWellFormed) {
+  TetMesh m;
+  add_cube_vertices(m);
+  add_kuhn_cube(m, 0, 1, 2, 4);
+  m.tet_region.assign(m.num_tet_slots(), 1);
+  const std::string json = quality_report_json(quality_report(m));
+  // Balanced brackets outside strings, every key quoted, no trailing commas.
+  int depth = 0;
+  bool in_string = false;
+  char prev = 0;
+  for (char ch : json) {
+    if (ch == '"') in_string = !in_string;
+    if (!in_string) {
+      if (ch == '{' || ch == '[') ++depth;
+      if (ch == '}' || ch == ']') {
+        EXPECT_NE(prev, ',');
+        --depth;
+      }
+      EXPECT_GE(depth, 0);
+    }
+    prev = ch;
+  }
+  EXPECT_EQ(depth, 0);
+  EXPECT_FALSE(in_string);
+  EXPECT_EQ(json.front(), '{');
+  EXPECT_EQ(json.back(), '}');
+  for (const char* k : {"\"num_tets\":6", "\"min_dihedral\":", "\"radius_edge_histogram\":[",
+                        "\"min_dihedral_histogram\":[", "\"regions\":[{\"region\":1"})
+    EXPECT_NE(json.find(k), std::string::npos) << k << " in " << json;
+}
+
+}  // namespace
