@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// Tetrahedral mesh writers (TetGen .node/.ele, VTK .vtu) and readers for the same files.
+///
+/// Writers output every vertex of the mesh (duplicates and unused points included, as TetGen
+/// does), so vertex numbers equal input point numbers, and every live real tet: ghost tets and
+/// deleted slots are skipped. Tets keep delmesh's orientation (orient3d(v0,v1,v2,v3) > 0), which
+/// is also TetGen's and VTK's. When `TetMesh::tet_region` is non-empty, the region of each tet is
+/// written (.ele: one attribute per tet; .vtu: cell data "region").
+///
+/// Each file is written under a temporary name in its destination directory and renamed once
+/// complete, so a failure never leaves a truncated file behind.
+
+#include <optional>
+#include <string>
+
+#include "delmesh/mesh/tet_mesh.hpp"
+
+namespace delmesh::io {
+
+/// The mesh formats delmesh writes and reads.
+enum class MeshFormat {
+  TetGen,  ///< BASE.node + BASE.ele, 1-based
+  Vtu,     ///< VTK XML UnstructuredGrid
+};
+
+/// The format for a path's extension (case-insensitive): .node or .ele → TetGen, .vtu → Vtu;
+/// nullopt for any other extension.
+std::optional<MeshFormat> mesh_format_for(const std::string& path);
+
+/// Write `mesh` to `path` in the format its extension selects. For TetGen, `out.node`, `out.ele`
+/// and `out` all write `out.node` and `out.ele`. Throws WriteError.
+void write_mesh(const TetMesh& mesh, const std::string& path);
+
+/// TetGen: `base.node` (`N 3 0 0`, then `i x y z`) and `base.ele` (`T 4 A`, then `t a b c d
+/// [region]`), numbered from 1. Coordinates are printed in shortest round-trip form, so reading
+/// them back gives the same doubles.
+void write_tetgen(const TetMesh& mesh, const std::string& base);
+
+/// VTK XML UnstructuredGrid, little-endian, with the arrays in one raw appended block (UInt64
+/// block headers): Points (Float64), connectivity/offsets (Int64), types (UInt8, VTK_TETRA=10),
+/// and cell data "region" (Int32) when present. Read by ParaView, VTK and meshio.
+void write_vtu(const TetMesh& mesh, const std::string& path);
+
+/// Read a mesh written in one of the formats above (for `delmesh quality` and round trips): the
+/// vertices and real tets, with regions when the file has them; no adjacency and no ghosts
+/// (`tet_adjacent` is filled with kNone). Throws ReadError.
+TetMesh read_mesh(const std::string& path);
+
+/// TetGen `.node` + `.ele` given either file name or the base. Indices may start at 0 or 1 (the
+/// .node file's first index decides, as in TetGen); the first .ele attribute becomes the region.
+TetMesh read_tetgen(const std::string& path);
+
+/// A .vtu holding only tetrahedra, as write_vtu writes it: raw appended or ascii DataArrays
+/// (base64 and compressed data are not supported).
+TetMesh read_vtu(const std::string& path);
+
+}  // namespace delmesh::io
