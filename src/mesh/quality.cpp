@@ -12,9 +12,12 @@ namespace delmesh {
 
 namespace {
 
+/// Histogram bins; the range checks come before the conversion to int, which is undefined for
+/// NaN and out-of-range values (non-finite coordinates).
 int angle_bin(double deg) {
-  const int b = static_cast<int>(deg / 5.0);
-  return std::clamp(b, 0, QualityReport::kAngleBins - 1);
+  if (!(deg > 0)) return 0;
+  if (!(deg < 180)) return QualityReport::kAngleBins - 1;
+  return std::min(static_cast<int>(deg / 5.0), QualityReport::kAngleBins - 1);
 }
 
 int radius_edge_bin(double r) {
@@ -25,8 +28,10 @@ int radius_edge_bin(double r) {
 }
 
 int radius_ratio_bin(double r) {
-  const int b = static_cast<int>(r * QualityReport::kRadiusRatioBins);
-  return std::clamp(b, 0, QualityReport::kRadiusRatioBins - 1);
+  if (!(r > 0)) return 0;
+  if (!(r < 1)) return QualityReport::kRadiusRatioBins - 1;
+  return std::min(static_cast<int>(r * QualityReport::kRadiusRatioBins),
+                  QualityReport::kRadiusRatioBins - 1);
 }
 
 /// Region tag -> index into the report's region list. Consecutive tets usually share a

@@ -179,6 +179,26 @@ TEST(QualityReport, SliverAndFlatAndInverted) {
   EXPECT_NE(format_quality_report(r).find("1 inverted, 1 flat"), std::string::npos);
 }
 
+TEST(QualityReport, NonFiniteCoordinatesStayInTheHistograms) {
+  TetMesh m;
+  add_point(m, 0, 0, 0);
+  add_point(m, 1, 0, 0);
+  add_point(m, 0, 1, 0);
+  add_point(m, std::nan(""), 0, 1);
+  add_point(m, HUGE_VAL, 0, 1);
+  m.new_tet(0, 1, 2, 3);
+  m.new_tet(0, 1, 2, 4);
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.num_tets, 2u);
+  const auto sum = [](const auto& h) { return std::accumulate(h.begin(), h.end(), std::size_t(0)); };
+  EXPECT_EQ(sum(r.min_dihedral_histogram), 2u);
+  EXPECT_EQ(sum(r.max_dihedral_histogram), 2u);
+  EXPECT_EQ(sum(r.radius_edge_histogram), 2u);
+  EXPECT_EQ(sum(r.radius_ratio_histogram), 2u);
+  EXPECT_FALSE(format_quality_report(r).empty());
+  EXPECT_EQ(quality_report_json(r).find("nan"), std::string::npos);
+}
+
 /// A structured grid of Kuhn cubes: every count and total is known.
 TEST(QualityReport, KuhnGrid) {
   const int n = 12;

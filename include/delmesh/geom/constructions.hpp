@@ -45,7 +45,7 @@ namespace delmesh::geom {
 using Vec3 = std::array<double, 3>;
 using Vec2 = std::array<double, 2>;
 
-/// A sphere (or a circle in 2D use: z ignored by the 2D functions, which return Vec2 instead).
+/// A sphere: centre and radius (the 2D functions return Vec2 centres and plain radii).
 struct Sphere {
   Vec3 center{};
   double radius = 0;
