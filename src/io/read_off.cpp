@@ -1,0 +1,58 @@
+/// OFF reader (Geomview's Object File Format): a header keyword OFF with optional prefixes
+/// ST (texture), C (colour), N (normal) — the extra vertex values are ignored —, the counts
+/// `#vertices #faces #edges` (on the header line or the next), one vertex `x y z ...` per line,
+/// then one face `n v1 .. vn [colour]` per line, 0-based. `#` starts a comment.
+
+#include <string>
+#include <vector>
+
+#include "delmesh/io/read_plc.hpp"
+#include "io/read_plc_util.hpp"
+
+namespace delmesh::io {
+
+Plc read_off(const std::string& path) {
+  const std::string text = detail::load_file(path);
+  plc_detail::TokenLines in(path, text);
+  in.require_next("the OFF header");
+  std::string_view key = in[0];
+  std::string_view core = key;
+  if (core.starts_with("ST")) core.remove_prefix(2);
+  if (core.starts_with("C")) core.remove_prefix(1);
+  if (core.starts_with("N")) core.remove_prefix(1);
+  if (core.starts_with("4") || core.starts_with("n"))
+    in.fail("only 3D OFF files are supported, got header " + detail::quote(key));
+  if (core != "OFF")
+    in.fail("expected the header OFF (or COFF, NOFF, CNOFF, STOFF), got " + detail::quote(key));
+  std::size_t t = 1;
+  if (in.size() == 1) {
+    in.require_next("the counts `#vertices #faces #edges`");
+    t = 0;
+  }
+  if (in.size() < t + 2) in.fail("expected the counts `#vertices #faces [#edges]`");
+  const std::uint64_t nv = in.count(t, "the vertex count");
+  const std::uint64_t nf = in.count(t + 1, "the face count");
+  Plc plc;
+  plc.points.reserve(3 * nv);
+  for (std::uint64_t i = 0; i < nv; ++i) {
+    in.require_next("vertex " + std::to_string(i + 1) + " of " + std::to_string(nv));
+    in.require_tokens(3, "3 coordinates `x y z`");
+    plc.add_point(in.coordinate(0), in.coordinate(1), in.coordinate(2));
+  }
+  plc.facet_markers.reserve(nf);
+  std::vector<std::uint32_t> loop;
+  for (std::uint64_t f = 0; f < nf; ++f) {
+    const std::string which = "face " + std::to_string(f + 1) + " of " + std::to_string(nf);
+    in.require_next(which);
+    std::uint64_t n = in.count(0, "the number of vertices of " + which);
+    if (n < 3) in.fail(which + " has " + std::to_string(n) + " vertices, expected at least 3");
+    in.require_tokens(n + 1, std::to_string(n) + " vertex indices after the count");
+    loop.clear();
+    for (std::uint64_t k = 0; k < n; ++k)
+      loop.push_back(plc_detail::vertex_index(in, 1 + k, 0, nv));
+    plc.add_facet(loop, 0);
+  }
+  return plc;
+}
+
+}  // namespace delmesh::io
