@@ -3,6 +3,7 @@
 /// Delaunay tetrahedralization of a point set by Bowyer–Watson insertion (DESIGN.md §5).
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <stdexcept>
@@ -25,8 +26,24 @@ struct DelaunayOptions {
 struct DelaunayStats {
   std::size_t num_points = 0;      ///< input points
   std::size_t num_duplicates = 0;  ///< input points equal to an earlier one
-  double sort_seconds = 0;
-  double insert_seconds = 0;
+  std::size_t num_real_tets = 0;   ///< tets of the result without the vertex at infinity
+  std::size_t num_ghost_tets = 0;  ///< ghost tets closing the convex hull (= hull triangles)
+  double sort_seconds = 0;         ///< duplicate detection + BRIO/Hilbert order
+  double insert_seconds = 0;       ///< initial tet + Bowyer–Watson insertion + renumbering
+  /// Bytes allocated (vector capacities of the mesh and of the kernel's working buffers) at the
+  /// peak, i.e. during insertion; divide by the number of tets for the per-tet footprint.
+  std::size_t peak_bytes = 0;
+  /// Exact-stage fallbacks of the inline filters (orient3d / insphere), for tuning.
+  std::size_t exact_orient_calls = 0;
+  std::size_t exact_insphere_calls = 0;
+  std::size_t walk_steps = 0;      ///< tets visited by point location, over all points
+  std::size_t cavity_tets = 0;     ///< tets deleted by all insertions
+};
+
+/// Raised for input that is not a point set (non-finite coordinates, size not a multiple of 3).
+class InvalidInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct DelaunayResult {
@@ -46,7 +63,8 @@ class DegenerateInputError : public std::runtime_error {
 
 /// Delaunay tetrahedralization of `xyz` (3 doubles per point). Ties (cospherical points) are
 /// broken by Simulation of Simplicity ordered by point index, so the result is unique.
-/// Throws DegenerateInputError when there is no tetrahedron to build.
+/// Throws DegenerateInputError when there is no tetrahedron to build, InvalidInputError for
+/// non-finite coordinates or a size that is not a multiple of 3.
 DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& options = {});
 
 }  // namespace delmesh

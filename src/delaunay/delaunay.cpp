@@ -1,0 +1,508 @@
+/// \file
+/// Bowyer–Watson Delaunay tetrahedralization (DESIGN.md §5), organised as in HXT (Marot,
+/// Pellerin, Remacle 2018, "One machine, one minute, three billion tetrahedra"):
+/// BRIO + Hilbert insertion order, visibility walk from the last created tet, cavity by BFS over
+/// the tets in conflict, retriangulation as the star of the new point reusing the cavity's slots,
+/// adjacency of the new tets rebuilt through a small hash table on cavity boundary edges.
+///
+/// Inside the kernel the vertices are numbered in insertion order (internal id k = k-th inserted
+/// point) with a private copy of their coordinates, so that the points touched by one insertion
+/// sit close together in memory. Simulation of Simplicity always receives the input indices, so
+/// the tie-breaking (and hence the result) does not depend on the insertion order. The tets are
+/// renumbered to input indices at the end.
+
+#include "delmesh/delaunay/delaunay.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+
+#include "delaunay/filters.hpp"
+#include "delmesh/delaunay/hilbert_sort.hpp"
+#include "delmesh/geom/predicates.hpp"
+
+namespace delmesh {
+
+namespace {
+
+/// Flag bits used during one insertion; both are cleared before the next one.
+constexpr std::uint8_t kInCavity = kTetMarked;
+/// Tested during this insertion and found not in conflict.
+constexpr std::uint8_t kOutside = 1u << 2;
+
+/// For a new tet whose apex (the new point) is at position f, and one of its faces g != f (all of
+/// which contain the apex): the two other vertex positions of face g. Those two vertices form an
+/// edge of the cavity boundary, shared by exactly two boundary faces, hence two new tets.
+struct FaceEdges {
+  int a[4][4];
+  int b[4][4];
+};
+constexpr FaceEdges make_face_edges() {
+  FaceEdges e{};
+  for (int f = 0; f < 4; ++f)
+    for (int g = 0; g < 4; ++g) {
+      int k = 0;
+      int out[2] = {0, 0};
+      for (int i = 0; i < 4; ++i)
+        if (i != f && i != g && k < 2) out[k++] = i;
+      e.a[f][g] = out[0];
+      e.b[f][g] = out[1];
+    }
+  return e;
+}
+constexpr FaceEdges kFaceEdges = make_face_edges();
+
+/// One face of the cavity boundary: the new tet it becomes (the cavity tet's vertices with the
+/// vertex opposite the face replaced by the new point, so the orientation is kept) and the face
+/// handle of the tet outside.
+struct BoundaryFace {
+  VertexId v[4];
+  FaceId outside;
+  std::uint32_t face;
+};
+
+struct EdgeSlot {
+  std::uint64_t key;
+  FaceId face;
+  std::uint32_t stamp;
+};
+
+class Kernel {
+ public:
+  Kernel(const double* coords, const VertexId* input_id, std::size_t num_points, TetMesh& mesh,
+         std::uint64_t seed, DelaunayStats& stats)
+      : x_(coords), id_(input_id), mesh_(mesh), stats_(stats) {
+    rng_ = static_cast<std::uint32_t>(seed ^ (seed >> 32)) | 1u;
+    // Expected tets per point for uniform points is 24π²/35 ≈ 6.77 (Dwyer 1991) minus a boundary
+    // deficit, plus the hull's ghosts; reserving once keeps the peak footprint predictable.
+    const std::size_t est = static_cast<std::size_t>(6.85 * double(num_points)) + 256;
+    mesh_.tet_vertices.reserve(4 * est);
+    mesh_.tet_adjacent.reserve(4 * est);
+    mesh_.tet_flags.reserve(est);
+    cavity_.reserve(256);
+    boundary_.reserve(256);
+    outside_.reserve(256);
+    resize_table(256);
+  }
+
+  /// The first tet on internal vertices 0..3 (not coplanar) and its four ghosts.
+  void initial_tet() {
+    VertexId v[4] = {0, 1, 2, 3};
+    if (orient(point(0), point(1), point(2), point(3)) < 0) std::swap(v[0], v[1]);
+    const TetId t0 = new_slot();
+    set_tet(t0, v[0], v[1], v[2], v[3]);
+    next_stamp();
+    for (int f = 0; f < 4; ++f) {
+      const TetId g = new_slot();
+      const auto& fv = kFaceVertex[f];
+      set_tet(g, v[fv[0]], v[fv[1]], v[fv[2]], kGhost);
+      link(4 * t0 + f, 4 * g + 3);
+      for (int h = 0; h < 3; ++h) {
+        const VertexId* gv = &vert_[4 * std::size_t(g)];
+        match_edge(gv[kFaceEdges.a[3][h]], gv[kFaceEdges.b[3][h]], 4 * g + h);
+      }
+    }
+    last_ = t0;
+  }
+
+  void insert(VertexId k) {
+    const double* p = point(k);
+    const TetId start = locate(last_, p);
+
+    // Cavity: BFS over the tets whose circumsphere contains p (ghosts: see conflict()).
+    cavity_.clear();
+    boundary_.clear();
+    outside_.clear();
+    flag_[start] |= kInCavity;
+    cavity_.push_back(start);
+    for (std::size_t i = 0; i < cavity_.size(); ++i) {
+      const TetId c = cavity_[i];
+      const VertexId* cv = &vert_[4 * std::size_t(c)];
+      for (int f = 0; f < 4; ++f) {
+        const FaceId adj = adj_[4 * std::size_t(c) + f];
+        const TetId n = adj >> 2;
+        const std::uint8_t fl = flag_[n];
+        if (fl & kInCavity) continue;
+        if (!(fl & kOutside)) {
+          if (conflict(n, p, k)) {
+            flag_[n] = fl | kInCavity;
+            cavity_.push_back(n);
+            continue;
+          }
+          flag_[n] = fl | kOutside;
+          outside_.push_back(n);
+        }
+        BoundaryFace& b = boundary_.emplace_back();
+        b.v[0] = cv[0];
+        b.v[1] = cv[1];
+        b.v[2] = cv[2];
+        b.v[3] = cv[3];
+        b.v[f] = k;
+        b.outside = adj;
+        b.face = static_cast<std::uint32_t>(f);
+      }
+    }
+    stats_.cavity_tets += cavity_.size();
+
+    // Star of p: one tet per boundary face, in the cavity's slots first.
+    const std::size_t nb = boundary_.size();
+    if (4 * nb > table_.size()) resize_table(4 * nb);
+    next_stamp();
+    TetId t = kNone;
+    for (std::size_t j = 0; j < nb; ++j) {
+      t = j < cavity_.size() ? cavity_[j] : new_slot();
+      const BoundaryFace& b = boundary_[j];
+      std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
+      flag_[t] = 0;
+      const int f = static_cast<int>(b.face);
+      link(4 * t + b.face, b.outside);
+      for (int g = 0; g < 4; ++g) {
+        if (g == f) continue;
+        match_edge(b.v[kFaceEdges.a[f][g]], b.v[kFaceEdges.b[f][g]],
+                   4 * t + static_cast<FaceId>(g));
+      }
+    }
+    // A cavity crossed by many interior edges can hold more tets than its boundary has faces
+    // (the tet count of the closed triangulation is E - V): park the spare slots.
+    for (std::size_t j = nb; j < cavity_.size(); ++j) {
+      flag_[cavity_[j]] = kTetDeleted;
+      mesh_.free_tets.push_back(cavity_[j]);
+    }
+    for (const TetId n : outside_) flag_[n] &= static_cast<std::uint8_t>(~kOutside);
+    last_ = t;
+  }
+
+  /// Sum of the capacities of the working buffers, in bytes.
+  std::size_t buffer_bytes() const {
+    return cavity_.capacity() * sizeof(TetId) + boundary_.capacity() * sizeof(BoundaryFace) +
+           outside_.capacity() * sizeof(TetId) + table_.capacity() * sizeof(EdgeSlot);
+  }
+
+  /// Number of tet slots in use.
+  std::size_t slots() const { return slots_; }
+
+ private:
+  const double* point(VertexId v) const { return x_ + 3 * std::size_t(v); }
+
+  /// Sign of orient3d(a,b,c,p): filtered, exact on uncertainty.
+  int orient(const double* a, const double* b, const double* c, const double* p) {
+    const double ad[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]};
+    const double bd[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
+    const double cd[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
+    const int s = detail::orient3d_filter(ad, bd, cd);
+    if (s != 0) return s;
+    ++stats_.exact_orient_calls;
+    return to_int(geom::orient3d(a, b, c, p));
+  }
+
+  /// Is p (internal id k) strictly inside the circumsphere of real tet t (SoS on ties)?
+  bool in_sphere(TetId t, const double* p, VertexId k) {
+    const VertexId* v = &vert_[4 * std::size_t(t)];
+    const double* a = point(v[0]);
+    const double* b = point(v[1]);
+    const double* c = point(v[2]);
+    const double* d = point(v[3]);
+    const double ae[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]};
+    const double be[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
+    const double ce[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
+    const double de[3] = {d[0] - p[0], d[1] - p[1], d[2] - p[2]};
+    const int s = detail::insphere_filter(ae, be, ce, de);
+    if (s != 0) return s > 0;
+    ++stats_.exact_insphere_calls;
+    return geom::insphere_sos(a, b, c, d, p, id_[v[0]], id_[v[1]], id_[v[2]], id_[v[3]],
+                              id_[k]) == Sign::Positive;
+  }
+
+  /// Conflict of tet t with p. A ghost (a,b,c,∞) is in conflict when p is strictly beyond the
+  /// hull face abc; when p is in its plane, exactly when p is in conflict with the real tet
+  /// across abc: that tet's circumsphere meets the plane in the circumcircle of abc, so this is
+  /// the limit of the sphere through a, b, c and a point receding to infinity, and it agrees
+  /// with the lifted symbolic perturbation of insphere_sos.
+  bool conflict(TetId t, const double* p, VertexId k) {
+    const VertexId* v = &vert_[4 * std::size_t(t)];
+    if (v[3] != kGhost) return in_sphere(t, p, k);
+    const int s = orient(point(v[0]), point(v[1]), point(v[2]), p);
+    if (s != 0) return s > 0;
+    const TetId r = adj_[4 * std::size_t(t) + 3] >> 2;
+    if (flag_[r] & kInCavity) return true;
+    if (flag_[r] & kOutside) return false;
+    return in_sphere(r, p, k);
+  }
+
+  /// Visibility walk (Devillers, Pion, Teillaud 2002, "Walking in a triangulation") from tet t
+  /// towards p, testing the faces in a random rotation. Returns a real tet whose closure holds p
+  /// or a ghost whose hull face p is strictly beyond; either is in conflict with p.
+  TetId locate(TetId t, const double* p) {
+    int entry = 4;
+    for (;;) {
+      ++stats_.walk_steps;
+      const VertexId* v = &vert_[4 * std::size_t(t)];
+      if (v[3] == kGhost) {
+        if (entry == 3 || orient(point(v[0]), point(v[1]), point(v[2]), p) > 0) return t;
+        const FaceId adj = adj_[4 * std::size_t(t) + 3];
+        t = adj >> 2;
+        entry = static_cast<int>(adj & 3);
+        continue;
+      }
+      double d[4][3];
+      for (int i = 0; i < 4; ++i) {
+        const double* q = point(v[i]);
+        d[i][0] = q[0] - p[0];
+        d[i][1] = q[1] - p[1];
+        d[i][2] = q[2] - p[2];
+      }
+      const int first = static_cast<int>(next_random() >> 30);
+      int next = -1;
+      for (int j = 0; j < 4; ++j) {
+        const int f = (first + j) & 3;
+        if (f == entry) continue;
+        const auto& fv = kFaceVertex[f];
+        // p beyond face f  ⟺  orient3d(face f, p) > 0.
+        int s = detail::orient3d_filter(d[fv[0]], d[fv[1]], d[fv[2]]);
+        if (s == 0) {
+          ++stats_.exact_orient_calls;
+          s = to_int(geom::orient3d(point(v[fv[0]]), point(v[fv[1]]), point(v[fv[2]]), p));
+        }
+        if (s > 0) {
+          next = f;
+          break;
+        }
+      }
+      if (next < 0) return t;
+      const FaceId adj = adj_[4 * std::size_t(t) + next];
+      t = adj >> 2;
+      entry = static_cast<int>(adj & 3);
+    }
+  }
+
+  std::uint32_t next_random() {
+    rng_ ^= rng_ << 13;
+    rng_ ^= rng_ >> 17;
+    rng_ ^= rng_ << 5;
+    return rng_;
+  }
+
+  void set_tet(TetId t, VertexId a, VertexId b, VertexId c, VertexId d) {
+    VertexId* v = &vert_[4 * std::size_t(t)];
+    v[0] = a;
+    v[1] = b;
+    v[2] = c;
+    v[3] = d;
+    flag_[t] = 0;
+  }
+
+  void link(FaceId x, FaceId y) {
+    adj_[x] = y;
+    adj_[y] = x;
+  }
+
+  /// A fresh slot at the end. The vectors grow in blocks within the capacity reserved up front;
+  /// beyond it by a quarter, never by doubling.
+  TetId new_slot() {
+    if (!mesh_.free_tets.empty()) {
+      const TetId t = mesh_.free_tets.back();
+      mesh_.free_tets.pop_back();
+      return t;
+    }
+    if (slots_ == mesh_.tet_flags.size()) {
+      const std::size_t cap = mesh_.tet_flags.capacity();
+      std::size_t want = slots_ + std::max<std::size_t>(4096, slots_ / 64);
+      if (want > cap) {
+        const std::size_t grown = std::max(want, cap + cap / 4);
+        mesh_.tet_vertices.reserve(4 * grown);
+        mesh_.tet_adjacent.reserve(4 * grown);
+        mesh_.tet_flags.reserve(grown);
+      } else {
+        want = std::min(std::max(want, slots_ + 1), cap);
+      }
+      mesh_.tet_vertices.resize(4 * want);
+      mesh_.tet_adjacent.resize(4 * want);
+      mesh_.tet_flags.resize(want);
+      vert_ = mesh_.tet_vertices.data();
+      adj_ = mesh_.tet_adjacent.data();
+      flag_ = mesh_.tet_flags.data();
+    }
+    return static_cast<TetId>(slots_++);
+  }
+
+ public:
+  /// Fill the parked slots with the last live tets (in place, no extra memory) and drop the
+  /// unused tail of the slot arrays (sizes only; the capacity stays), so the result has no
+  /// deleted slots.
+  void finish() {
+    std::vector<TetId>& spare = mesh_.free_tets;
+    std::sort(spare.begin(), spare.end());
+    std::size_t live = slots_ - spare.size();
+    std::size_t last = slots_;
+    for (const TetId s : spare) {
+      if (s >= live) break;
+      do {
+        --last;
+      } while (flag_[last] & kTetDeleted);
+      // Move tet `last` into slot s; its neighbours' back pointers follow.
+      for (int f = 0; f < 4; ++f) {
+        vert_[4 * std::size_t(s) + f] = vert_[4 * last + f];
+        const FaceId a = adj_[4 * last + f];
+        adj_[4 * std::size_t(s) + f] = a;
+        adj_[a] = 4 * s + static_cast<FaceId>(f);
+      }
+      flag_[s] = flag_[last];
+      flag_[last] = kTetDeleted;
+    }
+    spare.clear();
+    slots_ = live;
+    mesh_.tet_vertices.resize(4 * slots_);
+    mesh_.tet_adjacent.resize(4 * slots_);
+    mesh_.tet_flags.resize(slots_);
+  }
+
+ private:
+  void resize_table(std::size_t min_size) {
+    std::size_t size = 64;
+    table_bits_ = 6;
+    while (size < min_size) {
+      size *= 2;
+      ++table_bits_;
+    }
+    table_.assign(size, EdgeSlot{0, 0, 0});
+    stamp_ = 0;
+  }
+
+  void next_stamp() {
+    if (++stamp_ == 0) {
+      std::fill(table_.begin(), table_.end(), EdgeSlot{0, 0, 0});
+      stamp_ = 1;
+    }
+  }
+
+  /// Face `face` of a new tet contains the apex and the edge {x, y}; the other new tet on that
+  /// edge is linked when it was seen before, else this face waits in the table.
+  void match_edge(VertexId x, VertexId y, FaceId face) {
+    const std::uint64_t key = x < y ? (std::uint64_t{x} << 32 | y) : (std::uint64_t{y} << 32 | x);
+    const std::size_t mask = table_.size() - 1;
+    std::size_t h = static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> (64 - table_bits_));
+    for (;;) {
+      EdgeSlot& e = table_[h];
+      if (e.stamp != stamp_) {
+        e = {key, face, stamp_};
+        return;
+      }
+      if (e.key == key) {
+        link(face, e.face);
+        return;
+      }
+      h = (h + 1) & mask;
+    }
+  }
+
+  const double* x_;
+  const VertexId* id_;
+  TetMesh& mesh_;
+  DelaunayStats& stats_;
+  VertexId* vert_ = nullptr;
+  FaceId* adj_ = nullptr;
+  std::uint8_t* flag_ = nullptr;
+  std::size_t slots_ = 0;
+  TetId last_ = 0;
+  std::uint32_t rng_ = 1;
+  std::vector<TetId> cavity_;
+  std::vector<BoundaryFace> boundary_;
+  std::vector<TetId> outside_;
+  std::vector<EdgeSlot> table_;
+  int table_bits_ = 6;
+  std::uint32_t stamp_ = 0;
+};
+
+bool collinear(const double* a, const double* b, const double* c) {
+  // Collinear in 3D iff collinear in each coordinate-plane projection (the three components of
+  // (b-a)×(c-a)).
+  for (int k = 0; k < 3; ++k) {
+    const int i = k, j = (k + 1) % 3;
+    const double a2[2] = {a[i], a[j]}, b2[2] = {b[i], b[j]}, c2[2] = {c[i], c[j]};
+    if (geom::orient2d(a2, b2, c2) != Sign::Zero) return false;
+  }
+  return true;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& options) {
+  if (xyz.size() % 3 != 0)
+    throw InvalidInputError("delaunay: coordinate count is not a multiple of 3");
+  const std::size_t n = xyz.size() / 3;
+  if (n >= kGhost) throw InvalidInputError("delaunay: too many points for 32-bit vertex ids");
+
+  DelaunayResult result;
+  DelaunayStats& stats = result.stats;
+  stats.num_points = n;
+  auto t0 = std::chrono::steady_clock::now();
+
+  SpatialOrder so = brio_hilbert_order(xyz, options.seed, options.spatial_sort);
+  result.duplicate_of = std::move(so.duplicate_of);
+  stats.num_duplicates = so.num_duplicates;
+  std::vector<VertexId> order = std::move(so.order);
+  const std::size_t m = order.size();
+  const auto at = [&](std::size_t i) { return &xyz[3 * std::size_t(order[i])]; };
+  if (m < 4) throw DegenerateInputError("delaunay: fewer than four distinct points");
+
+  // The first tet: points 0 and 1 (distinct), the first point off their line, the first point
+  // off their plane. Move the last two to positions 2 and 3; the others keep their order.
+  std::size_t i2 = 2;
+  while (i2 < m && collinear(at(0), at(1), at(i2))) ++i2;
+  if (i2 == m) throw DegenerateInputError("delaunay: all points are collinear");
+  std::size_t i3 = i2 + 1;
+  while (i3 < m && geom::orient3d(at(0), at(1), at(i2), at(i3)) == Sign::Zero) ++i3;
+  if (i3 == m) throw DegenerateInputError("delaunay: all points are coplanar");
+  std::rotate(order.begin() + 2, order.begin() + i2, order.begin() + i2 + 1);
+  std::rotate(order.begin() + 3, order.begin() + i3, order.begin() + i3 + 1);
+
+  std::vector<double> coords(3 * m);
+  for (std::size_t i = 0; i < m; ++i) std::memcpy(&coords[3 * i], at(i), 3 * sizeof(double));
+  stats.sort_seconds = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+
+  TetMesh& mesh = result.mesh;
+  {
+    Kernel kernel(coords.data(), order.data(), m, mesh, options.seed, stats);
+    kernel.initial_tet();
+    constexpr std::size_t kProgressEvery = std::size_t{1} << 16;
+    for (std::size_t k = 4; k < m; ++k) {
+      kernel.insert(static_cast<VertexId>(k));
+      if (options.progress && k % kProgressEvery == 0) options.progress(k, m);
+    }
+    if (options.progress) options.progress(m, m);
+    stats.peak_bytes = mesh.tet_vertices.capacity() * sizeof(VertexId) +
+                       mesh.tet_adjacent.capacity() * sizeof(FaceId) +
+                       mesh.tet_flags.capacity() + coords.capacity() * sizeof(double) +
+                       order.capacity() * sizeof(VertexId) +
+                       result.duplicate_of.capacity() * sizeof(VertexId) + kernel.buffer_bytes();
+    kernel.finish();
+  }
+  std::vector<double>().swap(coords);
+
+  // Renumber to input indices; vertex hints from a pass over the tets (real tets win).
+  for (VertexId& v : mesh.tet_vertices)
+    if (v != kGhost) v = order[v];
+  std::vector<VertexId>().swap(order);
+  mesh.coords.assign(xyz.begin(), xyz.end());
+  mesh.vertex_tet.assign(n, kNone);
+  const std::size_t slots = mesh.num_tet_slots();
+  for (std::size_t t = slots; t-- > 0;) {
+    if (mesh.tet_flags[t] & kTetDeleted) continue;
+    const VertexId* v = &mesh.tet_vertices[4 * t];
+    if (v[3] == kGhost) {
+      ++stats.num_ghost_tets;
+      continue;
+    }
+    ++stats.num_real_tets;
+    for (int i = 0; i < 4; ++i) mesh.vertex_tet[v[i]] = static_cast<TetId>(t);
+  }
+  stats.insert_seconds = seconds_since(t0);
+  return result;
+}
+
+}  // namespace delmesh
