@@ -1,0 +1,302 @@
+/// Exact triangle-triangle intersection (closed sets) with shared-vertex rules, and an AABB
+/// tree for the candidate pairs.
+///
+/// Two triangles that do not lie in one plane meet, if at all, along the line L where their
+/// planes cross; each meets L in a segment whose ends lie on its edges. The segments overlap iff
+/// an end of one lies in the other triangle, i.e. iff some edge of one triangle meets the other
+/// triangle. So the test is: plane separation (orient3d of each triangle's vertices against the
+/// other's plane; Devillers & Guigue 2002), then six exact edge/triangle tests; coplanar pairs are
+/// projected on the coordinate plane where they do not degenerate and tested in 2D (exact:
+/// dropping a coordinate does not round).
+///
+/// Shared vertices: with a shared vertex a (triangles abc, ade) the sets may only meet at a, and
+/// they meet elsewhere iff bc meets ade or de meets abc (the segments along L both start at a);
+/// with a shared edge ab (abc, abd) they meet elsewhere iff they are coplanar with c and d on
+/// the same side of ab; three shared vertices mean the same triangle twice.
+
+#include "plc_check_intersect.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "delmesh/geom/predicates.hpp"
+
+namespace delmesh::plc_check_detail {
+
+namespace {
+
+using geom::orient2d;
+using geom::orient3d;
+
+/// Projection dropping coordinate k: (x_{k+1}, x_{k+2}).
+struct P2 {
+  double v[2];
+};
+P2 project(const double* p, int k) { return {{p[(k + 1) % 3], p[(k + 2) % 3]}}; }
+
+Sign o2(const P2& a, const P2& b, const P2& c) { return orient2d(a.v, b.v, c.v); }
+
+/// A coordinate axis whose projection of the (non-degenerate) triangle abc has non-zero area.
+int projection_axis(const double* a, const double* b, const double* c) {
+  const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+  const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+  const double n[3] = {std::fabs(uy * vz - uz * vy), std::fabs(uz * vx - ux * vz),
+                       std::fabs(ux * vy - uy * vx)};
+  int order[3] = {0, 1, 2};
+  std::sort(order, order + 3, [&](int i, int j) { return n[i] > n[j]; });
+  for (int k : order)
+    if (o2(project(a, k), project(b, k), project(c, k)) != Sign::Zero) return k;
+  return order[0];  // degenerate triangle: callers exclude these
+}
+
+bool on_segment_collinear(const P2& s, const P2& t, const P2& p) {
+  // p is collinear with s,t: inside the closed segment iff within its box.
+  for (int i = 0; i < 2; ++i)
+    if (p.v[i] < std::min(s.v[i], t.v[i]) || p.v[i] > std::max(s.v[i], t.v[i])) return false;
+  return true;
+}
+
+bool segments_meet_2d(const P2& s, const P2& t, const P2& u, const P2& v) {
+  const Sign a = o2(s, t, u), b = o2(s, t, v);
+  if (a == Sign::Zero && b == Sign::Zero) {  // collinear: overlap of the closed intervals
+    return on_segment_collinear(s, t, u) || on_segment_collinear(s, t, v) ||
+           on_segment_collinear(u, v, s) || on_segment_collinear(u, v, t);
+  }
+  if (to_int(a) * to_int(b) > 0) return false;
+  const Sign c = o2(u, v, s), d = o2(u, v, t);
+  return to_int(c) * to_int(d) <= 0;
+}
+
+bool point_in_triangle_2d(const P2& p, const P2& a, const P2& b, const P2& c) {
+  const Sign s = o2(a, b, c);
+  const Sign x = o2(a, b, p), y = o2(b, c, p), z = o2(c, a, p);
+  return x != -s && y != -s && z != -s;
+}
+
+bool segment_triangle_2d(const P2& s, const P2& t, const P2& a, const P2& b, const P2& c) {
+  return point_in_triangle_2d(s, a, b, c) || point_in_triangle_2d(t, a, b, c) ||
+         segments_meet_2d(s, t, a, b) || segments_meet_2d(s, t, b, c) ||
+         segments_meet_2d(s, t, c, a);
+}
+
+bool triangles_2d(const P2* p, const P2* q) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (segments_meet_2d(p[i], p[(i + 1) % 3], q[j], q[(j + 1) % 3])) return true;
+  return point_in_triangle_2d(p[0], q[0], q[1], q[2]) || point_in_triangle_2d(q[0], p[0], p[1], p[2]);
+}
+
+/// Closed segment st against closed triangle abc (non-degenerate), 3D.
+bool segment_triangle(const double* s, const double* t, const double* a, const double* b,
+                      const double* c) {
+  const Sign os = orient3d(a, b, c, s), ot = orient3d(a, b, c, t);
+  if (os == ot && os != Sign::Zero) return false;
+  if (os == Sign::Zero && ot == Sign::Zero) {
+    const int k = projection_axis(a, b, c);
+    return segment_triangle_2d(project(s, k), project(t, k), project(a, k), project(b, k),
+                               project(c, k));
+  }
+  // The line st crosses the plane (at s, t or between): inside iff on one side of all edges.
+  const Sign x = orient3d(s, t, a, b), y = orient3d(s, t, b, c), z = orient3d(s, t, c, a);
+  const bool pos = x == Sign::Positive || y == Sign::Positive || z == Sign::Positive;
+  const bool neg = x == Sign::Negative || y == Sign::Negative || z == Sign::Negative;
+  return !(pos && neg);
+}
+
+bool disjoint_triangles_meet(const double* const* p, const double* const* q) {
+  Sign sp[3], sq[3];
+  for (int i = 0; i < 3; ++i) sp[i] = orient3d(q[0], q[1], q[2], p[i]);
+  if (sp[0] == sp[1] && sp[1] == sp[2] && sp[0] != Sign::Zero) return false;
+  if (sp[0] == Sign::Zero && sp[1] == Sign::Zero && sp[2] == Sign::Zero) {
+    const int k = projection_axis(q[0], q[1], q[2]);
+    P2 a[3], b[3];
+    for (int i = 0; i < 3; ++i) a[i] = project(p[i], k), b[i] = project(q[i], k);
+    return triangles_2d(a, b);
+  }
+  for (int i = 0; i < 3; ++i) sq[i] = orient3d(p[0], p[1], p[2], q[i]);
+  if (sq[0] == sq[1] && sq[1] == sq[2] && sq[0] != Sign::Zero) return false;
+  for (int i = 0; i < 3; ++i) {
+    if (segment_triangle(p[i], p[(i + 1) % 3], q[0], q[1], q[2])) return true;
+    if (segment_triangle(q[i], q[(i + 1) % 3], p[0], p[1], p[2])) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool triangles_intersect_improperly(const double* points, const std::uint32_t* p,
+                                    const std::uint32_t* q) {
+  auto pt = [points](std::uint32_t v) { return points + 3 * std::size_t(v); };
+  // Which vertices are shared: match[i] = index in q of p[i], or -1.
+  int match[3], shared = 0;
+  for (int i = 0; i < 3; ++i) {
+    match[i] = -1;
+    for (int j = 0; j < 3; ++j)
+      if (p[i] == q[j]) match[i] = j;
+    if (match[i] >= 0) ++shared;
+  }
+  if (shared == 3) return true;
+  if (shared == 0) {
+    const double* a[3] = {pt(p[0]), pt(p[1]), pt(p[2])};
+    const double* b[3] = {pt(q[0]), pt(q[1]), pt(q[2])};
+    return disjoint_triangles_meet(a, b);
+  }
+  if (shared == 1) {
+    int i = match[0] >= 0 ? 0 : (match[1] >= 0 ? 1 : 2);
+    int j = match[i];
+    const double* a = pt(p[i]);
+    const double* b = pt(p[(i + 1) % 3]);
+    const double* c = pt(p[(i + 2) % 3]);
+    const double* d = pt(q[(j + 1) % 3]);
+    const double* e = pt(q[(j + 2) % 3]);
+    return segment_triangle(b, c, a, d, e) || segment_triangle(d, e, a, b, c);
+  }
+  // shared == 2: the edge ab, apexes c (of p) and d (of q).
+  int ic = match[0] < 0 ? 0 : (match[1] < 0 ? 1 : 2);
+  const double* a = pt(p[(ic + 1) % 3]);
+  const double* b = pt(p[(ic + 2) % 3]);
+  const double* c = pt(p[ic]);
+  const double* d = nullptr;
+  for (int j = 0; j < 3; ++j)
+    if (q[j] != p[0] && q[j] != p[1] && q[j] != p[2]) d = pt(q[j]);
+  if (orient3d(a, b, c, d) != Sign::Zero) return false;
+  const int k = projection_axis(a, b, c);
+  const P2 pa = project(a, k), pb = project(b, k);
+  return o2(pa, pb, project(c, k)) == o2(pa, pb, project(d, k));
+}
+
+namespace {
+
+struct Box {
+  double lo[3], hi[3];
+};
+
+bool overlap(const Box& a, const Box& b) {
+  for (int k = 0; k < 3; ++k)
+    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
+  return true;
+}
+
+/// Binary AABB tree over triangle boxes; leaves hold up to kLeaf triangles of `order`.
+class AabbTree {
+ public:
+  static constexpr std::uint32_t kLeaf = 4;
+
+  AabbTree(const std::vector<Box>& boxes) : boxes_(boxes), order_(boxes.size()) {
+    for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+    centers_.resize(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      for (int k = 0; k < 3; ++k) centers_[i][k] = 0.5 * boxes[i].lo[k] + 0.5 * boxes[i].hi[k];
+    nodes_.reserve(2 * boxes.size() / kLeaf + 2);
+    if (!boxes.empty()) {
+      nodes_.emplace_back();
+      build(0, 0, static_cast<std::uint32_t>(boxes.size()));
+    }
+  }
+
+  /// Calls visit(j) for every triangle j whose box overlaps `q`.
+  template <class F>
+  void query(const Box& q, F&& visit) const {
+    if (nodes_.empty()) return;
+    std::uint32_t stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& n = nodes_[stack[--top]];
+      if (!overlap(n.box, q)) continue;
+      if (n.count > 0) {
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+          if (overlap(boxes_[order_[i]], q)) visit(order_[i]);
+      } else {
+        stack[top++] = n.first;
+        stack[top++] = n.first + 1;
+      }
+    }
+  }
+
+ private:
+  struct Node {
+    Box box;
+    std::uint32_t first = 0;  ///< leaf: first position in order_; inner: left child (right = +1)
+    std::uint32_t count = 0;  ///< leaf: number of triangles; inner: 0
+  };
+
+  void build(std::uint32_t id, std::uint32_t begin, std::uint32_t end) {
+    Box box = boxes_[order_[begin]];
+    Box cbox;
+    for (int k = 0; k < 3; ++k) cbox.lo[k] = cbox.hi[k] = centers_[order_[begin]][k];
+    for (std::uint32_t i = begin; i < end; ++i) {
+      const Box& b = boxes_[order_[i]];
+      for (int k = 0; k < 3; ++k) {
+        box.lo[k] = std::min(box.lo[k], b.lo[k]);
+        box.hi[k] = std::max(box.hi[k], b.hi[k]);
+        cbox.lo[k] = std::min(cbox.lo[k], centers_[order_[i]][k]);
+        cbox.hi[k] = std::max(cbox.hi[k], centers_[order_[i]][k]);
+      }
+    }
+    nodes_[id].box = box;
+    if (end - begin <= kLeaf) {
+      nodes_[id].first = begin;
+      nodes_[id].count = end - begin;
+      return;
+    }
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (cbox.hi[k] - cbox.lo[k] > cbox.hi[axis] - cbox.lo[axis]) axis = k;
+    const std::uint32_t mid = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                     [&](std::uint32_t a, std::uint32_t b) {
+                       return centers_[a][axis] < centers_[b][axis];
+                     });
+    // Children are a consecutive pair, so an inner node stores one index.
+    const auto left = static_cast<std::uint32_t>(nodes_.size());
+    nodes_.emplace_back();
+    nodes_.emplace_back();
+    nodes_[id].first = left;
+    nodes_[id].count = 0;
+    build(left, begin, mid);
+    build(left + 1, mid, end);
+  }
+
+  const std::vector<Box>& boxes_;
+  std::vector<std::uint32_t> order_;
+  std::vector<std::array<double, 3>> centers_;
+  std::vector<Node> nodes_;
+};
+
+}  // namespace
+
+std::size_t find_intersecting_triangles(
+    const double* points, const std::vector<std::uint32_t>& triangles,
+    const std::vector<std::uint32_t>& group,
+    const std::function<void(std::uint32_t, std::uint32_t)>& report) {
+  const std::size_t n = triangles.size() / 3;
+  std::vector<Box> boxes(n);
+  for (std::size_t t = 0; t < n; ++t) {
+    const double* a = points + 3 * std::size_t(triangles[3 * t]);
+    Box& b = boxes[t];
+    for (int k = 0; k < 3; ++k) b.lo[k] = b.hi[k] = a[k];
+    for (int c = 1; c < 3; ++c) {
+      const double* p = points + 3 * std::size_t(triangles[3 * t + c]);
+      for (int k = 0; k < 3; ++k) {
+        b.lo[k] = std::min(b.lo[k], p[k]);
+        b.hi[k] = std::max(b.hi[k], p[k]);
+      }
+    }
+  }
+  AabbTree tree(boxes);
+  std::size_t tested = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    tree.query(boxes[i], [&](std::uint32_t j) {
+      if (j <= i || group[i] == group[j]) return;
+      ++tested;
+      if (triangles_intersect_improperly(points, &triangles[3 * std::size_t(i)],
+                                         &triangles[3 * std::size_t(j)]))
+        report(i, j);
+    });
+  }
+  return tested;
+}
+
+}  // namespace delmesh::plc_check_detail
