@@ -59,14 +59,22 @@ Vec3 triangle_circumcenter(const double* a, const double* b, const double* c) {
   return add_to(f.origin, triangle_circumcenter_offset(f));
 }
 
+namespace {
+/// |offset|, or +inf for a degenerate triangle (whose offset is 0/0 or x/0).
+double radius_of(const Vec3& off) {
+  const double r = norm(off);
+  return std::isnan(r) ? HUGE_VAL : r;
+}
+}  // namespace
+
 double triangle_circumradius(const double* a, const double* b, const double* c) {
-  return norm(triangle_circumcenter_offset(detail::triangle_frame(a, b, c)));
+  return radius_of(triangle_circumcenter_offset(detail::triangle_frame(a, b, c)));
 }
 
 Sphere diametral_sphere(const double* a, const double* b, const double* c) {
   const auto f = detail::triangle_frame(a, b, c);
   const Vec3 off = triangle_circumcenter_offset(f);
-  return {add_to(f.origin, off), norm(off)};
+  return {add_to(f.origin, off), radius_of(off)};
 }
 
 Vec2 triangle_circumcenter_2d(const double* a, const double* b, const double* c) {
@@ -77,7 +85,8 @@ Vec2 triangle_circumcenter_2d(const double* a, const double* b, const double* c)
 
 double triangle_circumradius_2d(const double* a, const double* b, const double* c) {
   const Vec2 off = circumcenter_offset_2d(frame_2d(a, b, c));
-  return std::hypot(off[0], off[1]);
+  const double r = std::hypot(off[0], off[1]);
+  return std::isnan(r) ? HUGE_VAL : r;
 }
 
 double triangle_conditioning(const double* a, const double* b, const double* c) {

@@ -76,8 +76,13 @@ TEST(Constructions, Triangles) {
   const Vec2 a2{1, 1}, b2{5, 1}, c2{1, 3};
   EXPECT_EQ(triangle_circumcenter_2d(a2, b2, c2), (Vec2{3, 2}));
   EXPECT_DOUBLE_EQ(triangle_circumradius_2d(a2, b2, c2), std::sqrt(5.0));
-  // Collinear.
+  // Collinear and coincident.
   EXPECT_TRUE(std::isinf(triangle_conditioning(a, b, Vec3{8, 0, 0})));
+  EXPECT_TRUE(std::isinf(triangle_circumradius(a, b, Vec3{8, 0, 0})));
+  EXPECT_TRUE(std::isinf(triangle_circumradius(a, a, a)));
+  EXPECT_TRUE(std::isinf(diametral_sphere(a, b, Vec3{8, 0, 0}).radius));
+  EXPECT_TRUE(std::isinf(triangle_circumradius_2d(a2, b2, Vec2{9, 1})));
+  EXPECT_TRUE(std::isinf(tet_circumradius(a, a, a, a)));
 }
 
 TEST(Constructions, Segments) {

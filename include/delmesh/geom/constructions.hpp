@@ -34,8 +34,9 @@
 /// vertex opposite the longest edge), which minimises kappa because the volume is the same for
 /// every choice.
 ///
-/// Degenerate input (zero computed denominator) gives infinite or NaN components; callers that
-/// can meet flat simplices test orientation first (exact orient3d).
+/// Degenerate input (zero computed denominator) gives non-finite centre components and a
+/// radius of +inf; callers that can meet flat simplices test orientation first (exact
+/// orient3d / orient2d).
 
 #include <array>
 #include <cmath>
