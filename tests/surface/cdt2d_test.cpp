@@ -184,6 +184,29 @@ std::size_t check_cdt(const Pslg& in, const Cdt2dResult& r, const Expect& ex) {
   return nt;
 }
 
+/// Area of the convex hull (monotone chain), for the keep_convex_hull oracle.
+double hull_area(const std::vector<double>& pts) {
+  std::vector<std::array<double, 2>> p;
+  for (std::size_t i = 0; i < pts.size(); i += 2) p.push_back({{pts[i], pts[i + 1]}});
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  auto cross = [](const auto& o, const auto& a, const auto& b) {
+    return delmesh::geom::orient2d(o.data(), a.data(), b.data());
+  };
+  std::vector<std::array<double, 2>> h(2 * p.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) != Sign::Positive) --k;
+    h[k++] = p[i];
+  }
+  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) != Sign::Positive) --k;
+    h[k++] = p[i - 1];
+  }
+  h.resize(k - 1);
+  return double(loop_area(h));
+}
+
 std::vector<std::array<double, 2>> square(double x0, double y0, double x1, double y1) {
   return {{{x0, y0}}, {{x1, y0}}, {{x1, y1}}, {{x0, y1}}};
 }
@@ -401,6 +424,105 @@ TEST(Cdt2d, SegmentsCrossingManyTriangles) {
   check_cdt(in, r, {.area = 1, .area_rel_tol = 1e-14, .euler = 1});
 }
 
+TEST(Cdt2d, MonotoneChainThroughRandomPoints) {
+  // An x-monotone polyline through every random point: thousands of non-crossing segments, each
+  // cutting across the Delaunay triangulation (large, often non-simple pseudo-polygons).
+  for (int trial = 0; trial < 3; ++trial) {
+    std::mt19937 rng(500 + trial);
+    std::uniform_real_distribution<double> u(0, 1);
+    Pslg in;
+    const int n = trial == 0 ? 200 : 5000;
+    for (int i = 0; i < n; ++i) in.add_point(u(rng), u(rng));
+    std::vector<std::uint32_t> by_x(n);
+    for (int i = 0; i < n; ++i) by_x[i] = std::uint32_t(i);
+    std::sort(by_x.begin(), by_x.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return in.points[2 * a] < in.points[2 * b]; });
+    for (int i = 0; i + 1 < n; ++i) {
+      in.segments.push_back(by_x[i]);
+      in.segments.push_back(by_x[i + 1]);
+    }
+    Cdt2dOptions opt;
+    opt.keep_convex_hull = true;
+    const Cdt2dResult r = cdt2d(in.points, in.segments, {}, opt);
+    check_cdt(in, r, {.area = hull_area(in.points), .area_rel_tol = 1e-12, .euler = 1,
+                      .boundary_is_constrained = false});
+  }
+}
+
+TEST(Cdt2d, SnakeThroughGrid) {
+  // A polyline through every vertex of an integer grid, column by column: vertical runs through
+  // collinear vertices and diagonal jumps, on a fully cocircular point set.
+  const int g = 40;
+  Pslg in;
+  for (int i = 0; i < g; ++i) {
+    for (int j = 0; j < g; ++j) in.add_point(i, j);
+  }
+  for (int i = 0; i < g; ++i) {
+    in.segments.push_back(std::uint32_t(i * g));
+    in.segments.push_back(std::uint32_t(i * g + g - 1));  // whole column in one segment
+    if (i + 1 < g) {
+      in.segments.push_back(std::uint32_t(i * g + g - 1));
+      in.segments.push_back(std::uint32_t((i + 1) * g));
+    }
+  }
+  Cdt2dOptions opt;
+  opt.keep_convex_hull = true;
+  const Cdt2dResult r = cdt2d(in.points, in.segments, {}, opt);
+  check_cdt(in, r, {.area = double((g - 1) * (g - 1)), .area_rel_tol = 0, .euler = 1,
+                    .boundary_is_constrained = false});
+  EXPECT_EQ(r.num_split_segments, std::size_t(g));
+}
+
+/// Do segments (a,b) and (c,d) cross at a point interior to both (exact)?
+bool properly_cross(const double* a, const double* b, const double* c, const double* d) {
+  using delmesh::geom::orient2d;
+  const int s1 = delmesh::to_int(orient2d(a, b, c)), s2 = delmesh::to_int(orient2d(a, b, d));
+  const int s3 = delmesh::to_int(orient2d(c, d, a)), s4 = delmesh::to_int(orient2d(c, d, b));
+  return s1 * s2 < 0 && s3 * s4 < 0;
+}
+
+TEST(Cdt2d, RandomDegenerateLatticePslgs) {
+  // Small integer lattices: duplicates, collinear and cocircular points everywhere. Random
+  // segments are kept when they do not cross a kept one; random hole seeds.
+  std::mt19937 rng(31337);
+  for (int trial = 0; trial < 1500; ++trial) {
+    const int side = 3 + trial % 6;
+    std::uniform_int_distribution<int> coord(0, side), npts(3, 40), nseg(0, 25);
+    Pslg in;
+    const int n = npts(rng);
+    for (int i = 0; i < n; ++i) in.add_point(coord(rng), coord(rng));
+    std::uniform_int_distribution<std::uint32_t> pick(0, std::uint32_t(n - 1));
+    const int m = nseg(rng);
+    for (int k = 0; k < m; ++k) {
+      const std::uint32_t a = pick(rng), b = pick(rng);
+      bool ok = true;
+      for (std::size_t s = 0; ok && 2 * s < in.segments.size(); ++s) {
+        ok = !properly_cross(&in.points[2 * a], &in.points[2 * b],
+                             &in.points[2 * in.segments[2 * s]],
+                             &in.points[2 * in.segments[2 * s + 1]]);
+      }
+      if (!ok) continue;
+      in.segments.push_back(a);
+      in.segments.push_back(b);
+    }
+    std::uniform_real_distribution<double> hole(0, side);
+    if (trial % 3 == 0) {
+      in.holes.push_back(hole(rng));
+      in.holes.push_back(hole(rng));
+    }
+    SCOPED_TRACE(trial);
+    Cdt2dOptions opt;
+    opt.keep_convex_hull = true;
+    const Cdt2dResult h = cdt2d(in.points, in.segments, {}, opt);
+    if (h.collinear) continue;
+    check_cdt(in, h, {.area = hull_area(in.points), .area_rel_tol = 0, .euler = 1,
+                      .boundary_is_constrained = false});
+    const Cdt2dResult r = cdt2d(in.points, in.segments, in.holes);
+    check_cdt(in, r, {.segments_in_domain = false});
+    if (::testing::Test::HasFailure()) break;
+  }
+}
+
 TEST(Cdt2d, IntersectingSegmentsAreReported) {
   Pslg in;
   in.add_loop(square(0, 0, 4, 4));
@@ -596,29 +718,6 @@ bool read_poly(const std::string& path, Pslg& out) {
     }
   }
   return true;
-}
-
-/// Area of the convex hull (monotone chain), for the keep_convex_hull oracle.
-double hull_area(const std::vector<double>& pts) {
-  std::vector<std::array<double, 2>> p;
-  for (std::size_t i = 0; i < pts.size(); i += 2) p.push_back({{pts[i], pts[i + 1]}});
-  std::sort(p.begin(), p.end());
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  auto cross = [](const auto& o, const auto& a, const auto& b) {
-    return delmesh::geom::orient2d(o.data(), a.data(), b.data());
-  };
-  std::vector<std::array<double, 2>> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) != Sign::Positive) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i > 0; --i) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i - 1]) != Sign::Positive) --k;
-    h[k++] = p[i - 1];
-  }
-  h.resize(k - 1);
-  return double(loop_area(h));
 }
 
 TEST(Cdt2d, TrianglePolyFiles) {
