@@ -19,8 +19,12 @@ namespace {
 /// The vertex at infinity of ghost triangles (always local vertex 2 of a ghost).
 constexpr std::uint32_t kInfinite = 0xFFFFFFFEu;
 
-constexpr std::uint32_t next3(std::uint32_t i) { return i == 2 ? 0 : i + 1; }
-constexpr std::uint32_t prev3(std::uint32_t i) { return i == 0 ? 2 : i - 1; }
+constexpr std::uint32_t next3(std::uint32_t i) {
+  return i == 2 ? 0 : i + 1;
+}
+constexpr std::uint32_t prev3(std::uint32_t i) {
+  return i == 0 ? 2 : i - 1;
+}
 
 /// Index of the cell of (x, y) along a Hilbert curve over a 2^16 x 2^16 grid (the classic
 /// quadrant-rotation construction, Hilbert 1891; Butz 1971).
@@ -82,7 +86,9 @@ class Triangulation {
 
   // --- access ---------------------------------------------------------------------------
   std::size_t num_slots() const { return tri_vertices_.size() / 3; }
-  bool is_ghost(std::uint32_t t) const { return tri_vertices_[3 * std::size_t(t) + 2] == kInfinite; }
+  bool is_ghost(std::uint32_t t) const {
+    return tri_vertices_[3 * std::size_t(t) + 2] == kInfinite;
+  }
   bool is_dead(std::uint32_t t) const { return dead_[t] != 0; }
   std::uint32_t vertex(std::uint32_t t, std::uint32_t i) const { return tri_vertices_[3 * t + i]; }
   std::uint32_t local_index(std::uint32_t t, std::uint32_t v) const {
@@ -188,8 +194,8 @@ class Triangulation {
     for (const std::uint32_t slot : boundary_) {
       const std::uint32_t c = slot / 3;
       const std::uint32_t e = slot % 3;
-      edges_.push_back({tri_vertices_[3 * c + next3(e)], tri_vertices_[3 * c + prev3(e)],
-                        tri_adjacent_[slot]});
+      edges_.push_back(
+          {tri_vertices_[3 * c + next3(e)], tri_vertices_[3 * c + prev3(e)], tri_adjacent_[slot]});
     }
     fresh_.clear();
     for (std::size_t k = 0; k < edges_.size(); ++k) {
@@ -283,9 +289,8 @@ class Triangulation {
     for (;;) {
       if (tri_segment_[slot] != kNoIndex) {
         throw Cdt2dError(Cdt2dErrorKind::IntersectingSegments,
-                         "segments " + std::to_string(std::min(sid, tri_segment_[slot])) +
-                             " and " + std::to_string(std::max(sid, tri_segment_[slot])) +
-                             " intersect",
+                         "segments " + std::to_string(std::min(sid, tri_segment_[slot])) + " and " +
+                             std::to_string(std::max(sid, tri_segment_[slot])) + " intersect",
                          std::min(sid, tri_segment_[slot]), std::max(sid, tri_segment_[slot]));
       }
       const std::uint32_t adj = tri_adjacent_[slot];

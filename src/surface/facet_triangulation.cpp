@@ -63,9 +63,9 @@ FacetTriangulation triangulate_facet(std::span<const double> points,
   for (std::uint32_t k = first; k < last; ++k) {
     const std::uint32_t v = loop_vertices[k];
     if (v >= num_points) {
-      throw FacetError(FacetErrorKind::InvalidInput,
-                       "triangulate_facet: loop vertex " + std::to_string(v) + " of " +
-                           std::to_string(num_points) + " points");
+      throw FacetError(FacetErrorKind::InvalidInput, "triangulate_facet: loop vertex " +
+                                                         std::to_string(v) + " of " +
+                                                         std::to_string(num_points) + " points");
     }
     for (int c = 0; c < 3; ++c) {
       if (!std::isfinite(points[3 * std::size_t(v) + c])) {

@@ -70,9 +70,9 @@ std::uint64_t undirected(std::uint32_t a, std::uint32_t b) {
 }
 
 struct Expect {
-  double area = -1;          ///< expected total area, < 0: do not check
+  double area = -1;  ///< expected total area, < 0: do not check
   double area_rel_tol = 1e-12;
-  int euler = 1000;          ///< expected V - E + F, 1000: do not check
+  int euler = 1000;                ///< expected V - E + F, 1000: do not check
   bool segments_in_domain = true;  ///< every segment must be a union of output edges
   bool boundary_is_constrained = true;
 };
@@ -161,7 +161,8 @@ std::size_t check_cdt(const Pslg& in, const Cdt2dResult& r, const Expect& ex) {
     EXPECT_EQ(r.edge_segment.size(), 3 * nt);
     for (std::size_t s = 0; s < 3 * nt && s < r.adjacency.size(); ++s) {
       const std::uint32_t t = std::uint32_t(s / 3), e = std::uint32_t(s % 3);
-      const std::uint32_t a = r.triangles[3 * t + (e + 1) % 3], b = r.triangles[3 * t + (e + 2) % 3];
+      const std::uint32_t a = r.triangles[3 * t + (e + 1) % 3],
+                          b = r.triangles[3 * t + (e + 2) % 3];
       const std::uint32_t adj = r.adjacency[s];
       if (adj == kNoIndex) {
         EXPECT_EQ(directed.count((std::uint64_t(b) << 32) | a), 0u);
@@ -397,11 +398,11 @@ TEST(Cdt2d, GridWithDiagonalAndCollinearConstraints) {
   seg(id(g - 1, 0), id(g - 1, g - 1));
   seg(id(g - 1, g - 1), id(0, g - 1));
   seg(id(0, g - 1), id(0, 0));
-  seg(id(0, 0), id(g - 1, g - 1));          // diagonal through g-2 vertices
-  seg(id(3, 1), id(20, 18));                // along the diagonal direction, off it
-  seg(id(12, 1), id(27, 6));                // slope 1/3: through vertices every 3 columns
-  seg(id(10, 0), id(10, 12));               // overlaps nothing, through grid vertices
-  seg(id(10, 4), id(10, 8));                // overlaps the previous one
+  seg(id(0, 0), id(g - 1, g - 1));  // diagonal through g-2 vertices
+  seg(id(3, 1), id(20, 18));        // along the diagonal direction, off it
+  seg(id(12, 1), id(27, 6));        // slope 1/3: through vertices every 3 columns
+  seg(id(10, 0), id(10, 12));       // overlaps nothing, through grid vertices
+  seg(id(10, 4), id(10, 8));        // overlaps the previous one
   const Cdt2dResult r = cdt2d(in.points, in.segments);
   check_cdt(in, r, {.area = double((g - 1) * (g - 1)), .area_rel_tol = 0, .euler = 1});
   EXPECT_GT(r.num_split_segments, 0u);
@@ -435,8 +436,9 @@ TEST(Cdt2d, MonotoneChainThroughRandomPoints) {
     for (int i = 0; i < n; ++i) in.add_point(u(rng), u(rng));
     std::vector<std::uint32_t> by_x(n);
     for (int i = 0; i < n; ++i) by_x[i] = std::uint32_t(i);
-    std::sort(by_x.begin(), by_x.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return in.points[2 * a] < in.points[2 * b]; });
+    std::sort(by_x.begin(), by_x.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return in.points[2 * a] < in.points[2 * b];
+    });
     for (int i = 0; i + 1 < n; ++i) {
       in.segments.push_back(by_x[i]);
       in.segments.push_back(by_x[i + 1]);
@@ -444,8 +446,11 @@ TEST(Cdt2d, MonotoneChainThroughRandomPoints) {
     Cdt2dOptions opt;
     opt.keep_convex_hull = true;
     const Cdt2dResult r = cdt2d(in.points, in.segments, {}, opt);
-    check_cdt(in, r, {.area = hull_area(in.points), .area_rel_tol = 1e-12, .euler = 1,
-                      .boundary_is_constrained = false});
+    check_cdt(in, r,
+              {.area = hull_area(in.points),
+               .area_rel_tol = 1e-12,
+               .euler = 1,
+               .boundary_is_constrained = false});
   }
 }
 
@@ -468,8 +473,11 @@ TEST(Cdt2d, SnakeThroughGrid) {
   Cdt2dOptions opt;
   opt.keep_convex_hull = true;
   const Cdt2dResult r = cdt2d(in.points, in.segments, {}, opt);
-  check_cdt(in, r, {.area = double((g - 1) * (g - 1)), .area_rel_tol = 0, .euler = 1,
-                    .boundary_is_constrained = false});
+  check_cdt(in, r,
+            {.area = double((g - 1) * (g - 1)),
+             .area_rel_tol = 0,
+             .euler = 1,
+             .boundary_is_constrained = false});
   EXPECT_EQ(r.num_split_segments, std::size_t(g));
 }
 
@@ -515,8 +523,11 @@ TEST(Cdt2d, RandomDegenerateLatticePslgs) {
     opt.keep_convex_hull = true;
     const Cdt2dResult h = cdt2d(in.points, in.segments, {}, opt);
     if (h.collinear) continue;
-    check_cdt(in, h, {.area = hull_area(in.points), .area_rel_tol = 0, .euler = 1,
-                      .boundary_is_constrained = false});
+    check_cdt(in, h,
+              {.area = hull_area(in.points),
+               .area_rel_tol = 0,
+               .euler = 1,
+               .boundary_is_constrained = false});
     const Cdt2dResult r = cdt2d(in.points, in.segments, in.holes);
     check_cdt(in, r, {.segments_in_domain = false});
     if (::testing::Test::HasFailure()) break;
@@ -559,7 +570,7 @@ TEST(Cdt2d, DuplicatePointsAreMerged) {
   in.add_point(1, 1);
   in.add_point(1, 0);  // duplicate of 1
   in.add_point(0, 1);
-  in.add_point(0, 0);  // duplicate of 0
+  in.add_point(0, 0);                            // duplicate of 0
   in.segments = {0, 3, 3, 2, 2, 4, 4, 5, 1, 3};  // the last is degenerate after merging
   const Cdt2dResult r = cdt2d(in.points, in.segments);
   EXPECT_EQ(r.num_duplicates, 2u);
@@ -737,7 +748,9 @@ TEST(Cdt2d, TrianglePolyFiles) {
     opt.keep_convex_hull = true;
     const Cdt2dResult h = cdt2d(in.points, in.segments, {}, opt);
     check_cdt(in, h,
-              {.area = hull_area(in.points), .area_rel_tol = 1e-12, .euler = 1,
+              {.area = hull_area(in.points),
+               .area_rel_tol = 1e-12,
+               .euler = 1,
                .boundary_is_constrained = false});
   }
   EXPECT_GT(files, 0);

@@ -29,8 +29,12 @@ using Mat = std::array<Vec, 3>;
 Vec cross(const Vec& a, const Vec& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec& a, const Vec& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+Vec sub(const Vec& a, const Vec& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 
 /// Rotation from Euler angles (z, then y, then z).
 Mat rotation(double a, double b, double c) {
@@ -155,7 +159,8 @@ TEST(FacetTriangulation, RotatedSquaresWithHolesKeepTheOuterOrientation) {
     Facet f = square_with_hole(outer_ccw, hole_ccw, hole_first);
     const Mat rot = rotation(ang(rng), ang(rng), ang(rng));
     f.place_all(rot, {off(rng), off(rng), off(rng)});
-    const FacetTriangulation r = triangulate_facet(f.points, f.loop_vertices, f.loop_offsets, f.holes);
+    const FacetTriangulation r =
+        triangulate_facet(f.points, f.loop_vertices, f.loop_offsets, f.holes);
     const Vec up = apply(rot, {0, 0, outer_ccw ? 1.0 : -1.0});
     SCOPED_TRACE(trial);
     check_facet(f, r, up, 12);
@@ -191,8 +196,8 @@ TEST(FacetTriangulation, NonConvexPolygonWithTwoHolesAndScatteredIndices) {
   // loops use indices out of order.
   Facet f;
   for (int i = 0; i < 7; ++i) f.add_point(100 + i, 100);  // unused
-  const std::vector<std::array<double, 2>> ell = {
-      {{0, 0}}, {{10, 0}}, {{10, 4}}, {{4, 4}}, {{4, 10}}, {{0, 10}}};
+  const std::vector<std::array<double, 2>> ell = {{{0, 0}}, {{10, 0}}, {{10, 4}},
+                                                  {{4, 4}}, {{4, 10}}, {{0, 10}}};
   f.add_loop(ell);
   f.add_loop(square(1, 1, 3, 3, false));
   f.add_loop(square(6, 1, 8, 3, true));
@@ -200,15 +205,16 @@ TEST(FacetTriangulation, NonConvexPolygonWithTwoHolesAndScatteredIndices) {
   f.add_hole(7, 2);
   std::reverse(f.loop_vertices.begin(), f.loop_vertices.begin() + 6);  // outer loop clockwise
   f.place_all(rotation(0.3, 1.1, -0.7), {1e3, -2e3, 5e2});
-  const FacetTriangulation r = triangulate_facet(f.points, f.loop_vertices, f.loop_offsets, f.holes);
+  const FacetTriangulation r =
+      triangulate_facet(f.points, f.loop_vertices, f.loop_offsets, f.holes);
   check_facet(f, r, apply(rotation(0.3, 1.1, -0.7), {0, 0, -1}), 64 - 8);
 }
 
 TEST(FacetTriangulation, IsolatedPointAndInnerSegment) {
   Facet f;
   f.add_loop(square(0, 0, 4, 4, true));
-  f.add_loop({{{1, 2}}});              // isolated point
-  f.add_loop({{{2, 1}}, {{3, 3}}});    // a segment inside the facet
+  f.add_loop({{{1, 2}}});            // isolated point
+  f.add_loop({{{2, 1}}, {{3, 3}}});  // a segment inside the facet
   f.place_all(rotation(1, 2, 3), {0, 0, 0});
   const FacetTriangulation r = triangulate_facet(f.points, f.loop_vertices, f.loop_offsets);
   check_facet(f, r, apply(rotation(1, 2, 3), {0, 0, 1}), 16);

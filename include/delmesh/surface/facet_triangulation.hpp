@@ -38,11 +38,11 @@ namespace delmesh::surface {
 
 /// What went wrong, for FacetError.
 enum class FacetErrorKind {
-  InvalidInput,       ///< bad array sizes or offsets, a vertex index out of range, non-finite data
-  Degenerate,         ///< zero area: all vertices collinear (or fewer than three), or nothing
-                      ///< left after removing the holes
-  SelfIntersecting,   ///< two loop edges cross (loop_a/edge_a and loop_b/edge_b say which)
-  NonPlanar,          ///< two distinct 3D points coincide in the projection (point_a, point_b)
+  InvalidInput,      ///< bad array sizes or offsets, a vertex index out of range, non-finite data
+  Degenerate,        ///< zero area: all vertices collinear (or fewer than three), or nothing
+                     ///< left after removing the holes
+  SelfIntersecting,  ///< two loop edges cross (loop_a/edge_a and loop_b/edge_b say which)
+  NonPlanar,         ///< two distinct 3D points coincide in the projection (point_a, point_b)
 };
 
 /// Thrown by triangulate_facet(). Loop indices count loops of this facet (0-based); edge i of a
