@@ -327,35 +327,9 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
   };
 
   const auto& nodes = tree_.nodes();
-  stack_.clear();
-  if (!nodes.empty()) stack_.push_back(0);
-  while (!stack_.empty()) {
-    const PointOctree::Node& nd = nodes[stack_.back()];
-    stack_.pop_back();
-    ++st_.nodes_visited;
-    double d2 = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double e = std::max(nd.lo[k] - C[k], C[k] - nd.hi[k]);
-      if (e > 0) d2 += e * e;
-    }
-    if (d2 > R2) continue;
-    // The box corner farthest along the inner normal; skip boxes wholly on the outer side.
-    double s = 0, sa = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double t = n[k] * ((n[k] > 0 ? nd.hi[k] : nd.lo[k]) - a[k]);
-      s += t;
-      sa += std::fabs(t);
-    }
-    if (s < -1e-12 * sa) continue;
-    if (!nd.is_leaf()) {
-      const int o = int(q[0] >= nd.mid[0]) | int(q[1] >= nd.mid[1]) << 1 |
-                    int(q[2] >= nd.mid[2]) << 2;
-      for (int j = 7; j >= 0; --j) {
-        const int oc = o ^ kVisitOrder[j];
-        if (nd.mask & (1u << oc)) stack_.push_back(nd.child(oc));
-      }
-      continue;
-    }
+  if (nodes.empty()) return kNone;
+
+  auto scan_leaf = [&](const PointOctree::Node& nd) {
     for (std::uint32_t i = nd.begin; i < nd.end; ++i) {
       const double* p = tree_.xyz(i);
       const double dx = p[0] - C[0], dy = p[1] - C[1], dz = p[2] - C[2];
@@ -372,6 +346,66 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
       best = id;
       pbest = m_.point(id);
       set_sphere(pbest);
+    }
+  };
+  // A node can hold a better point only if its box meets the current sphere and is not wholly
+  // on the outer side of the face's plane (tested at the box corner farthest along n).
+  auto may_hold = [&](const PointOctree::Node& nd) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double e = std::max(nd.lo[k] - C[k], C[k] - nd.hi[k]);
+      if (e > 0) d2 += e * e;
+    }
+    if (d2 > R2) return false;
+    double s = 0, sa = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double t = n[k] * ((n[k] > 0 ? nd.hi[k] : nd.lo[k]) - a[k]);
+      s += t;
+      sa += std::fabs(t);
+    }
+    return s >= -1e-12 * sa;
+  };
+  auto octant_of_q = [&](const PointOctree::Node& nd) {
+    return int(q[0] >= nd.mid[0]) | int(q[1] >= nd.mid[1]) << 1 | int(q[2] >= nd.mid[2]) << 2;
+  };
+
+  // First the bucket nearest the query point, reached by a plain descent: its candidate gives
+  // a small sphere before the pruned traversal starts.
+  std::uint32_t first_leaf = 0;
+  while (!nodes[first_leaf].is_leaf()) {
+    const PointOctree::Node& nd = nodes[first_leaf];
+    const int o = octant_of_q(nd);
+    int oc = o;
+    for (const int k : kVisitOrder)
+      if (nd.mask & (1u << (o ^ k))) {
+        oc = o ^ k;
+        break;
+      }
+    first_leaf = nd.child(oc);
+  }
+  ++st_.nodes_visited;
+  scan_leaf(nodes[first_leaf]);
+
+  stack_.clear();
+  stack_.push_back(0);
+  while (!stack_.empty()) {
+    const PointOctree::Node& nd = nodes[stack_.back()];
+    const std::uint32_t id = stack_.back();
+    stack_.pop_back();
+    if (nd.is_leaf()) {
+      if (id != first_leaf && may_hold(nd)) {
+        ++st_.nodes_visited;
+        scan_leaf(nd);
+      }
+      continue;
+    }
+    ++st_.nodes_visited;
+    const int o = octant_of_q(nd);
+    for (int j = 7; j >= 0; --j) {
+      const int oc = o ^ kVisitOrder[j];
+      if (!(nd.mask & (1u << oc))) continue;
+      const std::uint32_t child = nd.child(oc);
+      if (may_hold(nodes[child])) stack_.push_back(child);
     }
   }
   return best;
