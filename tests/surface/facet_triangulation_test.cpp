@@ -9,9 +9,13 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
 #include <set>
+#include <span>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -334,6 +338,154 @@ TEST(FacetTriangulation, InvalidInputIsReported) {
   EXPECT_THROW(triangulate_facet(pts, ok_verts, bad_offs), FacetError);
   const FacetTriangulation r = triangulate_facet(pts, ok_verts, offs);
   EXPECT_EQ(r.triangles.size(), 3u);
+}
+
+// --- TetGen's .poly / .smesh facets ------------------------------------------------------
+
+/// Facets of a TetGen .poly or .smesh file with inline nodes: the reader keeps points, loops in
+/// CSR form per facet, and facet holes. Returns false when the file has no inline nodes.
+struct TetgenFacets {
+  std::vector<double> points;
+  std::vector<std::uint32_t> loop_vertices, loop_offsets{0};
+  std::vector<std::uint32_t> facet_loops{0};  ///< facet f has loops [facet_loops[f], [f+1])
+  std::vector<std::vector<double>> facet_holes;
+};
+
+bool read_tetgen_facets(const std::filesystem::path& path, TetgenFacets& out) {
+  std::ifstream f(path);
+  if (!f) return false;
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(f, line)) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    lines.push_back(line);
+  }
+  std::size_t at = 0;
+  auto next = [&]() { return std::istringstream(lines.at(at++)); };
+  std::size_t n = 0, dim = 0;
+  next() >> n >> dim;
+  if (n == 0 || dim != 3) return false;
+  long first_id = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto s = next();
+    long id;
+    double x, y, z;
+    s >> id >> x >> y >> z;
+    if (i == 0) first_id = id;
+    out.points.insert(out.points.end(), {x, y, z});
+  }
+  const bool smesh = path.extension() == ".smesh";
+  std::size_t nf = 0;
+  next() >> nf;
+  auto read_loop = [&](std::istringstream& s) {
+    std::size_t k;
+    s >> k;
+    for (std::size_t j = 0; j < k; ++j) {
+      long v;
+      s >> v;
+      out.loop_vertices.push_back(std::uint32_t(v - first_id));
+    }
+    out.loop_offsets.push_back(std::uint32_t(out.loop_vertices.size()));
+  };
+  for (std::size_t fi = 0; fi < nf; ++fi) {
+    std::vector<double> holes;
+    if (smesh) {
+      auto s = next();
+      read_loop(s);
+    } else {
+      auto s = next();
+      std::size_t npoly = 0, nholes = 0;
+      s >> npoly >> nholes;
+      for (std::size_t q = 0; q < npoly; ++q) {
+        auto ls = next();
+        read_loop(ls);
+      }
+      for (std::size_t h = 0; h < nholes; ++h) {
+        auto hs = next();
+        long id;
+        double x, y, z;
+        hs >> id >> x >> y >> z;
+        holes.insert(holes.end(), {x, y, z});
+      }
+    }
+    out.facet_loops.push_back(std::uint32_t(out.loop_offsets.size() - 1));
+    out.facet_holes.push_back(holes);
+  }
+  return true;
+}
+
+TEST(FacetTriangulation, TetgenFilesFromSharedData) {
+  const std::filesystem::path dir = std::filesystem::path(DELMESH_SHARED_DATA) / "tetgen-tests";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no shared data at " << dir;
+  std::size_t files = 0, facets = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    const auto ext = entry.path().extension();
+    if (ext != ".poly" && ext != ".smesh") continue;
+    TetgenFacets in;
+    if (!read_tetgen_facets(entry.path(), in)) continue;
+    SCOPED_TRACE(entry.path().filename().string());
+    ++files;
+    for (std::size_t fi = 0; fi + 1 < in.facet_loops.size(); ++fi) {
+      const std::span<const std::uint32_t> offs(in.loop_offsets.data() + in.facet_loops[fi],
+                                                in.facet_loops[fi + 1] - in.facet_loops[fi] + 1);
+      FacetTriangulation r;
+      try {
+        r = triangulate_facet(in.points, in.loop_vertices, offs, in.facet_holes[fi]);
+      } catch (const FacetError& e) {
+        ADD_FAILURE() << "facet " << fi << ": " << e.what();
+        continue;
+      }
+      ++facets;
+      const Vec up = {r.normal[0], r.normal[1], r.normal[2]};
+      const double ref_area = std::sqrt(dot(up, up)) / 2;
+      double sum = 0;
+      for (std::size_t t = 0; 3 * t < r.triangles.size(); ++t) {
+        auto P = [&](std::uint32_t v) {
+          return Vec{in.points[3 * v], in.points[3 * v + 1], in.points[3 * v + 2]};
+        };
+        const Vec a = P(r.triangles[3 * t]), b = P(r.triangles[3 * t + 1]),
+                  c = P(r.triangles[3 * t + 2]);
+        const Vec n = cross(sub(b, a), sub(c, a));
+        EXPECT_GT(dot(n, up), 0) << "facet " << fi << " triangle " << t;
+        sum += std::sqrt(dot(n, n)) / 2;
+      }
+      if (offs.size() == 2) {
+        EXPECT_NEAR(sum, ref_area, 1e-9 * ref_area) << "facet " << fi;
+      } else {
+        EXPECT_LE(sum, ref_area * (1 + 1e-9)) << "facet " << fi;
+      }
+    }
+  }
+  EXPECT_GT(files, 0u);
+  RecordProperty("facets", std::to_string(facets));
+}
+
+TEST(FacetTriangulation, TetgenExampleFacetWithHole) {
+  // Facet 3 of TetGen's example.poly: the face y = 0 of the lower box (2 x 4) with a 1.5 x 0.5
+  // rectangular hole marked by a hole point.
+  const std::filesystem::path path =
+      std::filesystem::path(DELMESH_SHARED_DATA) / "tetgen-tests/tetgen/example.poly";
+  TetgenFacets in;
+  if (!read_tetgen_facets(path, in)) GTEST_SKIP() << "no " << path;
+  const std::size_t fi = 2;
+  ASSERT_EQ(in.facet_loops[fi + 1] - in.facet_loops[fi], 2u);
+  const std::span<const std::uint32_t> offs(in.loop_offsets.data() + in.facet_loops[fi], 3);
+  const FacetTriangulation r =
+      triangulate_facet(in.points, in.loop_vertices, offs, in.facet_holes[fi]);
+  double sum = 0;
+  for (std::size_t t = 0; 3 * t < r.triangles.size(); ++t) {
+    auto P = [&](std::uint32_t v) {
+      return Vec{in.points[3 * v], in.points[3 * v + 1], in.points[3 * v + 2]};
+    };
+    const Vec n = cross(sub(P(r.triangles[3 * t + 1]), P(r.triangles[3 * t])),
+                        sub(P(r.triangles[3 * t + 2]), P(r.triangles[3 * t])));
+    EXPECT_GT(dot(n, Vec{r.normal[0], r.normal[1], r.normal[2]}), 0);
+    sum += std::sqrt(dot(n, n)) / 2;
+  }
+  EXPECT_NEAR(sum, 8 - 0.75, 1e-12);
+  EXPECT_EQ(r.dropped_axis, 1);
 }
 
 }  // namespace
