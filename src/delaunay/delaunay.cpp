@@ -5,9 +5,10 @@
 /// the tets in conflict, retriangulation as the star of the new point reusing the cavity's slots,
 /// adjacency of the new tets rebuilt through a small hash table on cavity boundary edges.
 ///
-/// Inside the kernel the vertices are numbered in insertion order (internal id k = k-th inserted
-/// point) with a private copy of their coordinates, so that the points touched by one insertion
-/// sit close together in memory. Simulation of Simplicity always receives the input indices, so
+/// Inside the kernel the vertices are numbered along the Hilbert curve (internal id k = k-th
+/// distinct point on the curve, whatever its BRIO round) with a private copy of their
+/// coordinates in that order, so that the points touched by one insertion sit close together in
+/// memory. Simulation of Simplicity always receives the input indices, so
 /// the tie-breaking (and hence the result) does not depend on the insertion order. The tets are
 /// renumbered to input indices at the end.
 
@@ -15,7 +16,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstring>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "delaunay/filters.hpp"
 #include "delmesh/delaunay/hilbert_sort.hpp"
@@ -59,13 +65,52 @@ struct BoundaryFace {
   VertexId v[4];
   FaceId outside;
   std::uint32_t face;
+  TetId tet;                ///< the new tet's slot
+  std::uint8_t local[4];    ///< local numbers of the boundary vertices (fast path)
 };
+
+/// For a new tet with its apex at position f and a face g != f: the other two positions of face
+/// g in the face's counterclockwise order (kFaceVertex) starting after the apex. The neighbour
+/// across that face sees the same edge reversed.
+struct ApexEdges {
+  int e[4][4][2];
+};
+constexpr ApexEdges make_apex_edges() {
+  ApexEdges r{};
+  for (int f = 0; f < 4; ++f)
+    for (int g = 0; g < 4; ++g) {
+      if (g == f) continue;
+      const auto& fv = kFaceVertex[g];
+      int at = 0;
+      while (fv[at] != f) ++at;
+      r.e[f][g][0] = fv[(at + 1) % 3];
+      r.e[f][g][1] = fv[(at + 2) % 3];
+    }
+  return r;
+}
+constexpr ApexEdges kApexEdgeTable = make_apex_edges();
+constexpr const auto& kApexEdge = kApexEdgeTable.e;
+
+/// Largest local vertex numbering of the fast retriangulation path (its table has stride² slots).
+constexpr std::size_t kMaxLocalStride = 128;
 
 struct EdgeSlot {
   std::uint64_t key;
   FaceId face;
   std::uint32_t stamp;
 };
+
+/// Ask for transparent huge pages on the whole 2 MiB pages inside [p, p+bytes): the kernel's
+/// accesses are spread over hundreds of MiB, and 4 KiB pages cost a TLB miss and a page fault
+/// each. Advice only; ignored where unsupported.
+void advise_huge_pages([[maybe_unused]] void* p, [[maybe_unused]] std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const std::uintptr_t lo = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const std::uintptr_t hi = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#endif
+}
 
 class Kernel {
  public:
@@ -79,16 +124,23 @@ class Kernel {
     mesh_.tet_vertices.reserve(4 * est);
     mesh_.tet_adjacent.reserve(4 * est);
     mesh_.tet_flags.reserve(est);
+    advise_huge_pages(mesh_.tet_vertices.data(), 4 * est * sizeof(VertexId));
+    advise_huge_pages(mesh_.tet_adjacent.data(), 4 * est * sizeof(FaceId));
+    advise_huge_pages(mesh_.tet_flags.data(), est);
     cavity_.reserve(256);
     boundary_.reserve(256);
     outside_.reserve(256);
     resize_table(256);
+    local_table_.resize(stride_ * stride_);
+    local_vertices_.reserve(kMaxLocalStride);
+    // The local numbers live in the vertex hint array, which is unused until the end.
+    mesh_.vertex_tet.assign(num_points, kNone);
   }
 
-  /// The first tet on internal vertices 0..3 (not coplanar) and its four ghosts.
-  void initial_tet() {
-    VertexId v[4] = {0, 1, 2, 3};
-    if (orient(point(0), point(1), point(2), point(3)) < 0) std::swap(v[0], v[1]);
+  /// The first tet on internal vertices first[0..3] (not coplanar) and its four ghosts.
+  void initial_tet(const VertexId* first) {
+    VertexId v[4] = {first[0], first[1], first[2], first[3]};
+    if (orient(point(v[0]), point(v[1]), point(v[2]), point(v[3])) < 0) std::swap(v[0], v[1]);
     const TetId t0 = new_slot();
     set_tet(t0, v[0], v[1], v[2], v[3]);
     next_stamp();
@@ -118,6 +170,8 @@ class Kernel {
     for (std::size_t i = 0; i < cavity_.size(); ++i) {
       const TetId c = cavity_[i];
       const VertexId* cv = &vert_[4 * std::size_t(c)];
+      // Start the four neighbours' loads together rather than one miss after another.
+      for (int f = 0; f < 4; ++f) __builtin_prefetch(&vert_[4 * std::size_t(adj_[4 * std::size_t(c) + f] >> 2)]);
       for (int f = 0; f < 4; ++f) {
         const FaceId adj = adj_[4 * std::size_t(c) + f];
         const TetId n = adj >> 2;
@@ -146,20 +200,60 @@ class Kernel {
 
     // Star of p: one tet per boundary face, in the cavity's slots first.
     const std::size_t nb = boundary_.size();
-    if (4 * nb > table_.size()) resize_table(4 * nb);
-    next_stamp();
+    // The boundary is a triangulated sphere (ghost vertex included): nb/2 + 2 vertices.
+    const std::size_t num_local = nb / 2 + 2;
     TetId t = kNone;
-    for (std::size_t j = 0; j < nb; ++j) {
-      t = j < cavity_.size() ? cavity_[j] : new_slot();
-      const BoundaryFace& b = boundary_[j];
-      std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
-      flag_[t] = 0;
-      const int f = static_cast<int>(b.face);
-      link(4 * t + b.face, b.outside);
-      for (int g = 0; g < 4; ++g) {
-        if (g == f) continue;
-        match_edge(b.v[kFaceEdges.a[f][g]], b.v[kFaceEdges.b[f][g]],
-                   4 * t + static_cast<FaceId>(g));
+    if (num_local <= kMaxLocalStride) {
+      if (num_local > stride_) {
+        while (stride_ < num_local) stride_ *= 2;
+        local_table_.resize(stride_ * stride_);
+      }
+      // Fast path: number the boundary vertices locally; the new tet with apex face edge x→y
+      // (seen from outside that face, apex first) meets the one with y→x: a stride² table
+      // indexed by the directed edge, written in one pass and read in a second, no probing.
+      for (std::size_t j = 0; j < nb; ++j) {
+        t = j < cavity_.size() ? cavity_[j] : new_slot();
+        BoundaryFace& b = boundary_[j];
+        b.tet = t;
+        std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
+        flag_[t] = 0;
+        const int f = static_cast<int>(b.face);
+        link(4 * t + b.face, b.outside);
+        for (int i = 0; i < 4; ++i)
+          if (i != f) b.local[i] = local_id(b.v[i]);
+        for (int g = 0; g < 4; ++g) {
+          if (g == f) continue;
+          const std::size_t key = b.local[kApexEdge[f][g][0]] * stride_ + b.local[kApexEdge[f][g][1]];
+          local_table_[key] = 4 * t + static_cast<FaceId>(g);
+        }
+      }
+      for (std::size_t j = 0; j < nb; ++j) {
+        const BoundaryFace& b = boundary_[j];
+        const int f = static_cast<int>(b.face);
+        for (int g = 0; g < 4; ++g) {
+          if (g == f) continue;
+          const std::size_t key = b.local[kApexEdge[f][g][1]] * stride_ + b.local[kApexEdge[f][g][0]];
+          adj_[4 * std::size_t(b.tet) + g] = local_table_[key];
+        }
+      }
+      for (const VertexId v : local_vertices_) tag_of(v) = kNone;
+      local_vertices_.clear();
+    } else {
+      // Large cavity: hash the boundary edges.
+      if (4 * nb > table_.size()) resize_table(4 * nb);
+      next_stamp();
+      for (std::size_t j = 0; j < nb; ++j) {
+        t = j < cavity_.size() ? cavity_[j] : new_slot();
+        const BoundaryFace& b = boundary_[j];
+        std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
+        flag_[t] = 0;
+        const int f = static_cast<int>(b.face);
+        link(4 * t + b.face, b.outside);
+        for (int g = 0; g < 4; ++g) {
+          if (g == f) continue;
+          match_edge(b.v[kFaceEdges.a[f][g]], b.v[kFaceEdges.b[f][g]],
+                     4 * t + static_cast<FaceId>(g));
+        }
       }
     }
     // A cavity crossed by many interior edges can hold more tets than its boundary has faces
@@ -175,7 +269,9 @@ class Kernel {
   /// Sum of the capacities of the working buffers, in bytes.
   std::size_t buffer_bytes() const {
     return cavity_.capacity() * sizeof(TetId) + boundary_.capacity() * sizeof(BoundaryFace) +
-           outside_.capacity() * sizeof(TetId) + table_.capacity() * sizeof(EdgeSlot);
+           outside_.capacity() * sizeof(TetId) + table_.capacity() * sizeof(EdgeSlot) +
+           local_table_.capacity() * sizeof(FaceId) + local_vertices_.capacity() * sizeof(VertexId) +
+           mesh_.vertex_tet.capacity() * sizeof(TetId);
   }
 
   /// Number of tet slots in use.
@@ -312,6 +408,9 @@ class Kernel {
         mesh_.tet_vertices.reserve(4 * grown);
         mesh_.tet_adjacent.reserve(4 * grown);
         mesh_.tet_flags.reserve(grown);
+        advise_huge_pages(mesh_.tet_vertices.data(), 4 * grown * sizeof(VertexId));
+        advise_huge_pages(mesh_.tet_adjacent.data(), 4 * grown * sizeof(FaceId));
+        advise_huge_pages(mesh_.tet_flags.data(), grown);
       } else {
         want = std::min(std::max(want, slots_ + 1), cap);
       }
@@ -395,6 +494,18 @@ class Kernel {
     }
   }
 
+  std::uint32_t& tag_of(VertexId v) { return v == kGhost ? ghost_tag_ : mesh_.vertex_tet[v]; }
+
+  /// Local number of boundary vertex v in this insertion, assigned on first sight.
+  std::uint8_t local_id(VertexId v) {
+    std::uint32_t& tag = tag_of(v);
+    if (tag == kNone) {
+      tag = static_cast<std::uint32_t>(local_vertices_.size());
+      local_vertices_.push_back(v);
+    }
+    return static_cast<std::uint8_t>(tag);
+  }
+
   const double* x_;
   const VertexId* id_;
   TetMesh& mesh_;
@@ -410,6 +521,10 @@ class Kernel {
   std::vector<TetId> outside_;
   std::vector<EdgeSlot> table_;
   int table_bits_ = 6;
+  std::vector<FaceId> local_table_;
+  std::vector<VertexId> local_vertices_;
+  std::size_t stride_ = 32;
+  std::uint32_t ghost_tag_ = kNone;
   std::uint32_t stamp_ = 0;
 };
 
@@ -444,34 +559,39 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
   SpatialOrder so = brio_hilbert_order(xyz, options.seed, options.spatial_sort);
   result.duplicate_of = std::move(so.duplicate_of);
   stats.num_duplicates = so.num_duplicates;
+  // Internal vertex id = position along the curve; `order` maps it back to the input index.
   std::vector<VertexId> order = std::move(so.order);
+  std::vector<std::uint32_t> sequence = std::move(so.insertion);
   const std::size_t m = order.size();
-  const auto at = [&](std::size_t i) { return &xyz[3 * std::size_t(order[i])]; };
+  const auto at = [&](std::size_t i) { return &xyz[3 * std::size_t(order[sequence[i]])]; };
   if (m < 4) throw DegenerateInputError("delaunay: fewer than four distinct points");
 
-  // The first tet: points 0 and 1 (distinct), the first point off their line, the first point
-  // off their plane. Move the last two to positions 2 and 3; the others keep their order.
+  // The first tet: points 0 and 1 of the sequence (distinct), the first point off their line,
+  // the first point off their plane. Move the last two to places 2 and 3; the rest keep their
+  // order.
   std::size_t i2 = 2;
   while (i2 < m && collinear(at(0), at(1), at(i2))) ++i2;
   if (i2 == m) throw DegenerateInputError("delaunay: all points are collinear");
   std::size_t i3 = i2 + 1;
   while (i3 < m && geom::orient3d(at(0), at(1), at(i2), at(i3)) == Sign::Zero) ++i3;
   if (i3 == m) throw DegenerateInputError("delaunay: all points are coplanar");
-  std::rotate(order.begin() + 2, order.begin() + i2, order.begin() + i2 + 1);
-  std::rotate(order.begin() + 3, order.begin() + i3, order.begin() + i3 + 1);
+  std::rotate(sequence.begin() + 2, sequence.begin() + i2, sequence.begin() + i2 + 1);
+  std::rotate(sequence.begin() + 3, sequence.begin() + i3, sequence.begin() + i3 + 1);
 
   std::vector<double> coords(3 * m);
-  for (std::size_t i = 0; i < m; ++i) std::memcpy(&coords[3 * i], at(i), 3 * sizeof(double));
+  advise_huge_pages(coords.data(), coords.size() * sizeof(double));
+  for (std::size_t i = 0; i < m; ++i)
+    std::memcpy(&coords[3 * i], &xyz[3 * std::size_t(order[i])], 3 * sizeof(double));
   stats.sort_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
 
   TetMesh& mesh = result.mesh;
   {
     Kernel kernel(coords.data(), order.data(), m, mesh, options.seed, stats);
-    kernel.initial_tet();
+    kernel.initial_tet(sequence.data());
     constexpr std::size_t kProgressEvery = std::size_t{1} << 16;
     for (std::size_t k = 4; k < m; ++k) {
-      kernel.insert(static_cast<VertexId>(k));
+      kernel.insert(sequence[k]);
       if (options.progress && k % kProgressEvery == 0) options.progress(k, m);
     }
     if (options.progress) options.progress(m, m);
@@ -479,10 +599,12 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
                        mesh.tet_adjacent.capacity() * sizeof(FaceId) +
                        mesh.tet_flags.capacity() + coords.capacity() * sizeof(double) +
                        order.capacity() * sizeof(VertexId) +
+                       sequence.capacity() * sizeof(std::uint32_t) +
                        result.duplicate_of.capacity() * sizeof(VertexId) + kernel.buffer_bytes();
     kernel.finish();
   }
   std::vector<double>().swap(coords);
+  std::vector<std::uint32_t>().swap(sequence);
 
   // Renumber to input indices; vertex hints from a pass over the tets (real tets win).
   for (VertexId& v : mesh.tet_vertices)

@@ -104,7 +104,8 @@ std::uint64_t hilbert_index_3d(std::uint32_t x, std::uint32_t y, std::uint32_t z
   return spread3(X[0]) << 2 | spread3(X[1]) << 1 | spread3(X[2]);
 }
 
-SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed, bool brio) {
+SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
+                                bool spatial_sort) {
   SpatialOrder out;
   const std::size_t n = xyz.size() / 3;
   out.duplicate_of.resize(n);
@@ -124,12 +125,6 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
   constexpr std::uint32_t kMaxCell = (1u << kHilbertBits) - 1;
   const double scale = extent > 0 ? kMaxCell / extent : 0.0;
 
-  // Rounds: the first holds about 64 points, every next one doubles. Round r (0 = last, holding
-  // half the points) is the number of trailing zero bits of a hash of the coordinates.
-  int rounds = 1;
-  if (brio)
-    while (rounds < 40 && (n >> rounds) >= 64) ++rounds;
-
   std::vector<KeyIndex> keys(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double* p = &xyz[3 * i];
@@ -138,14 +133,7 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
       const double c = std::floor((p[k] - lo[k]) * scale);
       q[k] = c <= 0 ? 0u : (c >= kMaxCell ? kMaxCell : static_cast<std::uint32_t>(c));
     }
-    std::uint64_t key = hilbert_index_3d(q[0], q[1], q[2], kHilbertBits);
-    if (rounds > 1) {
-      const std::uint64_t h =
-          mix64(bits_of(p[0]) ^ mix64(bits_of(p[1]) ^ mix64(bits_of(p[2]) ^ mix64(seed))));
-      const int tz = std::min(std::countr_zero(h), rounds - 1);
-      key |= static_cast<std::uint64_t>(rounds - 1 - tz) << (3 * kHilbertBits);
-    }
-    keys[i] = {key, static_cast<std::uint32_t>(i)};
+    keys[i] = {hilbert_index_3d(q[0], q[1], q[2], kHilbertBits), static_cast<std::uint32_t>(i)};
   }
   radix_sort(keys);
 
@@ -185,11 +173,34 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
     }
     i = j;
   }
-  if (!brio) {
+  const std::size_t m = out.order.size();
+  if (!spatial_sort) {
     out.order.clear();
     for (std::size_t i = 0; i < n; ++i)
       if (out.duplicate_of[i] == i) out.order.push_back(static_cast<VertexId>(i));
+    out.insertion.resize(m);
+    for (std::size_t i = 0; i < m; ++i) out.insertion[i] = static_cast<std::uint32_t>(i);
+    return out;
   }
+
+  // BRIO rounds: the first holds about 64 points, every next one doubles. Round r counted from
+  // the last (r = 0 holds half the points) is the number of trailing zero bits of a hash of the
+  // coordinates, capped. A stable counting sort by round keeps the curve order inside rounds.
+  int rounds = 1;
+  while (rounds < 40 && (m >> rounds) >= 64) ++rounds;
+  std::vector<std::uint8_t> round(m);
+  std::vector<std::size_t> start(rounds + 1, 0);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double* p = &xyz[3 * std::size_t(out.order[i])];
+    const std::uint64_t h =
+        mix64(bits_of(p[0]) ^ mix64(bits_of(p[1]) ^ mix64(bits_of(p[2]) ^ mix64(seed))));
+    const int tz = std::min(std::countr_zero(h), rounds - 1);
+    round[i] = static_cast<std::uint8_t>(rounds - 1 - tz);
+    ++start[round[i] + 1];
+  }
+  for (int r = 0; r < rounds; ++r) start[r + 1] += start[r];
+  out.insertion.resize(m);
+  for (std::size_t i = 0; i < m; ++i) out.insertion[start[round[i]]++] = static_cast<std::uint32_t>(i);
   return out;
 }
 

@@ -22,18 +22,26 @@ inline constexpr int kHilbertBits = 19;
 std::uint64_t hilbert_index_3d(std::uint32_t x, std::uint32_t y, std::uint32_t z, int bits);
 
 struct SpatialOrder {
-  /// The distinct points (the first copy of each, by input index), in insertion order.
+  /// The distinct points (the first copy of each, by input index) along the Hilbert curve; with
+  /// `spatial_sort` off, in input order.
   std::vector<VertexId> order;
+  /// Insertion sequence as positions into `order`: BRIO rounds, each round along the curve (so
+  /// each round's positions increase). With `spatial_sort` off: 0, 1, 2, ...
+  std::vector<std::uint32_t> insertion;
   /// duplicate_of[i] = i for a distinct point, else the lowest input index with equal coordinates.
   std::vector<VertexId> duplicate_of;
   std::size_t num_duplicates = 0;
 };
 
-/// Order `xyz` (3 doubles per point, all finite) for insertion. With `brio`, points are dealt
-/// into rounds of geometrically growing size (each next round about as large as all previous
-/// ones together; the round of a point is drawn from a hash of its coordinates and `seed`, so
-/// copies share a round) and sorted along the Hilbert curve within each round; without, the
-/// distinct points keep input order. Cost: one bounding-box pass and an LSD radix sort.
-SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed, bool brio = true);
+/// Order `xyz` (3 doubles per point, all finite) for insertion. With `spatial_sort`, the
+/// distinct points are sorted along the Hilbert curve, then dealt into BRIO rounds of
+/// geometrically growing size (each next round about as large as all previous ones together;
+/// the round of a point is drawn from a hash of its coordinates and `seed`); without, they keep
+/// input order. Keeping the whole curve order in `order` lets a caller store the points in that
+/// order, so points near in space are near in memory whatever their round. Cost: one
+/// bounding-box pass, an LSD radix sort and a counting sort by round.
+/// Throws InvalidInputError (delaunay.hpp) on non-finite coordinates.
+SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
+                                bool spatial_sort = true);
 
 }  // namespace delmesh
