@@ -73,18 +73,26 @@ DihedralData dihedral_data(const double* a, const double* b, const double* c, co
 
 double triangle_area(const double* a, const double* b, const double* c) {
   const auto f = detail::triangle_frame(a, b, c);
-  return 0.5 * norm(cross(f.u, f.v));
+  return 0.5 * norm(cross(f.u, f.v)) * f.inv_scale * f.inv_scale;
 }
 
 Vec3 triangle_area_vector(const double* a, const double* b, const double* c) {
   const auto f = detail::triangle_frame(a, b, c);
-  return scale(cross(f.u, f.v), 0.5);
+  const Vec3 n = cross(f.u, f.v);
+  Vec3 r;
+  for (int k = 0; k < 3; ++k) r[k] = 0.5 * n[k] * f.inv_scale * f.inv_scale;
+  return r;
 }
 
 std::array<double, 3> triangle_angles(const double* a, const double* b, const double* c) {
-  const Vec3 ab = sub(b, a), bc = sub(c, b), ca = sub(a, c);
-  return {vertex_angle(ab, scale(ca, -1.0)), vertex_angle(bc, scale(ab, -1.0)),
-          vertex_angle(ca, scale(bc, -1.0))};
+  Vec3 ab = sub(b, a), bc = sub(c, b), ca = sub(a, c);
+  const double s =
+      detail::pow2_scale_for(std::max({detail::max_abs(ab), detail::max_abs(bc), detail::max_abs(ca)}));
+  ab = scale(ab, s), bc = scale(bc, s), ca = scale(ca, s);
+  // Reversed edges recomputed, not negated (see detail::triangle_frame).
+  return {vertex_angle(ab, detail::scaled_sub(c, a, s)),
+          vertex_angle(bc, detail::scaled_sub(a, b, s)),
+          vertex_angle(ca, detail::scaled_sub(b, c, s))};
 }
 
 double triangle_min_angle(const double* a, const double* b, const double* c) {
@@ -100,7 +108,7 @@ double triangle_max_angle(const double* a, const double* b, const double* c) {
 // --- tetrahedra --------------------------------------------------------------------------------
 
 double tet_signed_volume(const double* a, const double* b, const double* c, const double* d) {
-  return detail::tet_frame(a, b, c, d).det / 6.0;
+  return detail::tet_volume_of(detail::tet_frame(a, b, c, d));
 }
 
 std::array<double, 4> tet_face_areas(const double* a, const double* b, const double* c,
@@ -108,7 +116,9 @@ std::array<double, 4> tet_face_areas(const double* a, const double* b, const dou
   const auto f = detail::tet_frame(a, b, c, d);
   Vec3 n[4];
   detail::tet_face_normals(f, n);
-  return {0.5 * norm(n[0]), 0.5 * norm(n[1]), 0.5 * norm(n[2]), 0.5 * norm(n[3])};
+  const double t = f.inv_scale;
+  return {0.5 * norm(n[0]) * t * t, 0.5 * norm(n[1]) * t * t, 0.5 * norm(n[2]) * t * t,
+          0.5 * norm(n[3]) * t * t};
 }
 
 std::array<double, 6> tet_dihedral_angles(const double* a, const double* b, const double* c,
@@ -131,12 +141,12 @@ double tet_max_dihedral(const double* a, const double* b, const double* c, const
 
 double tet_shortest_edge(const double* a, const double* b, const double* c, const double* d) {
   const auto f = detail::tet_frame(a, b, c, d);
-  return std::sqrt(*std::min_element(f.l2, f.l2 + 6));
+  return std::sqrt(*std::min_element(f.l2, f.l2 + 6)) * f.inv_scale;
 }
 
 double tet_longest_edge(const double* a, const double* b, const double* c, const double* d) {
   const auto f = detail::tet_frame(a, b, c, d);
-  return std::sqrt(*std::max_element(f.l2, f.l2 + 6));
+  return std::sqrt(*std::max_element(f.l2, f.l2 + 6)) * f.inv_scale;
 }
 
 double tet_radius_edge_ratio(const double* a, const double* b, const double* c, const double* d) {
@@ -154,17 +164,23 @@ TetQuality tet_quality(const double* a, const double* b, const double* c, const 
   const double nl[4] = {norm(n[0]), norm(n[1]), norm(n[2]), norm(n[3])};
   const auto dd = dihedral_data(f, n);
 
+  // Ratios from the scaled lengths, so that they stay finite when the lengths themselves
+  // overflow or underflow in input units.
+  const double r_circ = f.det == 0 ? HUGE_VAL : norm(detail::tet_circumcenter_offset_scaled(f));
+  const double nl_sum = nl[0] + nl[1] + nl[2] + nl[3];
+  const double r_in = nl_sum == 0 ? 0.0 : std::fabs(f.det) / nl_sum;
+  const double l_min = std::sqrt(*std::min_element(f.l2, f.l2 + 6));
+
   TetQuality q;
-  q.volume = f.det / 6.0;
+  q.volume = detail::tet_volume_of(f);
   q.circumradius = detail::tet_circumradius_of(f);
   q.inradius = detail::tet_inradius_of(f, nl);
-  q.shortest_edge = std::sqrt(*std::min_element(f.l2, f.l2 + 6));
-  q.longest_edge = std::sqrt(*std::max_element(f.l2, f.l2 + 6));
+  q.shortest_edge = l_min * f.inv_scale;
+  q.longest_edge = std::sqrt(*std::max_element(f.l2, f.l2 + 6)) * f.inv_scale;
   q.min_dihedral = dihedral(dd, min_dihedral_edge(dd));
   q.max_dihedral = dihedral(dd, max_dihedral_edge(dd));
-  q.radius_edge_ratio = (f.det == 0 || q.shortest_edge == 0) ? HUGE_VAL
-                                                             : q.circumradius / q.shortest_edge;
-  q.radius_ratio = f.det == 0 ? 0.0 : 3.0 * q.inradius / q.circumradius;
+  q.radius_edge_ratio = (f.det == 0 || l_min == 0) ? HUGE_VAL : r_circ / l_min;
+  q.radius_ratio = f.det == 0 ? 0.0 : 3.0 * r_in / r_circ;
   return q;
 }
 

@@ -266,3 +266,71 @@ TEST(Measures, RadiusRatioAgainstRationals) {
 }
 
 }  // namespace
+
+namespace {
+
+/// Scaling the input by a power of two scales every result exactly (the implementation works
+/// on power-of-two-normalised edges), far beyond the range where degree-4 polynomials of the
+/// coordinates would overflow or underflow.
+TEST(Measures, ScaleInvariantBitForBit) {
+  SimplexSampler sm(2718);
+  for (Family fam : kAllFamilies) {
+    for (int it = 0; it < 300; ++it) {
+      const Tet t = sm.tet(fam);
+      const auto q = tet_quality(t[0], t[1], t[2], t[3]);
+      const auto dih = tet_dihedral_angles(t[0], t[1], t[2], t[3]);
+      const Sphere cs = tet_circumsphere(t[0], t[1], t[2], t[3]);
+      const Sphere is = tet_insphere(t[0], t[1], t[2], t[3]);
+      const Sphere ts = diametral_sphere(t[0], t[1], t[2]);
+      const auto ta = triangle_angles(t[0], t[1], t[2]);
+      const double area = triangle_area(t[0], t[1], t[2]);
+      const auto fa = tet_face_areas(t[0], t[1], t[2], t[3]);
+      for (int k : {-900, -300, 300, 900}) {
+        Tet s;
+        for (int i = 0; i < 4; ++i)
+          for (int j = 0; j < 3; ++j) s[i][j] = std::ldexp(t[i][j], k);
+        const auto qs = tet_quality(s[0], s[1], s[2], s[3]);
+        const auto x = [k](double v) { return std::ldexp(v, k); };
+        SCOPED_TRACE(testing::Message() << family_name(fam) << " it " << it << " k " << k);
+        EXPECT_EQ(qs.circumradius, x(q.circumradius));
+        EXPECT_EQ(qs.inradius, x(q.inradius));
+        EXPECT_EQ(qs.shortest_edge, x(q.shortest_edge));
+        EXPECT_EQ(qs.longest_edge, x(q.longest_edge));
+        EXPECT_EQ(qs.min_dihedral, q.min_dihedral);
+        EXPECT_EQ(qs.max_dihedral, q.max_dihedral);
+        EXPECT_EQ(qs.radius_edge_ratio, q.radius_edge_ratio);
+        EXPECT_EQ(qs.radius_ratio, q.radius_ratio);
+        EXPECT_EQ(tet_dihedral_angles(s[0], s[1], s[2], s[3]), dih);
+        EXPECT_EQ(triangle_angles(s[0], s[1], s[2]), ta);
+        EXPECT_EQ(tet_conditioning(s[0], s[1], s[2], s[3]), tet_conditioning(t[0], t[1], t[2], t[3]));
+        const Sphere css = tet_circumsphere(s[0], s[1], s[2], s[3]);
+        const Sphere iss = tet_insphere(s[0], s[1], s[2], s[3]);
+        const Sphere tss = diametral_sphere(s[0], s[1], s[2]);
+        EXPECT_EQ(css.radius, x(cs.radius));
+        EXPECT_EQ(iss.radius, x(is.radius));
+        EXPECT_EQ(tss.radius, x(ts.radius));
+        for (int j = 0; j < 3; ++j) {
+          EXPECT_EQ(css.center[j], x(cs.center[j]));
+          EXPECT_EQ(iss.center[j], x(is.center[j]));
+          EXPECT_EQ(tss.center[j], x(ts.center[j]));
+        }
+        if (std::abs(k) <= 300) {  // V ~ L^3 and A ~ L^2 stay representable
+          EXPECT_EQ(qs.volume, std::ldexp(q.volume, 3 * k));
+          EXPECT_EQ(triangle_area(s[0], s[1], s[2]), std::ldexp(area, 2 * k));
+          const auto fas = tet_face_areas(s[0], s[1], s[2], s[3]);
+          for (int f = 0; f < 4; ++f) EXPECT_EQ(fas[f], std::ldexp(fa[f], 2 * k));
+        } else if (k > 0) {
+          EXPECT_TRUE(std::isinf(qs.volume) || qs.volume == 0) << qs.volume;
+        }
+      }
+    }
+  }
+  // Segments too.
+  const Vec3 a{1e300, -1e300, 3e299}, b{-1e300, 1e300, 0};
+  const Sphere d = diametral_sphere(a, b);
+  EXPECT_TRUE(std::isfinite(d.radius));
+  EXPECT_NEAR(d.radius, 0.5 * std::sqrt(8.0 + 0.09) * 1e300, 1e285);
+  EXPECT_EQ(midpoint(a, b), (Vec3{0, 0, 1.5e299}));
+}
+
+}  // namespace

@@ -8,7 +8,10 @@
 /// error is proportional to the conditioning of the simplex and not to the magnitude of the
 /// coordinates: every construction works with edge vectors relative to one vertex (the offsets
 /// are exact up to one rounding) and adds that vertex back last. The vertex is chosen to
-/// minimise cancellation (see each function).
+/// minimise cancellation (see each function). The edge vectors are first multiplied by a power
+/// of two that brings the longest to length ~1 (exact), so nothing overflows or underflows at
+/// any input scale (the tests run at 2^-900 ... 2^900) and scaling the input by 2^k scales
+/// every result by exactly 2^k (volumes 2^3k, areas 2^2k; angles and ratios unchanged).
 ///
 /// API: points are `const double*` (three consecutive doubles; two for the 2D functions) —
 /// exactly what `TetMesh::point(v)` returns — or `Vec3`/`Vec2` (std::array) through the inline
@@ -68,8 +71,8 @@ inline double distance(const double* a, const double* b) { return norm(sub(a, b)
 
 // --- segments ----------------------------------------------------------------------------------
 
-/// Midpoint of segment ab as (a + b)/2 per coordinate: one rounding (halving is exact except
-/// for subnormals), symmetric in a and b, and it lies on ab's bounding box.
+/// Midpoint of segment ab as a/2 + b/2 per coordinate: one rounding (halving is exact except
+/// for subnormals), no overflow, symmetric in a and b, inside ab's bounding box.
 Vec3 midpoint(const double* a, const double* b);
 
 /// Diametral sphere of segment ab: centre the midpoint, radius |ab|/2. A point p encroaches
