@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -58,15 +59,19 @@ int main(int argc, char** argv) {
   const std::size_t tets = mesh.num_tet_slots();
   std::printf("mesh: %zu vertices, %zu tets (3 regions)\n", mesh.num_vertices(), tets);
 
-  double best = 1e300;
+  // Wall time and process CPU time (the latter is what matters on a loaded machine).
+  double best = 1e300, best_cpu = 1e300;
   delmesh::QualityReport r;
   for (int i = 0; i < reps; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     r = delmesh::quality_report(mesh);
+    best_cpu = std::min(best_cpu, double(std::clock() - c0) / CLOCKS_PER_SEC);
     best = std::min(best, seconds_since(t0));
   }
-  std::printf("quality_report: best of %d %.3f s  (%.1f M tets/s, %.0f ns/tet)\n", reps, best,
-              tets / best * 1e-6, best / tets * 1e9);
+  std::printf("quality_report: best of %d: wall %.3f s, cpu %.3f s  (%.1f M tets/s, %.0f ns/tet "
+              "cpu)\n",
+              reps, best, best_cpu, tets / best_cpu * 1e-6, best_cpu / tets * 1e9);
 
   // The individual constructions, for comparison.
   double sink = 0;

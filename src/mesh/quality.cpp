@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "delmesh/geom/measures.hpp"
@@ -92,7 +93,17 @@ QualityReport quality_report(const TetMesh& mesh) {
   QualityReport r;
   r.num_vertices = mesh.num_vertices();
   std::vector<std::uint8_t> used(r.num_vertices, 0);
+  const std::size_t slots = mesh.num_tet_slots();
   const bool with_regions = !mesh.tet_region.empty();
+  if (with_regions && mesh.tet_region.size() != slots)
+    throw std::runtime_error("quality_report: tet_region has " +
+                             std::to_string(mesh.tet_region.size()) + " entries for " +
+                             std::to_string(slots) + " tet slots");
+  if (mesh.tet_vertices.size() < 4 * slots)
+    throw std::runtime_error("quality_report: tet_vertices has " +
+                             std::to_string(mesh.tet_vertices.size()) + " entries for " +
+                             std::to_string(slots) + " tet slots");
+  const std::size_t nv = r.num_vertices;
   RegionIndex region_index;
 
   double min_vol = HUGE_VAL, max_vol = -HUGE_VAL, total_vol = 0;
@@ -102,12 +113,15 @@ QualityReport quality_report(const TetMesh& mesh) {
   double min_rr = HUGE_VAL, sum_rr = 0;
   std::size_t finite_re = 0;
 
-  const std::size_t slots = mesh.num_tet_slots();
   for (std::size_t t = 0; t < slots; ++t) {
     if (mesh.tet_flags[t] & kTetDeleted) continue;
     const VertexId* v = &mesh.tet_vertices[4 * t];
     if (v[3] == kGhost) {
       ++r.num_ghost_tets;
+      continue;
+    }
+    if (v[0] >= nv || v[1] >= nv || v[2] >= nv || v[3] >= nv) {
+      ++r.num_invalid_tets;
       continue;
     }
     ++r.num_tets;
@@ -175,6 +189,8 @@ std::string format_quality_report(const QualityReport& r) {
   if (r.num_inverted || r.num_flat)
     appendf(s, "  (%zu inverted, %zu flat)", r.num_inverted, r.num_flat);
   s += '\n';
+  if (r.num_invalid_tets)
+    appendf(s, "  Skipped %zu tets with out-of-range vertex ids\n", r.num_invalid_tets);
   if (r.num_tets == 0) return s;
   s += '\n';
   appendf(s, "  Smallest volume:    %14.6g   |  Largest volume:     %14.6g\n", r.min_volume,
@@ -270,6 +286,7 @@ std::string quality_report_json(const QualityReport& r) {
   count("num_ghost_tets", r.num_ghost_tets);
   count("num_inverted", r.num_inverted);
   count("num_flat", r.num_flat);
+  count("num_invalid_tets", r.num_invalid_tets);
   num("min_volume", r.min_volume);
   num("max_volume", r.max_volume);
   num("total_volume", r.total_volume);

@@ -199,6 +199,19 @@ TEST(QualityReport, NonFiniteCoordinatesStayInTheHistograms) {
   EXPECT_EQ(quality_report_json(r).find("nan"), std::string::npos);
 }
 
+TEST(QualityReport, MalformedMeshIsReportedNotRead) {
+  TetMesh m;
+  add_cube_vertices(m);
+  add_kuhn_cube(m, 0, 1, 2, 4);
+  m.new_tet(0, 1, 2, 99);  // vertex id out of range
+  auto r = quality_report(m);
+  EXPECT_EQ(r.num_tets, 6u);
+  EXPECT_EQ(r.num_invalid_tets, 1u);
+  EXPECT_NE(format_quality_report(r).find("Skipped 1 tets"), std::string::npos);
+  m.tet_region.assign(3, 0);  // wrong size
+  EXPECT_THROW(quality_report(m), std::runtime_error);
+}
+
 /// A structured grid of Kuhn cubes: every count and total is known.
 TEST(QualityReport, KuhnGrid) {
   const int n = 12;

@@ -38,6 +38,8 @@ struct QualityReport {
   std::size_t num_ghost_tets = 0;     ///< live ghost tets (hull closure), not in any statistic
   std::size_t num_inverted = 0;       ///< real tets with negative computed volume
   std::size_t num_flat = 0;           ///< real tets with zero computed volume
+  /// Live non-ghost slots with a vertex id >= num_vertices (a malformed mesh): skipped.
+  std::size_t num_invalid_tets = 0;
   /// Sorted by region tag; empty when the mesh has no region tags.
   std::vector<RegionQuality> regions;
 
@@ -71,6 +73,8 @@ struct QualityReport {
 };
 
 /// Quality statistics of the real tets of `mesh`. O(slots + vertices), no per-tet allocation.
+/// Throws std::runtime_error when the per-tet arrays disagree in size (tet_vertices shorter
+/// than 4 per slot, or tet_region non-empty with a size other than the slot count).
 QualityReport quality_report(const TetMesh& mesh);
 
 /// A multi-line, human-readable summary in the style of TetGen's quality statistics.
