@@ -24,14 +24,16 @@
 ///
 /// (vol_k = |det| for a tet, |e_1 x e_2| for a triangle), i.e. kappa = 1 / sin(angle at o) for a
 /// triangle, kappa = sqrt(2) for the regular tetrahedron, kappa >= 1 always (Hadamard) and
-/// kappa -> infinity for slivers, needles and caps. To first order in u,
+/// kappa -> infinity as the simplex flattens (slivers, caps, wedges; near-collinear triangles).
+/// To first order in u,
 ///
 ///     |c - c_exact| <= K * u * kappa * R + u * |c|,     |R - R_exact| <= K * u * kappa * R,
 ///
-/// with K = 64 for the tetrahedron and the triangles (a worst-case count of the roundings in the
-/// formulas below gives K < 50; the randomised tests in tests/geom/constructions_test.cpp check
-/// the bound against GMP rational results, also on slivers and near-degenerate triangles, and
-/// observe at most a few units). `tet_conditioning` / `triangle_conditioning` return the kappa of
+/// with K = 64 for the tetrahedron and the triangles (a first-order count of the roundings in
+/// the formulas below, input differences included, gives K of about 50; the randomised tests in
+/// tests/geom/constructions_test.cpp check the bound against GMP rational results on uniform,
+/// needle, cap, sliver, near-flat and far-from-origin simplices with kappa up to 1e12, and
+/// observe at most 6.4). `tet_conditioning` / `triangle_conditioning` return the kappa of
 /// the vertex each construction uses, so callers can bound their own error. The choice of origin
 /// is the vertex whose incident edges have the smallest length product (for a triangle: the
 /// vertex opposite the longest edge), which minimises kappa because the volume is the same for
