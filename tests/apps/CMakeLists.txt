@@ -1,0 +1,9 @@
+# Tests of the delmesh program itself: they run the built binary and check exit codes, messages
+# and the files it writes.
+if(NOT TARGET delmesh)
+  return()
+endif()
+file(GLOB apps_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+delmesh_add_test(apps_tests SOURCES ${apps_tests} LIBS delmesh::io)
+target_compile_definitions(apps_tests PRIVATE DELMESH_BINARY="$<TARGET_FILE:delmesh>")
+add_dependencies(apps_tests delmesh)
