@@ -597,16 +597,20 @@ Cdt2dResult cdt2d(std::span<const double> points, std::span<const std::uint32_t>
   if (n >= std::size_t(kInfinite)) {
     throw Cdt2dError(Cdt2dErrorKind::InvalidInput, "cdt2d: too many points for 32-bit indices");
   }
+  // The predicates are exact only within their coordinate range (geom/predicates.hpp).
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!std::isfinite(points[i])) {
+    if (!geom::coordinate_in_range(points[i])) {
       throw Cdt2dError(Cdt2dErrorKind::InvalidInput,
-                       "cdt2d: point " + std::to_string(i / 2) + " has a non-finite coordinate");
+                       "cdt2d: point " + std::to_string(i / 2) +
+                           " has a coordinate that is not finite or outside the exact range of "
+                           "the predicates");
     }
   }
   for (std::size_t i = 0; i < holes.size(); ++i) {
-    if (!std::isfinite(holes[i])) {
+    if (!geom::coordinate_in_range(holes[i])) {
       throw Cdt2dError(Cdt2dErrorKind::InvalidInput,
-                       "cdt2d: hole " + std::to_string(i / 2) + " has a non-finite coordinate");
+                       "cdt2d: hole " + std::to_string(i / 2) +
+                           " has a coordinate that is not finite or outside the exact range");
     }
   }
   for (std::size_t s = 0; s < segments.size(); ++s) {

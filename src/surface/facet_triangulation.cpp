@@ -10,6 +10,8 @@
 #include <limits>
 #include <string>
 
+#include "delmesh/geom/predicates.hpp"
+
 namespace delmesh::surface {
 namespace {
 
@@ -68,9 +70,10 @@ FacetTriangulation triangulate_facet(std::span<const double> points,
                                                          std::to_string(num_points) + " points");
     }
     for (int c = 0; c < 3; ++c) {
-      if (!std::isfinite(points[3 * std::size_t(v) + c])) {
+      if (!geom::coordinate_in_range(points[3 * std::size_t(v) + c])) {
         throw FacetError(FacetErrorKind::InvalidInput,
-                         "triangulate_facet: point " + std::to_string(v) + " is not finite");
+                         "triangulate_facet: point " + std::to_string(v) +
+                             " is not finite or outside the exact range of the predicates");
       }
     }
   }
@@ -177,9 +180,10 @@ FacetTriangulation triangulate_facet(std::span<const double> points,
   std::vector<double> hole_xy;
   for (std::size_t h = 0; 3 * h < holes.size(); ++h) {
     for (int c = 0; c < 3; ++c) {
-      if (!std::isfinite(holes[3 * h + c])) {
+      if (!geom::coordinate_in_range(holes[3 * h + c])) {
         throw FacetError(FacetErrorKind::InvalidInput,
-                         "triangulate_facet: hole " + std::to_string(h) + " is not finite");
+                         "triangulate_facet: hole " + std::to_string(h) +
+                             " is not finite or outside the exact range of the predicates");
       }
     }
     hole_xy.push_back(holes[3 * h + ax]);

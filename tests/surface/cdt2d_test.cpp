@@ -598,6 +598,8 @@ TEST(Cdt2d, InvalidInputIsReported) {
   EXPECT_THROW(cdt2d(pts, bad), Cdt2dError);
   const std::vector<double> nan_pts = {0, 0, 1, 0, 0, std::nan("")};
   EXPECT_THROW(cdt2d(nan_pts, {}), Cdt2dError);
+  const std::vector<double> huge = {0, 0, 1e250, 0, 0, 1};
+  EXPECT_THROW(cdt2d(huge, {}), Cdt2dError);
   const std::vector<double> odd = {0, 0, 1};
   EXPECT_THROW(cdt2d(odd, {}), Cdt2dError);
 }

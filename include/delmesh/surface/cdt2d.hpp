@@ -62,7 +62,8 @@ struct Cdt2dOptions {
 
 /// What went wrong, for Cdt2dError.
 enum class Cdt2dErrorKind {
-  InvalidInput,          ///< odd array sizes, a segment index out of range, a non-finite coordinate
+  InvalidInput,          ///< odd array sizes, a segment index out of range, a coordinate that is
+                         ///< not finite or outside geom::coordinate_in_range()
   IntersectingSegments,  ///< two segments cross at a point that is not a vertex
   Internal,              ///< an invariant of the triangulation broke (a bug: please report)
 };
@@ -110,7 +111,8 @@ struct Cdt2dResult {
 
 /// Constrained Delaunay triangulation of a planar straight-line graph with holes.
 ///
-/// \param points    #P*2 coordinates, x0 y0 x1 y1 ...; finite doubles.
+/// \param points    #P*2 coordinates, x0 y0 x1 y1 ...; each 0 or of magnitude within
+///                  [geom::kMinNonzeroCoordinate, geom::kMaxCoordinate] (exact predicates).
 /// \param segments  #S*2 point indices, a0 b0 a1 b1 ...
 /// \param holes     #H*2 coordinates of hole seeds. A seed outside the convex hull is ignored.
 /// \throws Cdt2dError for invalid input and for crossing segments (naming the two segments).
