@@ -311,6 +311,28 @@ TEST(FacetTriangulation, SelfIntersectingLoopsAreReported) {
   }
 }
 
+TEST(FacetTriangulation, DuplicatePointsAndNonPlanarProjection) {
+  // Two global points at the same place: merged into the smaller index.
+  const std::vector<double> pts = {0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0, 4, 4, 0};
+  const std::vector<std::uint32_t> verts = {0, 1, 4, 3, 1, 2, 4};  // square + a 3-loop on it
+  const std::vector<std::uint32_t> offs = {0, 4, 7};
+  const FacetTriangulation r = triangulate_facet(pts, verts, offs);
+  EXPECT_EQ(r.num_duplicates, 1u);
+  for (std::uint32_t v : r.triangles) EXPECT_NE(v, 4u);
+  // Two different points that project onto one: the facet is not planar.
+  const std::vector<double> bent = {0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0, 2, 2, 0, 2, 2, 0.5};
+  const std::vector<std::uint32_t> bverts = {0, 1, 2, 3, 4, 5};
+  const std::vector<std::uint32_t> boffs = {0, 4, 5, 6};
+  try {
+    triangulate_facet(bent, bverts, boffs);
+    FAIL() << "expected an error";
+  } catch (const FacetError& e) {
+    EXPECT_EQ(e.kind, FacetErrorKind::NonPlanar) << e.what();
+    EXPECT_EQ(e.point_a, 4u);
+    EXPECT_EQ(e.point_b, 5u);
+  }
+}
+
 TEST(FacetTriangulation, OffsetsIntoALargerArray) {
   // loop_offsets may start anywhere in loop_vertices (a facet's slice of a PLC's polygons).
   Facet f = square_with_hole(true, false, false);
