@@ -63,33 +63,82 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// A simple face queue: a stack (depth first) or a FIFO (breadth first).
+/// The face queue: a stack (depth first), a FIFO (breadth first), or a sweep: buckets of
+/// slabs along one axis taken in increasing order, each a stack. A face pushed behind the
+/// current slab goes into the current one, so the sweep never moves backwards.
 class FaceQueue {
  public:
-  explicit FaceQueue(FrontOptions::Order order) : fifo_(order == FrontOptions::Order::BreadthFirst) {}
-  void push(FaceId f) {
-    if (fifo_)
-      deque_.push_back(f);
-    else
-      stack_.push_back(f);
+  explicit FaceQueue(FrontOptions::Order order) : order_(order) {}
+  /// Sweep set-up: `axis`, range [lo, hi] of the coordinate, about `slabs` slabs.
+  void set_sweep(int axis, double lo, double hi, std::size_t slabs) {
+    axis_ = axis;
+    lo_ = lo;
+    slabs = std::max<std::size_t>(slabs, 1);
+    inv_h_ = hi > lo ? double(slabs) / (hi - lo) : 0.0;
+    buckets_.assign(slabs, {});
+    current_ = 0;
   }
-  bool empty() const { return fifo_ ? deque_.empty() : stack_.empty(); }
+  int axis() const { return axis_; }
+  /// `key` is the face's centroid coordinate along the sweep axis (ignored by other orders).
+  void push(FaceId f, double key) {
+    switch (order_) {
+      case FrontOptions::Order::BreadthFirst:
+        deque_.push_back(f);
+        return;
+      case FrontOptions::Order::DepthFirst:
+        stack_.push_back(f);
+        return;
+      case FrontOptions::Order::Sweep: {
+        const double x = (key - lo_) * inv_h_;
+        std::size_t b = x > 0 ? static_cast<std::size_t>(std::min(x, double(buckets_.size() - 1)))
+                              : 0;
+        b = std::max(b, current_);
+        buckets_[b].push_back(f);
+        ++size_;
+        return;
+      }
+    }
+  }
+  bool empty() const {
+    switch (order_) {
+      case FrontOptions::Order::BreadthFirst:
+        return deque_.empty();
+      case FrontOptions::Order::DepthFirst:
+        return stack_.empty();
+      case FrontOptions::Order::Sweep:
+        return size_ == 0;
+    }
+    return true;
+  }
   FaceId pop() {
-    FaceId f;
-    if (fifo_) {
-      f = deque_.front();
-      deque_.pop_front();
-    } else {
-      f = stack_.back();
-      stack_.pop_back();
+    FaceId f = kNone;
+    switch (order_) {
+      case FrontOptions::Order::BreadthFirst:
+        f = deque_.front();
+        deque_.pop_front();
+        break;
+      case FrontOptions::Order::DepthFirst:
+        f = stack_.back();
+        stack_.pop_back();
+        break;
+      case FrontOptions::Order::Sweep:
+        while (buckets_[current_].empty()) ++current_;
+        f = buckets_[current_].back();
+        buckets_[current_].pop_back();
+        --size_;
+        break;
     }
     return f;
   }
 
  private:
-  bool fifo_;
+  FrontOptions::Order order_;
   std::vector<FaceId> stack_;
   std::deque<FaceId> deque_;
+  std::vector<std::vector<FaceId>> buckets_;
+  std::size_t current_ = 0, size_ = 0;
+  int axis_ = 0;
+  double lo_ = 0, inv_h_ = 0;
 };
 
 class Filler {
@@ -181,6 +230,19 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
   tree_.build(m_.coords, cand, opt_.bucket_size);
   st_.octree_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
+  if (!tree_.empty()) {
+    const PointOctree::Box& root = tree_.boxes()[0];
+    int axis = 0;
+    for (int k = 1; k < 3; ++k)
+      if (root.hi[k] - root.lo[k] > root.hi[axis] - root.lo[axis]) axis = k;
+    // Slabs about one point spacing thick.
+    const auto slabs = static_cast<std::size_t>(std::cbrt(double(cand.size()))) + 1;
+    queue_.set_sweep(axis, root.lo[axis], root.hi[axis], slabs);
+  }
+  const int axis = queue_.axis();
+  auto key_of = [&](const std::array<VertexId, 3>& f) {
+    return (m_.point(f[0])[axis] + m_.point(f[1])[axis] + m_.point(f[2])[axis]) / 3;
+  };
 
   // Volume the front encloses (divergence theorem; front normals point inwards), a guard
   // against overlapping fronts, together with the bound on the number of tetrahedra of any
@@ -212,7 +274,7 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
     const FaceId G = table.take(key);
     if (G == kNone) {
       table.insert(key, F);
-      queue_.push(F);
+      queue_.push(F, key_of(f));
     } else if (opposite(f, face_of(m_, G))) {
       // The same triangle faces both ways: the region between is empty there.
       m_.link(F >> 2, static_cast<int>(F & 3), G >> 2, static_cast<int>(G & 3));
@@ -258,7 +320,7 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
       const FaceId G = table.take(key);
       if (G == kNone) {
         table.insert(key, Fi);
-        queue_.push(Fi);
+        queue_.push(Fi, key_of(g));
         continue;
       }
       if (!opposite(g, face_of(m_, G)))
@@ -344,22 +406,24 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
           continue;
       }
       best = id;
-      pbest = m_.point(id);
+      pbest = p;  // the octree copy: same values, local in memory
       set_sphere(pbest);
     }
   };
   // A node can hold a better point only if its box meets the current sphere and is not wholly
   // on the outer side of the face's plane (tested at the box corner farthest along n).
-  auto may_hold = [&](const PointOctree::Node& nd) {
+  const auto& boxes = tree_.boxes();
+  auto may_hold = [&](std::uint32_t node) {
+    const PointOctree::Box& bx = boxes[node];
     double d2 = 0;
     for (int k = 0; k < 3; ++k) {
-      const double e = std::max(nd.lo[k] - C[k], C[k] - nd.hi[k]);
+      const double e = std::max(double(bx.lo[k]) - C[k], C[k] - double(bx.hi[k]));
       if (e > 0) d2 += e * e;
     }
     if (d2 > R2) return false;
     double s = 0, sa = 0;
     for (int k = 0; k < 3; ++k) {
-      const double t = n[k] * ((n[k] > 0 ? nd.hi[k] : nd.lo[k]) - a[k]);
+      const double t = n[k] * (double(n[k] > 0 ? bx.hi[k] : bx.lo[k]) - a[k]);
       s += t;
       sa += std::fabs(t);
     }
@@ -393,7 +457,7 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
     const std::uint32_t id = stack_.back();
     stack_.pop_back();
     if (nd.is_leaf()) {
-      if (id != first_leaf && may_hold(nd)) {
+      if (id != first_leaf && may_hold(id)) {
         ++st_.nodes_visited;
         scan_leaf(nd);
       }
@@ -405,7 +469,7 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
       const int oc = o ^ kVisitOrder[j];
       if (!(nd.mask & (1u << oc))) continue;
       const std::uint32_t child = nd.child(oc);
-      if (may_hold(nodes[child])) stack_.push_back(child);
+      if (may_hold(child)) stack_.push_back(child);
     }
   }
   return best;

@@ -2,16 +2,34 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace delmesh {
+namespace {
+
+/// The largest float <= x (-inf below the float range).
+float round_down(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+/// The smallest float >= x.
+float round_up(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) < x) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
+
+}  // namespace
 
 void PointOctree::build(std::span<const double> coords, std::span<const VertexId> ids,
                         std::size_t bucket_size) {
   if (bucket_size == 0) throw std::invalid_argument("PointOctree: bucket_size must be >= 1");
   if (ids.size() >= std::size_t(kNone)) throw std::length_error("PointOctree: too many points");
   nodes_.clear();
+  boxes_.clear();
   ids_.assign(ids.begin(), ids.end());
   xyz_.resize(3 * ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -22,6 +40,7 @@ void PointOctree::build(std::span<const double> coords, std::span<const VertexId
   scratch_xyz_.resize(xyz_.size());
   scratch_ids_.resize(ids_.size());
   nodes_.push_back(Node{});
+  boxes_.push_back(Box{});
   nodes_[0].begin = 0;
   nodes_[0].end = static_cast<std::uint32_t>(ids_.size());
   split(0, 0, bucket_size);
@@ -44,16 +63,18 @@ void PointOctree::split(std::uint32_t node, int depth, std::size_t bucket_size) 
       hi[k] = std::max(hi[k], xyz_[3 * std::size_t(i) + k]);
     }
   Node& nd = nodes_[node];
+  Box& box = boxes_[node];
+  double mid[3];
   for (int k = 0; k < 3; ++k) {
-    nd.lo[k] = lo[k];
-    nd.hi[k] = hi[k];
+    box.lo[k] = round_down(lo[k]);
+    box.hi[k] = round_up(hi[k]);
     // Split at the centre of the tight box: adapts to clusters without empty levels.
-    nd.mid[k] = lo[k] + 0.5 * (hi[k] - lo[k]);
+    nd.mid[k] = static_cast<float>(lo[k] + 0.5 * (hi[k] - lo[k]));
+    mid[k] = nd.mid[k];
   }
   const bool coincident = lo[0] == hi[0] && lo[1] == hi[1] && lo[2] == hi[2];
   if (end - begin <= bucket_size || depth >= kMaxDepth || coincident) return;
 
-  const double mid[3] = {nd.mid[0], nd.mid[1], nd.mid[2]};
   auto octant = [&](std::uint32_t i) {
     const double* p = &xyz_[3 * std::size_t(i)];
     return int(p[0] >= mid[0]) | int(p[1] >= mid[1]) << 1 | int(p[2] >= mid[2]) << 2;
@@ -90,6 +111,7 @@ void PointOctree::split(std::uint32_t node, int depth, std::size_t bucket_size) 
       c.begin = begin + start[o];
       c.end = begin + start[o + 1];
       nodes_.push_back(c);
+      boxes_.push_back(Box{});
     }
   for (int o = 0, c = 0; o < 8; ++o)
     if (mask & (1u << o)) split(first + static_cast<std::uint32_t>(c++), depth + 1, bucket_size);
@@ -102,7 +124,8 @@ std::size_t PointOctree::num_leaves() const {
 }
 
 std::size_t PointOctree::memory_bytes() const {
-  return nodes_.capacity() * sizeof(Node) + xyz_.capacity() * sizeof(double) +
+  return nodes_.capacity() * sizeof(Node) + boxes_.capacity() * sizeof(Box) +
+         xyz_.capacity() * sizeof(double) +
          ids_.capacity() * sizeof(VertexId);
 }
 

@@ -43,11 +43,13 @@ TEST(PointOctree, HoldsEveryPointOnceWithinTightBoxes) {
   tree.build(xyz, ids, 5);
   ASSERT_EQ(tree.size(), ids.size());
   std::vector<VertexId> seen;
-  for (const auto& nd : tree.nodes()) {
+  for (std::size_t j = 0; j < tree.nodes().size(); ++j) {
+    const auto& nd = tree.nodes()[j];
+    const auto& box = tree.boxes()[j];
     for (std::uint32_t i = nd.begin; i < nd.end; ++i)
       for (int k = 0; k < 3; ++k) {
-        EXPECT_LE(nd.lo[k], tree.xyz(i)[k]);
-        EXPECT_GE(nd.hi[k], tree.xyz(i)[k]);
+        EXPECT_LE(double(box.lo[k]), tree.xyz(i)[k]);
+        EXPECT_GE(double(box.hi[k]), tree.xyz(i)[k]);
         EXPECT_EQ(tree.xyz(i)[k], xyz[3 * std::size_t(tree.id(i)) + k]);
       }
     if (!nd.is_leaf()) continue;

@@ -42,10 +42,15 @@ struct FrontOptions {
   /// Maximum number of points in an octree bucket (leaf). Small buckets prune finely but deepen
   /// the tree; 8..32 is a good range. Must be >= 1.
   std::size_t bucket_size = 12;
-  /// Order of the face queue. Depth-first (last in, first out) keeps the work local in memory
-  /// and is the default; breadth-first (first in, first out) grows the mesh in shells from the
-  /// initial front, as in the paper's snapshots. Both give the same tetrahedra.
-  enum class Order { DepthFirst, BreadthFirst } order = Order::DepthFirst;
+  /// Order of the face queue; every order gives the same tetrahedra.
+  /// - Sweep (default): faces are bucketed by their centroid along the longest axis of the
+  ///   points' box and taken lowest slab first, last in first out within a slab. The front
+  ///   stays a thin layer that moves across the domain, so the hash map of front faces stays
+  ///   small and the octree and mesh memory touched are local (what makes 10^6 points scale).
+  /// - DepthFirst: last in, first out.
+  /// - BreadthFirst: first in, first out; grows in shells from the initial front, as in the
+  ///   paper's snapshots.
+  enum class Order { Sweep, DepthFirst, BreadthFirst } order = Order::Sweep;
 };
 
 struct FrontStats {

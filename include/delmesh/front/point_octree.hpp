@@ -26,10 +26,14 @@ namespace delmesh {
 
 class PointOctree {
  public:
+  /// Tight bounding box of a node's points, rounded outwards to float: the searches read the
+  /// boxes of all children of a node, so they are kept small and contiguous.
+  struct Box {
+    float lo[3];
+    float hi[3];
+  };
   struct Node {
-    double lo[3];               ///< tight bounding box of the points below
-    double hi[3];
-    double mid[3];              ///< split point: centre of the tight box
+    float mid[3];               ///< split point: centre of the tight box
     std::uint32_t begin = 0;    ///< points [begin, end) in leaf order
     std::uint32_t end = 0;
     std::uint32_t first_child = kNone;  ///< kNone for a leaf
@@ -52,6 +56,8 @@ class PointOctree {
   bool empty() const { return ids_.empty(); }
   std::size_t size() const { return ids_.size(); }
   const std::vector<Node>& nodes() const { return nodes_; }
+  /// boxes()[i] bounds the points of nodes()[i].
+  const std::vector<Box>& boxes() const { return boxes_; }
   /// Coordinates in leaf order, 3 per point.
   const double* xyz(std::uint32_t i) const { return xyz_.data() + 3 * std::size_t(i); }
   VertexId id(std::uint32_t i) const { return ids_[i]; }
@@ -63,6 +69,7 @@ class PointOctree {
   void split(std::uint32_t node, int depth, std::size_t bucket_size);
 
   std::vector<Node> nodes_;
+  std::vector<Box> boxes_;
   std::vector<double> xyz_;
   std::vector<VertexId> ids_;
   std::vector<double> scratch_xyz_;
