@@ -57,6 +57,7 @@ class TokenStream {
     }
   }
   [[noreturn]] void fail(const std::string& what) const { lines_.fail(what); }
+  std::size_t reserve_hint(std::uint64_t n) const { return lines_.reserve_hint(n); }
 
  private:
   plc_detail::TokenLines lines_;
@@ -110,8 +111,8 @@ Plc read_medit(const std::string& path) {
       if (dim != 3) in.fail("`Vertices` before `Dimension 3`");
       if (!plc.points.empty()) in.fail("a second `Vertices` section");
       const std::uint64_t n = in.count("the vertex count");
-      plc.points.reserve(3 * n);
-      plc.point_markers.reserve(n);
+      plc.points.reserve(3 * in.reserve_hint(n));
+      plc.point_markers.reserve(in.reserve_hint(n));
       for (std::uint64_t i = 0; i < n; ++i) {
         double x = in.coordinate(), y = in.coordinate(), z = in.coordinate();
         plc.add_point(x, y, z);

@@ -33,13 +33,13 @@ Plc read_off(const std::string& path) {
   const std::uint64_t nv = in.count(t, "the vertex count");
   const std::uint64_t nf = in.count(t + 1, "the face count");
   Plc plc;
-  plc.points.reserve(3 * nv);
+  plc.points.reserve(3 * in.reserve_hint(nv));
   for (std::uint64_t i = 0; i < nv; ++i) {
     in.require_next("vertex " + std::to_string(i + 1) + " of " + std::to_string(nv));
     in.require_tokens(3, "3 coordinates `x y z`");
     plc.add_point(in.coordinate(0), in.coordinate(1), in.coordinate(2));
   }
-  plc.facet_markers.reserve(nf);
+  plc.facet_markers.reserve(in.reserve_hint(nf));
   std::vector<std::uint32_t> loop;
   for (std::uint64_t f = 0; f < nf; ++f) {
     const std::string which = "face " + std::to_string(f + 1) + " of " + std::to_string(nf);

@@ -3,6 +3,7 @@
 /// Helpers shared by the boundary-description readers (read_poly.cpp, read_off.cpp, ...): a
 /// token cursor over the data lines of a text file and checked number parsing.
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -39,7 +40,14 @@ class TokenLines {
  public:
   TokenLines(std::string file, std::string_view text, bool comments = true,
              std::size_t offset = 0, std::size_t first_line = 1)
-      : file_(std::move(file)), cursor_(text, offset, first_line), comments_(comments) {}
+      : file_(std::move(file)), cursor_(text, offset, first_line), comments_(comments),
+        bytes_(text.size()) {}
+
+  /// `n` capped by what the file can hold (an entry takes at least 2 bytes), for reserve():
+  /// a corrupt count must not allocate before the data runs out.
+  std::size_t reserve_hint(std::uint64_t n) const {
+    return static_cast<std::size_t>(std::min<std::uint64_t>(n, bytes_ / 2 + 1));
+  }
 
   /// Advances to the next line with a token; false at the end of the file.
   bool next() {
@@ -113,6 +121,7 @@ class TokenLines {
   bool comments_;
   std::vector<std::string_view> tokens_;
   bool at_end_ = false;
+  std::size_t bytes_ = 0;
 };
 
 /// Unsigned integers of 2, 4 and 8 bytes stored little endian (big when `big`).

@@ -4,6 +4,7 @@
 /// types), and skips every other element and property, lists included. Bodies: ascii,
 /// binary_little_endian, binary_big_endian.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <string>
@@ -170,7 +171,7 @@ Plc read_ply_surface(const std::string& path) {
   for (const Element& e : elements)
     if (e.name == "vertex") nv = e.count, seen_vertex = true;
   if (!seen_vertex) throw ReadError(path, cursor.line(), "the header declares no `vertex` element");
-  plc.points.reserve(3 * nv);
+  plc.points.reserve(std::min<std::size_t>(3 * nv, data.size()));
 
   std::vector<std::uint32_t> loop;
   auto add_face = [&](const std::vector<double>& idx, std::uint64_t f, std::size_t ln) {

@@ -24,7 +24,7 @@ std::uint64_t read_nodes(TokenLines& in, Plc& plc, std::uint64_t count) {
   std::uint64_t nmark = in.size() > 3 ? in.count(3, "the number of boundary markers (0 or 1)") : 0;
   if (nmark > 1) in.fail("expected 0 or 1 boundary markers, got " + std::to_string(nmark));
   if (nattr > 1000) in.fail("too many node attributes: " + std::to_string(nattr));
-  plc.points.reserve(3 * count);
+  plc.points.reserve(3 * in.reserve_hint(count));
   plc.num_point_attributes = static_cast<int>(nattr);
   std::uint64_t base = 0;
   const std::size_t want = 4 + nattr + nmark;

@@ -20,17 +20,23 @@ const char* to_string(PlcProblemKind kind) {
     case PlcProblemKind::InvalidInput: return "invalid input";
     case PlcProblemKind::DuplicateVertex: return "duplicate vertex";
     case PlcProblemKind::DegenerateFacet: return "degenerate facet";
+    case PlcProblemKind::DuplicateFacet: return "duplicate facet";
     case PlcProblemKind::NonPlanarFacet: return "non-planar facet";
     case PlcProblemKind::InvalidFacet: return "invalid facet";
     case PlcProblemKind::OpenEdge: return "open edge";
     case PlcProblemKind::NonManifoldEdge: return "non-manifold edge";
+    case PlcProblemKind::InconsistentOrientation: return "inconsistent orientation";
+    case PlcProblemKind::NonManifoldVertex: return "non-manifold vertex";
     case PlcProblemKind::IntersectingFacets: return "intersecting facets";
   }
   return "?";
 }
 
 bool is_error(PlcProblemKind kind) {
-  return kind != PlcProblemKind::DuplicateVertex && kind != PlcProblemKind::NonManifoldEdge;
+  return kind != PlcProblemKind::DuplicateVertex && kind != PlcProblemKind::DuplicateFacet &&
+         kind != PlcProblemKind::NonManifoldEdge &&
+         kind != PlcProblemKind::NonManifoldVertex &&
+         kind != PlcProblemKind::InconsistentOrientation;
 }
 
 bool PlcCheckReport::has_errors() const { return num_errors() > 0; }
@@ -47,7 +53,14 @@ std::string PlcCheckReport::summary() const {
   for (std::size_t k = 0; k < kNumPlcProblemKinds; ++k) {
     if (counts[k] == 0) continue;
     const auto kind = static_cast<PlcProblemKind>(k);
-    s += std::to_string(counts[k]) + " " + to_string(kind) + (counts[k] == 1 ? "" : "s") +
+    std::string name = to_string(kind);
+    if (counts[k] > 1) {  // "intersecting facets" is already plural
+      if (kind == PlcProblemKind::IntersectingFacets)
+        name = "pairs of intersecting facets";
+      else
+        name += 's';
+    }
+    s += std::to_string(counts[k]) + " " + name +
          (is_error(kind) ? " (error)" : " (warning)") + "\n";
   }
   for (const PlcProblem& p : problems)
@@ -170,10 +183,73 @@ std::array<double, 3> newell(const Plc& plc, const std::vector<std::uint32_t>& l
 struct EdgeUse {
   std::uint64_t key;  ///< (min << 32) | max, merged vertex indices
   std::uint32_t facet;
+  /// +1 when the facet's (only) loop runs from the smaller index to the larger, -1 for the
+  /// other way, 0 when the facet has several loops (their orientations are not comparable).
+  int dir;
   bool operator<(const EdgeUse& o) const { return key < o.key || (key == o.key && facet < o.facet); }
 };
 
+/// For each facet, the earlier facet it repeats (single polygon, same set of merged vertices),
+/// or kNone.
+std::vector<std::uint32_t> repeated_facets(const Plc& plc, const std::vector<std::uint32_t>& first) {
+  const std::size_t nf = plc.num_facets();
+  std::vector<std::uint32_t> offs{0}, verts, order;
+  std::vector<std::uint32_t> dup(nf, kNone);
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    const std::size_t q = plc.facet_first_polygon(f);
+    if (plc.facet_num_polygons(f) == 1 && plc.polygon(q).size() >= 3) {
+      const std::size_t start = verts.size();
+      for (std::uint32_t v : plc.polygon(q)) verts.push_back(first[v]);
+      std::sort(verts.begin() + static_cast<std::ptrdiff_t>(start), verts.end());
+      verts.erase(std::unique(verts.begin() + static_cast<std::ptrdiff_t>(start), verts.end()),
+                  verts.end());
+      order.push_back(f);
+    }
+    offs.push_back(static_cast<std::uint32_t>(verts.size()));
+  }
+  auto key = [&](std::uint32_t f) {
+    return std::span<const std::uint32_t>(verts.data() + offs[f], verts.data() + offs[f + 1]);
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    auto ka = key(a), kb = key(b);
+    if (std::lexicographical_compare(ka.begin(), ka.end(), kb.begin(), kb.end())) return true;
+    if (std::lexicographical_compare(kb.begin(), kb.end(), ka.begin(), ka.end())) return false;
+    return a < b;
+  });
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    auto ka = key(order[i - 1]), kb = key(order[i]);
+    if (ka.size() >= 3 && std::equal(ka.begin(), ka.end(), kb.begin(), kb.end()))
+      dup[order[i]] = dup[order[i - 1]] == kNone ? order[i - 1] : dup[order[i - 1]];
+  }
+  return dup;
+}
+
 }  // namespace
+
+Plc remove_duplicate_facets(const Plc& plc, std::vector<std::uint32_t>* kept) {
+  plc.validate_indices();
+  const std::vector<std::uint32_t> dup = repeated_facets(plc, first_copies(plc));
+  Plc out = plc;
+  out.polygon_vertices.clear();
+  out.polygon_offsets = {0};
+  out.facet_polygon_offsets = {0};
+  out.facet_holes.clear();
+  out.facet_hole_offsets = {0};
+  out.facet_markers.clear();
+  if (kept) kept->clear();
+  for (std::uint32_t f = 0; f < plc.num_facets(); ++f) {
+    if (dup[f] != kNone) continue;
+    out.begin_facet(plc.facet_markers[f]);
+    for (std::size_t q = plc.facet_first_polygon(f); q < plc.facet_first_polygon(f) + plc.facet_num_polygons(f); ++q)
+      out.add_polygon(plc.polygon(q));
+    for (std::size_t h = 0; h < plc.facet_num_holes(f); ++h) {
+      const double* p = plc.facet_hole(f, h);
+      out.add_facet_hole(p[0], p[1], p[2]);
+    }
+    if (kept) kept->push_back(f);
+  }
+  return out;
+}
 
 MergedPlc merge_duplicate_vertices(const Plc& plc) {
   plc.validate_indices();
@@ -240,6 +316,18 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
     add(std::move(p));
   }
 
+  // --- duplicate facets -------------------------------------------------------------------------
+  const std::vector<std::uint32_t> repeats = repeated_facets(plc, first);
+  for (std::uint32_t f = 0; f < repeats.size(); ++f) {
+    if (repeats[f] == kNone) continue;
+    PlcProblem p;
+    p.kind = PlcProblemKind::DuplicateFacet;
+    p.facets = {repeats[f], f};
+    p.message = "facet " + std::to_string(f) + " repeats facet " + std::to_string(repeats[f]) +
+                " (same vertices)";
+    add(std::move(p));
+  }
+
   // --- per facet: degeneracy, planarity, edges ------------------------------------------------
   const std::size_t nf = plc.num_facets();
   std::vector<std::uint8_t> facet_ok(nf, 1);
@@ -248,7 +336,9 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
   std::vector<std::uint32_t> loop, all;
   for (std::uint32_t f = 0; f < nf; ++f) {
     const std::size_t q0 = plc.facet_first_polygon(f), q1 = q0 + plc.facet_num_polygons(f);
-    std::size_t good_loops = 0;
+    std::size_t good_loops = 0, loops = 0;
+    for (std::size_t q = q0; q < q1; ++q) loops += plc.polygon(q).size() >= 3;
+    const bool single_loop = loops == 1;
     local.clear();
     all.clear();
     std::array<double, 3> ref_normal{0, 0, 0};
@@ -260,6 +350,16 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       std::sort(distinct.begin(), distinct.end());
       distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
       const bool few = distinct.size() < 3;
+      // Edges count for closure even on a zero-area polygon: its neighbours are attached to it,
+      // and the defect to report is the degenerate polygon, not open edges around it. (A
+      // polygon folded onto one edge, a b a, contributes that edge twice: it cancels.)
+      for (std::size_t i = 0; i < loop.size(); ++i) {
+        std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        if (a == b) continue;
+        int dir = a < b ? 1 : -1;
+        if (a > b) std::swap(a, b);
+        local.push_back({(std::uint64_t(a) << 32) | b, f, single_loop ? dir : 0});
+      }
       if (few || all_collinear(plc, loop)) {
         PlcProblem p;
         p.kind = PlcProblemKind::DegenerateFacet;
@@ -276,17 +376,20 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
         continue;
       }
       ++good_loops;
-      for (std::size_t i = 0; i < loop.size(); ++i) {
-        std::uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
-        if (a > b) std::swap(a, b);
-        local.push_back({(std::uint64_t(a) << 32) | b, f});
-      }
       all.insert(all.end(), loop.begin(), loop.end());
       if (loop.size() > 3 || q1 - q0 > 1) {
         std::array<double, 3> n = newell(plc, loop);
         const double n2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
         if (n2 > ref_norm2) ref_norm2 = n2, ref_normal = n;
       }
+    }
+    // Edges used an even number of times inside one facet are interior to it.
+    std::sort(local.begin(), local.end());
+    for (std::size_t i = 0; i < local.size();) {
+      std::size_t j = i;
+      while (j < local.size() && local[j].key == local[i].key) ++j;
+      if ((j - i) % 2 == 1) edges.push_back(local[i]);
+      i = j;
     }
     if (good_loops == 0) {
       if (facet_ok[f]) {
@@ -298,14 +401,6 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       }
       facet_ok[f] = 0;
       continue;
-    }
-    // Edges used an even number of times inside one facet are interior to it.
-    std::sort(local.begin(), local.end());
-    for (std::size_t i = 0; i < local.size();) {
-      std::size_t j = i;
-      while (j < local.size() && local[j].key == local[i].key) ++j;
-      if ((j - i) % 2 == 1) edges.push_back(local[i]);
-      i = j;
     }
     // Planarity: distance of every vertex from the plane through the centroid with the
     // reference loop's normal, relative to the facet's bounding-box diagonal.
@@ -362,6 +457,15 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       p.message = "open edge " + fmt_vertex(plc, a) + " - " + fmt_vertex(plc, b) +
                   " is used only by facet " + std::to_string(edges[i].facet);
       add(std::move(p));
+    } else if (uses == 2 && edges[i].dir != 0 && edges[i].dir == edges[i + 1].dir) {
+      PlcProblem p;
+      p.kind = PlcProblemKind::InconsistentOrientation;
+      p.facets = {edges[i].facet, edges[i + 1].facet};
+      p.vertices = {a, b};
+      p.message = "facets " + std::to_string(edges[i].facet) + " and " +
+                  std::to_string(edges[i + 1].facet) + " both run along edge " + std::to_string(a) +
+                  " - " + std::to_string(b) + " in the same direction: one of them is flipped";
+      add(std::move(p));
     } else if (uses > 2) {
       PlcProblem p;
       p.kind = PlcProblemKind::NonManifoldEdge;
@@ -380,13 +484,67 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
     i = j;
   }
 
+  // --- non-manifold vertices: the (vertex, facet) incidences around a vertex, joined when two
+  // facets share an edge at it, must form one fan ----------------------------------------------
+  {
+    std::vector<std::uint64_t> inc;
+    inc.reserve(2 * edges.size());
+    for (const EdgeUse& e : edges) {
+      inc.push_back((e.key & 0xFFFFFFFF00000000ull) | e.facet);
+      inc.push_back((e.key << 32) | e.facet);
+    }
+    std::sort(inc.begin(), inc.end());
+    inc.erase(std::unique(inc.begin(), inc.end()), inc.end());
+    std::vector<std::uint32_t> parent(inc.size());
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x) x = parent[x] = parent[parent[x]];
+      return x;
+    };
+    auto id = [&](std::uint64_t v, std::uint32_t f) {
+      return static_cast<std::uint32_t>(
+          std::lower_bound(inc.begin(), inc.end(), (v << 32) | f) - inc.begin());
+    };
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i;
+      while (j < edges.size() && edges[j].key == edges[i].key) ++j;
+      const std::uint64_t a = edges[i].key >> 32, b = edges[i].key & 0xFFFFFFFFu;
+      for (std::size_t k = i + 1; k < j; ++k) {
+        parent[find(id(a, edges[k].facet))] = find(id(a, edges[i].facet));
+        parent[find(id(b, edges[k].facet))] = find(id(b, edges[i].facet));
+      }
+      i = j;
+    }
+    std::vector<std::uint32_t> roots;
+    for (std::size_t i = 0; i < inc.size();) {
+      std::size_t j = i;
+      while (j < inc.size() && (inc[j] >> 32) == (inc[i] >> 32)) ++j;
+      roots.clear();
+      for (std::size_t k = i; k < j; ++k) roots.push_back(find(static_cast<std::uint32_t>(k)));
+      std::sort(roots.begin(), roots.end());
+      const auto fans = static_cast<std::size_t>(std::unique(roots.begin(), roots.end()) - roots.begin());
+      if (fans > 1) {
+        const auto v = static_cast<std::uint32_t>(inc[i] >> 32);
+        PlcProblem p;
+        p.kind = PlcProblemKind::NonManifoldVertex;
+        p.vertices[0] = v;
+        p.facets[0] = static_cast<std::uint32_t>(inc[i] & 0xFFFFFFFFu);
+        p.value = static_cast<double>(fans);
+        p.message = "vertex " + fmt_vertex(plc, v) + " joins " + std::to_string(fans) +
+                    " separate fans of facets";
+        add(std::move(p));
+      }
+      i = j;
+    }
+  }
+
   // --- facet intersections --------------------------------------------------------------------
   if (options.check_intersections) {
     std::vector<std::uint32_t> tris, group;
     tris.reserve(3 * nf);
     group.reserve(nf);
     for (std::uint32_t f = 0; f < nf; ++f) {
-      if (!facet_ok[f]) continue;
+      if (!facet_ok[f] || repeats[f] != kNone) continue;
       const std::size_t q0 = plc.facet_first_polygon(f), nq = plc.facet_num_polygons(f);
       if (nq == 1 && plc.polygon(q0).size() == 3) {
         for (std::uint32_t v : plc.polygon(q0)) tris.push_back(first[v]);

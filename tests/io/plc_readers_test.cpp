@@ -472,3 +472,59 @@ TEST(PlcReadPlc, UnknownExtension) {
   std::string e = read_error(write_file("x.abc", ""));
   EXPECT_NE(e.find("unknown boundary format .abc"), std::string::npos) << e;
 }
+
+// --- robustness: damaged files give a ReadError, nothing else ---------------------------------
+
+TEST(PlcReadRobustness, TruncatedAndCorruptedFiles) {
+  std::vector<std::pair<std::string, std::string>> samples;  // extension, content
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  if (fs::exists(kShared)) {
+    samples.push_back({".poly", slurp(kShared / "tetgen-tests/tetgen/example.poly")});
+    samples.push_back({".smesh", slurp(kShared / "tetgen-tests/testingdrafts/slit-1.smesh")});
+    samples.push_back({".off", slurp(kShared / "tetgen-tests/cgal/cubes.off")});
+    samples.push_back({".stl", slurp(kShared / "thingi10k-small/clean/37620.stl")});
+    samples.push_back({".stl", slurp(kShared / "thingi10k-small/holes/567029.stl")});  // binary
+  }
+  samples.push_back({".ply", ply_binary(false)});
+  samples.push_back({".ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\nelement face 1\n"
+                             "property list uchar int vertex_indices\nend_header\n"
+                             "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"});
+  samples.push_back({".obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -1 -2 -3\n"});
+  samples.push_back({".mesh", "MeshVersionFormatted 1\nDimension 3\nVertices 3\n0 0 0 1\n1 0 0 1\n"
+                              "0 1 0 1\nTriangles 1\n1 2 3 4\nEnd\n"});
+  std::uint64_t state = 12345;
+  auto next = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return state >> 33;
+  };
+  std::size_t cases = 0, errors = 0;
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    const auto& [ext, content] = samples[s];
+    ASSERT_NO_THROW(read_plc(write_file("sample" + std::to_string(s) + ext, content))) << s;
+    for (int k = 0; k < 60; ++k) {
+      std::string damaged = content;
+      if (k < 30) {
+        damaged.resize(content.size() * static_cast<std::size_t>(k) / 30);
+      } else {
+        const char junk[] = {'\0', '-', '9', ' ', '\n', 'e', '#', '\xff', '.', 'x'};
+        for (int j = 0; j < 1 + k % 4; ++j)
+          damaged[next() % damaged.size()] = junk[next() % sizeof junk];
+      }
+      const std::string path = write_file("damaged" + ext, damaged);
+      ++cases;
+      try {
+        Plc plc = read_plc(path);
+        plc.validate_indices();  // whatever was read is consistent
+      } catch (const ReadError&) {
+        ++errors;
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "sample " << s << " variant " << k << ": " << e.what();
+      }
+    }
+  }
+  EXPECT_GT(errors, cases / 3);
+}

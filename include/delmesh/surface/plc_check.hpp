@@ -11,10 +11,13 @@
 /// | InvalidInput       | error    | array shapes, a vertex index out of range, a non-finite coordinate (nothing else is checked then) |
 /// | DuplicateVertex    | warning  | two points with exactly equal coordinates (merged by merge_duplicate_vertices) |
 /// | DegenerateFacet    | error    | a polygon of >= 3 entries with fewer than 3 distinct vertices, or all vertices on one line (zero area); a facet without any such polygon |
+/// | DuplicateFacet     | warning  | a facet of one polygon with the same vertex set as an earlier one (an interface listed by both of its regions); left out of the intersection test; remove_duplicate_facets drops it |
 /// | NonPlanarFacet     | error    | a vertex farther from the facet's plane than planarity_tolerance x facet diameter |
 /// | InvalidFacet       | error    | the facet cannot be triangulated in its plane: its loops cross each other, or its holes remove all of it |
 /// | OpenEdge           | error    | a polygon edge used by exactly one facet (a hole in the boundary) |
 /// | NonManifoldEdge    | warning  | an edge used by more than two facets: legal (interfaces of several regions, internal facets), reported for information |
+/// | InconsistentOrientation | warning | two single-polygon facets sharing an edge (used by just these two) both run along it in the same direction: one of them is flipped (harmless for meshing, fatal for inside/outside by orientation) |
+/// | NonManifoldVertex  | warning  | the facets around a vertex form several fans joined only at it (two solids touching at a point) |
 /// | IntersectingFacets | error    | two facets that meet other than along shared edges and vertices |
 ///
 /// All decisions except planarity are exact: duplicates compare coordinates with ==, zero area
@@ -45,13 +48,16 @@ enum class PlcProblemKind : std::uint8_t {
   InvalidInput,
   DuplicateVertex,
   DegenerateFacet,
+  DuplicateFacet,
   NonPlanarFacet,
   InvalidFacet,
   OpenEdge,
   NonManifoldEdge,
+  InconsistentOrientation,
+  NonManifoldVertex,
   IntersectingFacets,
 };
-inline constexpr std::size_t kNumPlcProblemKinds = 8;
+inline constexpr std::size_t kNumPlcProblemKinds = 11;
 
 /// "duplicate vertex", "open edge", ...
 const char* to_string(PlcProblemKind kind);
@@ -60,13 +66,16 @@ bool is_error(PlcProblemKind kind);
 
 struct PlcProblem {
   PlcProblemKind kind = PlcProblemKind::InvalidInput;
-  /// Facets involved (IntersectingFacets: both; DegenerateFacet/NonPlanarFacet: facets[0];
+  /// Facets involved (IntersectingFacets, InconsistentOrientation: both; DuplicateFacet: the
+  /// first copy and the repeat; DegenerateFacet/NonPlanarFacet: facets[0];
   /// OpenEdge: the one facet; NonManifoldEdge: the first one), else kNone.
   std::array<std::uint32_t, 2> facets{kNone, kNone};
   /// Vertices involved (edges: both ends; DuplicateVertex: the kept copy and the duplicate;
-  /// NonPlanarFacet: the farthest vertex), indices of the input Plc, else kNone.
+  /// NonPlanarFacet: the farthest vertex; NonManifoldVertex: the vertex), indices of the
+  /// input Plc (for merged copies, the first one), else kNone.
   std::array<std::uint32_t, 2> vertices{kNone, kNone};
-  /// NonPlanarFacet: distance / facet diameter; NonManifoldEdge: number of facets; else 0.
+  /// NonPlanarFacet: distance / facet diameter; NonManifoldEdge: number of facets;
+  /// NonManifoldVertex: number of fans; else 0.
   double value = 0;
   /// One line for a person: what, where (indices and coordinates).
   std::string message;
@@ -127,5 +136,10 @@ struct MergedPlc {
 /// two copies of one point now repeats a vertex, which check_plc reports as degenerate when it
 /// leaves fewer than three distinct vertices.
 MergedPlc merge_duplicate_vertices(const Plc& plc);
+
+/// `plc` without the facets that repeat an earlier facet (single polygon, same vertex set after
+/// merging exact duplicate vertices, any order or orientation). `kept`, when given, receives
+/// the input index of every facet kept, in order.
+Plc remove_duplicate_facets(const Plc& plc, std::vector<std::uint32_t>* kept = nullptr);
 
 }  // namespace delmesh
