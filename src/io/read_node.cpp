@@ -76,7 +76,7 @@ std::vector<double> read_node_file(const std::string& path, std::uint64_t& first
   }
 
   std::vector<double> xyz;
-  xyz.reserve(3 * count);
+  xyz.reserve(3 * detail::reserve_count(count, text.size(), 8));
   std::uint64_t& first = first_index;
   first = 0;
   for (std::uint64_t i = 0; i < count; ++i) {

@@ -256,7 +256,7 @@ std::vector<double> read_ply_points(const std::string& path) {
     }
   }
   std::vector<double> xyz;
-  xyz.reserve(3 * vertex.count);
+  xyz.reserve(3 * detail::reserve_count(vertex.count, text.size(), 3));
   if (encoding == Encoding::Ascii) {
     // One element instance per line, as every PLY writer does.
     for (std::size_t e = 0; e <= vertex_element; ++e) {

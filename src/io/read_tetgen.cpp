@@ -55,8 +55,8 @@ TetMesh read_tetgen(const std::string& path) {
         "tetrahedron count " + std::to_string(count) + " exceeds what the file can hold");
   }
   const std::size_t fields = 1 + nodes + attributes;
-  mesh.tet_vertices.reserve(4 * count);
-  if (attributes > 0) mesh.tet_region.reserve(count);
+  mesh.tet_vertices.reserve(4 * detail::reserve_count(count, text.size(), 10));
+  if (attributes > 0) mesh.tet_region.reserve(detail::reserve_count(count, text.size(), 12));
   std::uint64_t first_tet = 0;
   for (std::uint64_t i = 0; i < count; ++i) {
     if (!cursor.next_data(line)) {

@@ -156,7 +156,6 @@ std::vector<double> read_array(const Context& ctx, const Tag& tag, std::uint64_t
   if (!type || scalar_size(*type) == 0) p.fail(tag.begin, label + ": missing or unknown type");
   const std::string* format = tag.attribute("format");
   std::vector<double> values;
-  values.reserve(expected);
   if (format && *format == "appended") {
     if (ctx.appended_start == std::string::npos) {
       p.fail(tag.begin, label + ": appended format but no raw <AppendedData> block");
@@ -179,6 +178,7 @@ std::vector<double> read_array(const Context& ctx, const Tag& tag, std::uint64_t
                             std::to_string(expected * esize));
     }
     if (text.size() - pos < bytes) p.fail(tag.begin, label + ": appended data is truncated");
+    values.reserve(expected);
     const auto* b = reinterpret_cast<const unsigned char*>(text.data() + pos);
     for (std::uint64_t i = 0; i < expected; ++i) {
       values.push_back(load_scalar(*type, b + i * esize, ctx.swap));
@@ -197,6 +197,7 @@ std::vector<double> read_array(const Context& ctx, const Tag& tag, std::uint64_t
     p.fail(tag.begin, label + ": expected " + std::to_string(expected) + " values, got " +
                           std::to_string(tokens.size()));
   }
+  values.reserve(expected);
   for (std::string_view t : tokens) {
     double v = 0;
     if (!detail::parse_double(t, v)) p.fail(tag.begin, label + ": bad value " + detail::quote(t));

@@ -55,7 +55,7 @@ std::vector<double> read_qhull(const std::string& path, detail::LineCursor& curs
     }
   }
   std::vector<double> xyz;
-  xyz.reserve(3 * std::min<std::uint64_t>(count, 1u << 24));
+  xyz.reserve(3 * detail::reserve_count(count, cursor.text_size(), 6));
   // qhull reads coordinates as a stream of numbers, with any line breaks.
   std::uint64_t expected = 3 * count;
   while (xyz.size() < expected && cursor.next_data(line)) {

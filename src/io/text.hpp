@@ -27,6 +27,8 @@ class LineCursor {
   bool next_data(std::string_view& line, bool comments = true);
   /// Number of the line last returned by next() (0 before the first).
   std::size_t line() const { return next_number_ - 1; }
+  /// Size of the whole buffer.
+  std::size_t text_size() const { return text_.size(); }
   /// Byte offset of the first unread byte.
   std::size_t offset() const { return pos_; }
 
@@ -57,6 +59,14 @@ double parse_coordinate(std::string_view token, const std::string& file, std::si
 /// The same checks for a binary value; `where` prefixes the message (e.g. "vertex 12: ").
 void check_coordinate(double value, const std::string& file, std::size_t line,
                       const std::string& where);
+
+/// How many of `count` announced items to reserve room for: no more than a file of `file_bytes`
+/// can hold at `min_bytes` per item, so a corrupt count cannot trigger a huge allocation.
+inline std::size_t reserve_count(std::uint64_t count, std::size_t file_bytes,
+                                 std::size_t min_bytes) {
+  const std::uint64_t cap = file_bytes / min_bytes + 1;
+  return static_cast<std::size_t>(count < cap ? count : cap);
+}
 
 /// `token` quoted for a message, shortened when long.
 std::string quote(std::string_view token);
