@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -117,6 +118,13 @@ class Kernel {
   Kernel(const double* coords, const VertexId* input_id, std::size_t num_points, TetMesh& mesh,
          std::uint64_t seed, DelaunayStats& stats)
       : x_(coords), id_(input_id), mesh_(mesh), stats_(stats) {
+    double lo[3] = {coords[0], coords[1], coords[2]}, hi[3] = {lo[0], lo[1], lo[2]};
+    for (std::size_t i = 0; i < num_points; ++i)
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], coords[3 * i + k]);
+        hi[k] = std::max(hi[k], coords[3 * i + k]);
+      }
+    bounds_ = detail::static_bounds(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     rng_ = static_cast<std::uint32_t>(seed ^ (seed >> 32)) | 1u;
     // Expected tets per point for uniform points is 24π²/35 ≈ 6.77 (Dwyer 1991) minus a boundary
     // deficit, plus the hull's ghosts; reserving once keeps the peak footprint predictable.
@@ -132,9 +140,11 @@ class Kernel {
     outside_.reserve(256);
     resize_table(256);
     local_table_.resize(stride_ * stride_);
-    local_vertices_.reserve(kMaxLocalStride);
-    // The local numbers live in the vertex hint array, which is unused until the end.
-    mesh_.vertex_tet.assign(num_points, kNone);
+    // The local numbers live in the vertex hint array, which is unused until the end; its last
+    // slot serves the ghost vertex.
+    mesh_.vertex_tet.assign(num_points + 1, 0u);
+    tags_ = mesh_.vertex_tet.data();
+    ghost_slot_ = static_cast<std::uint32_t>(num_points);
   }
 
   /// The first tet on internal vertices first[0..3] (not coplanar) and its four ghosts.
@@ -167,11 +177,17 @@ class Kernel {
     outside_.clear();
     flag_[start] |= kInCavity;
     cavity_.push_back(start);
+    for (int f = 0; f < 4; ++f)
+      __builtin_prefetch(&vert_[4 * std::size_t(adj_[4 * std::size_t(start) + f] >> 2)]);
     for (std::size_t i = 0; i < cavity_.size(); ++i) {
       const TetId c = cavity_[i];
       const VertexId* cv = &vert_[4 * std::size_t(c)];
-      // Start the four neighbours' loads together rather than one miss after another.
-      for (int f = 0; f < 4; ++f) __builtin_prefetch(&vert_[4 * std::size_t(adj_[4 * std::size_t(c) + f] >> 2)]);
+      // Software pipeline over the cache misses: the adjacency row of a tet is requested when it
+      // joins the cavity, the vertex rows of its neighbours one tet before it is processed.
+      if (i + 1 < cavity_.size()) {
+        const FaceId* na = &adj_[4 * std::size_t(cavity_[i + 1])];
+        for (int f = 0; f < 4; ++f) __builtin_prefetch(&vert_[4 * std::size_t(na[f] >> 2)]);
+      }
       for (int f = 0; f < 4; ++f) {
         const FaceId adj = adj_[4 * std::size_t(c) + f];
         const TetId n = adj >> 2;
@@ -181,6 +197,7 @@ class Kernel {
           if (conflict(n, p, k)) {
             flag_[n] = fl | kInCavity;
             cavity_.push_back(n);
+            __builtin_prefetch(&adj_[4 * std::size_t(n)]);
             continue;
           }
           flag_[n] = fl | kOutside;
@@ -197,6 +214,7 @@ class Kernel {
       }
     }
     stats_.cavity_tets += cavity_.size();
+    stats_.outside_tests += outside_.size();
 
     // Star of p: one tet per boundary face, in the cavity's slots first.
     const std::size_t nb = boundary_.size();
@@ -208,6 +226,7 @@ class Kernel {
         while (stride_ < num_local) stride_ *= 2;
         local_table_.resize(stride_ * stride_);
       }
+      next_tag_stamp();
       // Fast path: number the boundary vertices locally; the new tet with apex face edge x→y
       // (seen from outside that face, apex first) meets the one with y→x: a stride² table
       // indexed by the directed edge, written in one pass and read in a second, no probing.
@@ -236,8 +255,6 @@ class Kernel {
           adj_[4 * std::size_t(b.tet) + g] = local_table_[key];
         }
       }
-      for (const VertexId v : local_vertices_) tag_of(v) = kNone;
-      local_vertices_.clear();
     } else {
       // Large cavity: hash the boundary edges.
       if (4 * nb > table_.size()) resize_table(4 * nb);
@@ -270,7 +287,7 @@ class Kernel {
   std::size_t buffer_bytes() const {
     return cavity_.capacity() * sizeof(TetId) + boundary_.capacity() * sizeof(BoundaryFace) +
            outside_.capacity() * sizeof(TetId) + table_.capacity() * sizeof(EdgeSlot) +
-           local_table_.capacity() * sizeof(FaceId) + local_vertices_.capacity() * sizeof(VertexId) +
+           local_table_.capacity() * sizeof(FaceId) +
            mesh_.vertex_tet.capacity() * sizeof(TetId);
   }
 
@@ -285,7 +302,7 @@ class Kernel {
     const double ad[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]};
     const double bd[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
     const double cd[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
-    const int s = detail::orient3d_filter(ad, bd, cd);
+    const int s = detail::orient3d_filter(ad, bd, cd, bounds_.orient3d);
     if (s != 0) return s;
     ++stats_.exact_orient_calls;
     return to_int(geom::orient3d(a, b, c, p));
@@ -302,7 +319,7 @@ class Kernel {
     const double be[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
     const double ce[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
     const double de[3] = {d[0] - p[0], d[1] - p[1], d[2] - p[2]};
-    const int s = detail::insphere_filter(ae, be, ce, de);
+    const int s = detail::insphere_filter(ae, be, ce, de, bounds_.insphere);
     if (s != 0) return s > 0;
     ++stats_.exact_insphere_calls;
     return geom::insphere_sos(a, b, c, d, p, id_[v[0]], id_[v[1]], id_[v[2]], id_[v[3]],
@@ -354,7 +371,7 @@ class Kernel {
         if (f == entry) continue;
         const auto& fv = kFaceVertex[f];
         // p beyond face f  ⟺  orient3d(face f, p) > 0.
-        int s = detail::orient3d_filter(d[fv[0]], d[fv[1]], d[fv[2]]);
+        int s = detail::orient3d_filter(d[fv[0]], d[fv[1]], d[fv[2]], bounds_.orient3d);
         if (s == 0) {
           ++stats_.exact_orient_calls;
           s = to_int(geom::orient3d(point(v[fv[0]]), point(v[fv[1]]), point(v[fv[2]]), p));
@@ -494,20 +511,30 @@ class Kernel {
     }
   }
 
-  std::uint32_t& tag_of(VertexId v) { return v == kGhost ? ghost_tag_ : mesh_.vertex_tet[v]; }
-
-  /// Local number of boundary vertex v in this insertion, assigned on first sight.
+  /// Local number of boundary vertex v in this insertion, assigned on first sight. A tag is
+  /// (insertion stamp << 8 | local number), so stale tags need no clearing; branch-free, since
+  /// whether a vertex was seen before is a coin toss for the branch predictor.
   std::uint8_t local_id(VertexId v) {
-    std::uint32_t& tag = tag_of(v);
-    if (tag == kNone) {
-      tag = static_cast<std::uint32_t>(local_vertices_.size());
-      local_vertices_.push_back(v);
+    std::uint32_t& tag = tags_[v == kGhost ? ghost_slot_ : v];
+    const std::uint32_t fresh = (tag >> 8) != tag_stamp_;
+    const std::uint32_t id = fresh ? num_local_ : (tag & 0xFFu);
+    tag = tag_stamp_ << 8 | id;
+    num_local_ += fresh;
+    return static_cast<std::uint8_t>(id);
+  }
+
+  /// Start a new local numbering.
+  void next_tag_stamp() {
+    num_local_ = 0;
+    if (++tag_stamp_ == (1u << 24)) {
+      std::fill(mesh_.vertex_tet.begin(), mesh_.vertex_tet.end(), 0u);
+      tag_stamp_ = 1;
     }
-    return static_cast<std::uint8_t>(tag);
   }
 
   const double* x_;
   const VertexId* id_;
+  detail::StaticBounds bounds_;
   TetMesh& mesh_;
   DelaunayStats& stats_;
   VertexId* vert_ = nullptr;
@@ -522,9 +549,11 @@ class Kernel {
   std::vector<EdgeSlot> table_;
   int table_bits_ = 6;
   std::vector<FaceId> local_table_;
-  std::vector<VertexId> local_vertices_;
   std::size_t stride_ = 32;
-  std::uint32_t ghost_tag_ = kNone;
+  std::uint32_t* tags_ = nullptr;
+  std::uint32_t ghost_slot_ = 0;
+  std::uint32_t tag_stamp_ = 0;
+  std::uint32_t num_local_ = 0;
   std::uint32_t stamp_ = 0;
 };
 

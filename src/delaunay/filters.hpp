@@ -4,14 +4,23 @@
 ///
 /// The kernel calls orient3d and insphere tens of times per inserted point; an out-of-line call
 /// per test costs more than the filter itself. These filters evaluate the determinant in doubles
-/// with every coordinate taken relative to the query point p, and compare it with Shewchuk's
-/// a-priori error bound for exactly this evaluation order (Shewchuk 1997, "Adaptive precision
-/// floating-point arithmetic and fast robust geometric predicates", §4.3: the bounds
-/// `o3derrboundA = (7 + 56ε)ε` and `isperrboundA = (16 + 224ε)ε` times the permanent, ε = 2^-53).
-/// When the sign is uncertain the caller goes to the exact predicates of delmesh::geom.
+/// with every coordinate taken relative to the query point p, in two stages:
 ///
-/// The bounds assume no underflow or overflow; a permanent outside [kMinPermanent, kMaxPermanent]
-/// is treated as uncertain, as are NaN and infinity (every comparison with them fails).
+/// 1. Static: one bound for the whole point set (as HXT does; Marot et al. 2018). Every
+///    monomial of the permanent (the determinant's expansion with absolute values) is a product
+///    of one coordinate difference per axis — times a lift ≤ ex²+ey²+ez² for insphere — and
+///    every difference is at most the bounding box extent ex, ey, ez on its axis. So
+///    perm ≤ 6·ex·ey·ez (orient3d, 6 monomials) and perm ≤ 24·ex·ey·ez·(ex²+ey²+ez²) (insphere,
+///    24 monomials); the factor (1 + 2^-40) covers the rounding of the differences and of
+///    evaluating these products.
+/// 2. Semi-static: the permanent itself, as in Shewchuk 1997 ("Adaptive precision
+///    floating-point arithmetic and fast robust geometric predicates", §4.3), with his a-priori
+///    bounds `o3derrboundA = (7 + 56ε)ε` and `isperrboundA = (16 + 224ε)ε` times the
+///    permanent, ε = 2^-53, for exactly this evaluation order.
+///
+/// When neither decides the caller goes to the exact predicates of delmesh::geom. The bounds
+/// assume no underflow or overflow; a permanent below kMinPermanent is treated as uncertain, as
+/// are NaN and infinity (every comparison with them fails).
 
 #include <cmath>
 
@@ -23,15 +32,40 @@ inline constexpr double kInsphereBound = (16.0 + 224.0 * kEps) * kEps;
 /// Below this the rounding of subnormal products is no longer relative: leave it to the exact
 /// stage.
 inline constexpr double kMinPermanent = 0x1p-900;
+inline constexpr double kStaticSlack = 1.0 + 0x1p-40;
+/// A static bound that never decides.
+inline constexpr double kNoStaticBound = 0x1p+1023;
 
-/// Filtered sign of orient3d(a, b, c, p) in delmesh's convention (det[b-a; c-a; p-a]) from the
-/// differences a-p, b-p, c-p. Returns +1 / -1 when certain, 0 when the exact stage must decide.
-inline int orient3d_filter(const double* ad, const double* bd, const double* cd) {
+/// Static error bounds for points whose bounding box has extents ex, ey, ez.
+struct StaticBounds {
+  double orient3d = kNoStaticBound;
+  double insphere = kNoStaticBound;
+};
+inline StaticBounds static_bounds(double ex, double ey, double ez) {
+  StaticBounds b;
+  const double o = ex * ey * ez;
+  const double i = o * (ex * ex + ey * ey + ez * ez);
+  if (o >= kMinPermanent && o < 0x1p+900) b.orient3d = 6.0 * kOrient3dBound * kStaticSlack * o;
+  if (i >= kMinPermanent && i < 0x1p+900) b.insphere = 24.0 * kInsphereBound * kStaticSlack * i;
+  return b;
+}
+
+/// Plain double value of det[a-p; b-p; c-p] = -orient3d(a,b,c,p).
+inline double orient3d_det(const double* ad, const double* bd, const double* cd) {
   const double bc = bd[1] * cd[2] - bd[2] * cd[1];
   const double ca = cd[1] * ad[2] - cd[2] * ad[1];
   const double ab = ad[1] * bd[2] - ad[2] * bd[1];
+  return ad[0] * bc + bd[0] * ca + cd[0] * ab;
+}
+
+/// Filtered sign of orient3d(a, b, c, p) in delmesh's convention (det[b-a; c-a; p-a]) from the
+/// differences a-p, b-p, c-p. Returns +1 / -1 when certain, 0 when the exact stage must decide.
+inline int orient3d_filter(const double* ad, const double* bd, const double* cd,
+                           double static_bound = kNoStaticBound) {
   // det[a-p; b-p; c-p] = -orient3d(a,b,c,p).
-  const double det = ad[0] * bc + bd[0] * ca + cd[0] * ab;
+  const double det = orient3d_det(ad, bd, cd);
+  if (det > static_bound) return -1;
+  if (-det > static_bound) return 1;
   const double perm = (std::fabs(bd[1] * cd[2]) + std::fabs(bd[2] * cd[1])) * std::fabs(ad[0]) +
                       (std::fabs(cd[1] * ad[2]) + std::fabs(cd[2] * ad[1])) * std::fabs(bd[0]) +
                       (std::fabs(ad[1] * bd[2]) + std::fabs(ad[2] * bd[1])) * std::fabs(cd[0]);
@@ -46,7 +80,7 @@ inline int orient3d_filter(const double* ad, const double* bd, const double* cd)
 /// sphere of the positively oriented tet abcd) from the differences a-p ... d-p.
 /// Returns +1 / -1 when certain, 0 when the exact stage must decide.
 inline int insphere_filter(const double* ae, const double* be, const double* ce,
-                           const double* de) {
+                           const double* de, double static_bound = kNoStaticBound) {
   const double aexbey = ae[0] * be[1], bexaey = be[0] * ae[1];
   const double bexcey = be[0] * ce[1], cexbey = ce[0] * be[1];
   const double cexdey = ce[0] * de[1], dexcey = de[0] * ce[1];
@@ -66,6 +100,8 @@ inline int insphere_filter(const double* ae, const double* be, const double* ce,
   // The 4x4 determinant of rows (x, y, z, x²+y²+z²) of a-p ... d-p, expanded along the lift
   // column. It is negative when p is inside the sphere of a positively oriented abcd.
   const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  if (det > static_bound) return -1;
+  if (-det > static_bound) return 1;
 
   const double aez = std::fabs(ae[2]), bez = std::fabs(be[2]);
   const double cez = std::fabs(ce[2]), dez = std::fabs(de[2]);
