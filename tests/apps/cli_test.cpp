@@ -151,6 +151,9 @@ TEST(Cli, UsageErrorsUseCli11Codes) {
   EXPECT_GE(r.code, 100) << r.err;
   r = delmesh(dir, {"frobnicate"});
   EXPECT_GE(r.code, 100) << r.err;
+  EXPECT_NE(r.err.find("not expected: frobnicate"), std::string::npos) << r.err;
+  r = delmesh(dir, {});
+  EXPECT_NE(r.err.find("is required"), std::string::npos) << r.err;
 }
 
 TEST(Cli, MissingFile) {

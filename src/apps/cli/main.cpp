@@ -28,7 +28,9 @@ int main(int argc, char** argv) {
       "delmesh: tetrahedral mesh generation (Delaunay, exact predicates).\n"
       "Run 'delmesh <command> --help' for a command's options."};
   app.set_version_flag("--version", std::string("delmesh ") + DELMESH_VERSION);
-  app.require_subcommand(1);
+  // At most one command; "none" is reported after parsing, so that an unknown word is reported
+  // as such ("not expected: frob") rather than as a missing command.
+  app.require_subcommand(0, 1);
 
   DelaunayCommand del;
   CLI::App* del_cmd = app.add_subcommand(
@@ -66,6 +68,9 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    if (app.get_subcommands().empty()) {
+      throw CLI::RequiredError("A command (delaunay, demo or quality)");
+    }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
