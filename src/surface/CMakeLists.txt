@@ -1,4 +1,7 @@
-# The surface layer sits above `front` in DESIGN.md §2; it links `mesh` (and through it `geom`)
-# until the front layer has a target of its own, then `DEPENDS front` takes its place.
+# The surface layer sits above `front` in DESIGN.md §2 (and through it delaunay, mesh, geom).
 file(GLOB surface_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-delmesh_add_layer(surface SOURCES ${surface_sources} DEPENDS mesh)
+set(surface_depends mesh)
+if(TARGET delmesh_front)
+  list(APPEND surface_depends front)
+endif()
+delmesh_add_layer(surface SOURCES ${surface_sources} DEPENDS ${surface_depends})
