@@ -257,6 +257,14 @@ TEST(Cli, WritesVtuAndTetgenWithoutTemporaries) {
   EXPECT_EQ(field(r.out, "write"), "");
   EXPECT_EQ(dir.entries().size(), 4u);
 
+  // Conversion back and forth keeps the mesh.
+  r = delmesh(dir, {"convert", dir.file("m.vtu"), dir.file("c.ele")});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(delmesh::io::read_mesh(dir.file("c.ele")).tet_vertices,
+            delmesh::io::read_mesh(dir.file("m.vtu")).tet_vertices);
+  std::remove(dir.file("c.node").c_str());
+  std::remove(dir.file("c.ele").c_str());
+
   // The quality report of the written mesh.
   r = delmesh(dir, {"quality", dir.file("m.vtu")});
   EXPECT_EQ(r.code, 0) << r.err;

@@ -31,6 +31,12 @@ struct QualityCommand {
 };
 int run_quality(const QualityCommand& command);
 
+struct ConvertCommand {
+  std::string input;   ///< .node/.ele or .vtu
+  std::string output;  ///< .node/.ele or .vtu
+};
+int run_convert(const ConvertCommand& command);
+
 /// Whether `--algorithm front` is available in this build.
 bool have_front();
 

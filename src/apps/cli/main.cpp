@@ -66,10 +66,17 @@ int main(int argc, char** argv) {
   quality_cmd->add_option("MESH", quality.input, "mesh file")->required();
   quality_cmd->add_flag("--json", quality.json, "print the report as one JSON object");
 
+  ConvertCommand convert;
+  CLI::App* convert_cmd = app.add_subcommand(
+      "convert", "rewrite a tetrahedral mesh in another format (.node/.ele, .vtu)");
+  convert_cmd->add_option("IN", convert.input, "mesh file")->required();
+  convert_cmd->add_option("OUT", convert.output, "output file; its extension picks the format")
+      ->required();
+
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) {
-      throw CLI::RequiredError("A command (delaunay, demo or quality)");
+      throw CLI::RequiredError("A command (delaunay, demo, quality or convert)");
     }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
@@ -82,6 +89,7 @@ int main(int argc, char** argv) {
       return run_demo(demo);
     }
     if (*quality_cmd) return run_quality(quality);
+    if (*convert_cmd) return run_convert(convert);
   } catch (const Failure& f) {
     return fail(f.exit_code, f.message);
   } catch (const delmesh::io::ReadError& e) {
