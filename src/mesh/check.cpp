@@ -272,6 +272,12 @@ void check_topology(const TetMesh& m, std::vector<std::uint8_t>& state, Reporter
 /// Geometry level: real tets positively oriented, ghosts sit on a real tet's face.
 void check_geometry(const TetMesh& m, std::vector<std::uint8_t>& state, Reporter& rep) {
   const std::size_t slots = m.num_tet_slots();
+  for (VertexId v = 0; v < m.num_vertices() && !rep.full(); ++v) {
+    const double* p = m.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      rep.add("coordinates: vertex ", v, " is not finite (", p[0], ", ", p[1], ", ", p[2], ")");
+  }
+  if (rep.count() > 0) return;  // predicates are meaningless on NaN or infinity
   for (TetId t = 0; t < slots && !rep.full(); ++t) {
     if (!(state[t] & kSlotVertsOk)) continue;
     if (m.is_ghost(t)) {
@@ -579,6 +585,11 @@ CheckResult check_point_set_triangulation(const TetMesh& m, std::span<const Vert
   if (!result.ok()) return result;
   Reporter rep(result);
   const std::size_t nv = m.num_vertices();
+  for (const double x : m.coords)
+    if (!std::isfinite(x)) {
+      rep.add("coordinates: the mesh has non-finite coordinates");
+      return result;
+    }
   const std::size_t slots = m.num_tet_slots();
 
   // duplicate_of: maps every point to its first copy, with equal coordinates.

@@ -338,6 +338,77 @@ TEST(Check, ErrorsNameTetsAndVertices) {
   EXPECT_NE(r.errors[0].find("tet 1 (0 2 1 4)"), std::string::npos) << r.errors[0];
 }
 
+TEST(Check, NonFiniteCoordinates) {
+  TetMesh m = one_tet();
+  m.coords[4] = std::nan("");
+  EXPECT_TRUE(check(m, CheckLevel::Topology).ok());
+  EXPECT_ERROR(check(m, CheckLevel::Geometry), "coordinates:");
+  EXPECT_ERROR(check_point_set_triangulation(m, identity(4)), "coordinates:");
+}
+
+TEST(Check, RandomCorruptionsAreFoundWithoutCrashing) {
+  // Random single-entry corruptions of closed meshes. In a mesh closed by ghosts every face is
+  // linked, so any change of a live tet's vertex, of an adjacency entry, of a flag or of the
+  // free list is a topology error; hint changes may be harmless. No input may crash a checker.
+  std::mt19937_64 rng(2024);
+  auto five = kCubeFive;
+  orient_positive(five, cube());
+  const std::vector<TetMesh> bases = {one_tet(), make_mesh(bipyramid(2), kTwoTets),
+                                      make_mesh(bipyramid(0.5), kThreeTets),
+                                      make_mesh(cube(), five)};
+  int detected = 0;
+  for (int iter = 0; iter < 4000; ++iter) {
+    TetMesh m = bases[std::size_t(iter) % bases.size()];
+    const auto slots = static_cast<std::uint32_t>(m.num_tet_slots());
+    const auto nv = static_cast<std::uint32_t>(m.num_vertices());
+    const std::uint32_t specials[] = {kNone, kGhost, 0, nv, 4 * slots, 0x7FFFFFFFu};
+    auto pick = [&](std::uint32_t range) {
+      return rng() % 3 == 0 ? specials[rng() % 6] : std::uint32_t(rng() % (range + 2));
+    };
+    bool must_fail = false;
+    switch (rng() % 6) {
+      case 0: {
+        const std::size_t i = rng() % m.tet_vertices.size();
+        const VertexId old = m.tet_vertices[i];
+        m.tet_vertices[i] = pick(nv);
+        must_fail = m.tet_vertices[i] != old;
+        break;
+      }
+      case 1: {
+        const std::size_t i = rng() % m.tet_adjacent.size();
+        const FaceId old = m.tet_adjacent[i];
+        m.tet_adjacent[i] = pick(4 * slots);
+        must_fail = m.tet_adjacent[i] != old;
+        break;
+      }
+      case 2: {
+        const std::size_t t = rng() % slots;
+        m.tet_flags[t] ^= std::uint8_t(1u << (rng() % 8));
+        must_fail = true;
+        break;
+      }
+      case 3:
+        m.free_tets.push_back(pick(slots));
+        must_fail = true;
+        break;
+      case 4:
+        m.vertex_tet[rng() % nv] = pick(slots);
+        break;
+      default:
+        m.coords[rng() % m.coords.size()] += (rng() % 2 ? 1.0 : -1.0) * double(rng() % 4) / 4;
+        break;
+    }
+    const CheckResult t = check(m, CheckLevel::Topology);
+    if (must_fail) {
+      EXPECT_FALSE(t.ok()) << "iteration " << iter;
+    }
+    detected += t.ok() ? 0 : 1;
+    (void)check(m, CheckLevel::Delaunay);
+    (void)check_point_set_triangulation(m, identity(nv));
+  }
+  EXPECT_GT(detected, 2000);
+}
+
 // ---- point-set checks ------------------------------------------------------------------------
 
 TEST(CheckPointSet, UnusedInteriorPoint) {

@@ -40,7 +40,7 @@ struct CheckResult {
 /// faces and vertex ids involved:
 ///   "size:", "free list:", "flags:", "vertex id:", "repeated vertex:", "adjacency:",
 ///   "asymmetric adjacency:", "face mismatch:", "vertex hint:"            (Topology)
-///   "inverted tet:", "ghost:"                                              (Geometry)
+///   "coordinates:", "inverted tet:", "ghost:"                              (Geometry)
 ///   "not Delaunay:"                                                        (Delaunay)
 CheckResult check(const TetMesh& mesh, CheckLevel level = CheckLevel::Delaunay);
 
@@ -53,11 +53,14 @@ inline constexpr std::size_t kMaxCheckErrors = 20;
 /// equals the convex hull's volume computed independently.
 ///
 /// Runs the Topology level of `check` first (and stops there if it fails); callers wanting the
-/// Geometry and Delaunay levels call `check` as well. Error keys: "duplicate_of:", "open face:",
-/// "empty:", "hull:", "convexity:", "bounding box:", "unused point:", "used duplicate:",
-/// "volume:". The convex hull volume comes from `convex_hull_volume`, an incremental hull that
-/// shares nothing with the Delaunay kernel but the exact orient3d; the two volumes must agree
-/// to a relative 1e-9.
+/// Geometry and Delaunay levels call `check` as well. Error keys: "coordinates:",
+/// "duplicate_of:", "open face:", "empty:", "hull:", "convexity:", "bounding box:",
+/// "unused point:", "used duplicate:", "volume:". The convex hull volume comes from
+/// `convex_hull_volume`, an incremental hull that shares nothing with the Delaunay kernel but
+/// the exact orient3d; the two volumes must agree to a relative 1e-9. Besides the hull's
+/// convexity across every hull edge, its surface must be one connected sphere (V - E + F = 2),
+/// which together with the volume rules out a hull covered twice. O(n log n) (points marked
+/// distinct are sorted to verify they are).
 CheckResult check_point_set_triangulation(const TetMesh& mesh,
                                           std::span<const VertexId> duplicate_of);
 
