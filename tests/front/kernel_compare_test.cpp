@@ -36,7 +36,9 @@ TEST(FrontVsKernel, Lattices) {
 }
 
 TEST(FrontVsKernel, Sphere) {
-  expect_same_as_kernel(test::sphere_points(3000, 1), "sphere");
+  // Every candidate lies on (within rounding of) every Delaunay sphere: no pruning, each face
+  // compares all points exactly, so the front is quadratic here; keep n small.
+  expect_same_as_kernel(test::sphere_points(400, 1), "sphere");
   expect_same_as_kernel(test::exact_sphere_points(325), "exact sphere r^2=325");
 }
 
