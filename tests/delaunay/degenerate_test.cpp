@@ -349,7 +349,12 @@ TEST(DegenerateDelaunay, SharedRboxPointSets) {
     if (dim < 3) {
       EXPECT_THROW(delaunay(p), DegenerateInputError);  // z = 0: all coplanar
     } else {
-      build_and_check(p);
+      // The SoS tetrahedralization is unique: another seed and no spatial sort give it too.
+      const auto reference = canonical_tets(build_and_check(p).mesh);
+      DelaunayOptions other;
+      other.seed = 99;
+      other.spatial_sort = false;
+      EXPECT_TRUE(canonical_tets(build_and_check(p, other).mesh) == reference);
     }
   }
 }
