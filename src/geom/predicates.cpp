@@ -66,6 +66,28 @@ bool exact_differences(const double* p, const double* q, double* out) {
   return exact;
 }
 
+/// insphere of raw coordinates: -det[[p, |p|^2, 1]] over a..e
+///   = sum_r (-1)^(r+1) l_r orient3d(the other four, in order).
+/// Out of line and accumulated in two alternating buffers, so that the exact stage on exact
+/// differences (the common case) does not pay for this path's 120 KB of stack.
+[[gnu::noinline]] Sign insphere_raw(const double* a, const double* b, const double* c,
+                                    const double* d, const double* e) {
+  const double* p[5] = {a, b, c, d, e};
+  static constexpr int kTerm = 12 * 96;
+  Expansion<5 * kTerm> acc[2];
+  int cur = 0;
+  for (int r = 0; r < 5; ++r) {
+    const double* o[4];
+    for (int i = 0, j = 0; i < 5; ++i)
+      if (i != r) o[j++] = p[i];
+    const Expansion<kTerm> t = lift_times_3d(orient3d_raw(o[0], o[1], o[2], o[3]), p[r]);
+    acc[1 - cur].n = expansion::sum_raw(acc[cur].n, acc[cur].c, t.n, t.c, r % 2 == 0,
+                                        acc[1 - cur].c);
+    cur = 1 - cur;
+  }
+  return acc[cur].sign();
+}
+
 }  // namespace
 
 namespace detail {
@@ -122,13 +144,7 @@ Sign insphere_exact(const double* a, const double* b, const double* c, const dou
     const auto ts = lift_times_3d(det3(p, q, r), s);
     return ((tp - tq) + (tr - ts)).sign();
   }
-  // insphere = -det[[p, |p|^2, 1]] over a..e = sum_r (-1)^(r+1) l_r orient3d(others).
-  const auto ta = lift_times_3d(orient3d_raw(b, c, d, e), a);
-  const auto tb = lift_times_3d(orient3d_raw(a, c, d, e), b);
-  const auto tc = lift_times_3d(orient3d_raw(a, b, d, e), c);
-  const auto td = lift_times_3d(orient3d_raw(a, b, c, e), d);
-  const auto te = lift_times_3d(orient3d_raw(a, b, c, d), e);
-  return ((tb - ta) + (td - tc) - te).sign();
+  return insphere_raw(a, b, c, d, e);
 }
 
 }  // namespace detail

@@ -127,6 +127,7 @@ inline constexpr double kIncircleLo = 0x1p-240, kIncircleHi = 0x1p+250;
 inline constexpr double kInsphereLo = 0x1p-192, kInsphereHi = 0x1p+200;
 
 inline double max2(double x, double y) { return x > y ? x : y; }
+inline double min2(double x, double y) { return x < y ? x : y; }
 inline double max3(double x, double y, double z) {
   const double m = x > y ? x : y;
   return m > z ? m : z;
@@ -149,11 +150,13 @@ inline Sign orient2d(const double* a, const double* b, const double* c) {
   const double det = px * qy - py * qx;
   const double mx = detail::max2(std::fabs(px), std::fabs(qx));
   const double my = detail::max2(std::fabs(py), std::fabs(qy));
-  const double lo = mx < my ? mx : my, hi = mx < my ? my : mx;
+  const double lo = detail::min2(mx, my), hi = detail::max2(mx, my);
   if (lo >= detail::kOrient2dLo && hi <= detail::kOrient2dHi) {
     const double bound = detail::kOrient2dBound * mx * my;
-    if (det > bound) return Sign::Positive;
-    if (det < -bound) return Sign::Negative;
+    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
+    // or not) is almost always taken the same way.
+    const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+    if (sign != 0) return static_cast<Sign>(sign);
   }
   return detail::orient2d_exact(a, b, c);
 }
@@ -172,8 +175,10 @@ inline Sign orient3d(const double* a, const double* b, const double* c, const do
   const double lo = detail::min3(mx, my, mz), hi = detail::max3(mx, my, mz);
   if (lo >= detail::kOrient3dLo && hi <= detail::kOrient3dHi) {
     const double bound = detail::kOrient3dBound * mx * my * mz;
-    if (det > bound) return Sign::Positive;
-    if (det < -bound) return Sign::Negative;
+    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
+    // or not) is almost always taken the same way.
+    const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+    if (sign != 0) return static_cast<Sign>(sign);
   }
   return detail::orient3d_exact(a, b, c, d);
 }
@@ -191,11 +196,13 @@ inline Sign incircle(const double* a, const double* b, const double* c, const do
   const double det = (lp * mqr - lq * mpr) + lr * mpq;
   const double mx = detail::max3(std::fabs(px), std::fabs(qx), std::fabs(rx));
   const double my = detail::max3(std::fabs(py), std::fabs(qy), std::fabs(ry));
-  const double lo = mx < my ? mx : my, hi = mx < my ? my : mx;
+  const double lo = detail::min2(mx, my), hi = detail::max2(mx, my);
   if (lo >= detail::kIncircleLo && hi <= detail::kIncircleHi) {
     const double bound = detail::kIncircleBound * mx * my * hi * hi;
-    if (det > bound) return Sign::Positive;
-    if (det < -bound) return Sign::Negative;
+    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
+    // or not) is almost always taken the same way.
+    const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+    if (sign != 0) return static_cast<Sign>(sign);
   }
   return detail::incircle_exact(a, b, c, d);
 }
@@ -225,8 +232,10 @@ inline Sign insphere(const double* a, const double* b, const double* c, const do
   const double lo = detail::min3(mx, my, mz), hi = detail::max3(mx, my, mz);
   if (lo >= detail::kInsphereLo && hi <= detail::kInsphereHi) {
     const double bound = detail::kInsphereBound * mx * my * mz * hi * hi;
-    if (det > bound) return Sign::Positive;
-    if (det < -bound) return Sign::Negative;
+    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
+    // or not) is almost always taken the same way.
+    const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+    if (sign != 0) return static_cast<Sign>(sign);
   }
   return detail::insphere_exact(a, b, c, d, e);
 }
