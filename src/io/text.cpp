@@ -1,5 +1,7 @@
 #include "io/text.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -17,6 +19,12 @@ std::string load_file(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw ReadError(path, 0, std::string("cannot open: ") + std::strerror(errno));
   std::string data;
+  struct stat st {};
+  if (::fstat(::fileno(f.get()), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw ReadError(path, 0, "cannot read: Is a directory");
+    // Regular files: one allocation of the right size.
+    if (S_ISREG(st.st_mode) && st.st_size > 0) data.reserve(static_cast<std::size_t>(st.st_size));
+  }
   char chunk[1 << 16];
   for (;;) {
     std::size_t n = std::fread(chunk, 1, sizeof chunk, f.get());

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -109,6 +110,9 @@ TEST(ReadPoints, MissingFileAndUnknownExtension) {
   std::string missing = dir.file("missing.node");
   std::string m = read_error(missing);
   EXPECT_EQ(m, missing + ": cannot open: No such file or directory");
+  const std::string folder = dir.file("folder.node");
+  std::filesystem::create_directory(folder);
+  EXPECT_EQ(read_error(folder), folder + ": cannot read: Is a directory");
   std::string p = dir.write("a.obj", "v 0 0 0\n");
   m = read_error(p);
   EXPECT_EQ(m.rfind(p + ": unknown point format '.obj'", 0), 0u) << m;
