@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "delmesh/delaunay/delaunay.hpp"
+#include "delmesh/geom/predicates.hpp"
 #include "delmesh/mesh/check.hpp"
 
 namespace delmesh {
@@ -310,6 +312,72 @@ TEST(DegenerateDelaunay, CoplanarPointsThrow) {
     }
     EXPECT_THROW(delaunay(p), DegenerateInputError);
   }
+}
+
+/// Replaces tets t and its neighbour across face f by the three tets around the edge joining
+/// their apexes (a 2-3 flip), when that edge crosses the shared triangle. Returns false if not.
+bool flip23(TetMesh& m, TetId t, int f) {
+  const FaceId across = m.adjacent(t, f);
+  const TetId u = across >> 2;
+  const VertexId d = m.vertex(t, f), e = m.vertex(u, int(across & 3));
+  const VertexId tri[3] = {m.vertex(t, kFaceVertex[f][0]), m.vertex(t, kFaceVertex[f][1]),
+                           m.vertex(t, kFaceVertex[f][2])};
+  Sign side[3];
+  for (int k = 0; k < 3; ++k)
+    side[k] = geom::orient3d(m.point(tri[k]), m.point(tri[(k + 1) % 3]), m.point(d), m.point(e));
+  if (side[0] == Sign::Zero || side[0] != side[1] || side[1] != side[2]) return false;
+  // Outer faces of the pair, unlinked; they are relinked to the new tets by matching vertices.
+  std::vector<FaceId> outer;
+  for (const TetId w : {t, u})
+    for (int g = 0; g < 4; ++g) {
+      const FaceId a = m.adjacent(w, g);
+      if ((a >> 2) == t || (a >> 2) == u) continue;
+      outer.push_back(a);
+      m.tet_adjacent[a] = kNone;
+    }
+  m.delete_tet(t);
+  m.delete_tet(u);
+  std::vector<TetId> fresh;
+  for (int k = 0; k < 3; ++k) {
+    VertexId a = tri[k], b = tri[(k + 1) % 3];
+    if (side[0] == Sign::Negative) std::swap(a, b);
+    fresh.push_back(m.new_tet(a, b, d, e));
+  }
+  std::vector<FaceId> faces = outer;
+  for (const TetId w : fresh)
+    for (FaceId g = 0; g < 4; ++g) faces.push_back(4 * w + g);
+  auto key = [&](FaceId x) {
+    std::array<VertexId, 3> k = {m.vertex(x >> 2, kFaceVertex[x & 3][0]),
+                                 m.vertex(x >> 2, kFaceVertex[x & 3][1]),
+                                 m.vertex(x >> 2, kFaceVertex[x & 3][2])};
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (std::size_t j = i + 1; j < faces.size(); ++j)
+      if (key(faces[i]) == key(faces[j]))
+        m.link(faces[i] >> 2, int(faces[i] & 3), faces[j] >> 2, int(faces[j] & 3));
+  for (const TetId w : fresh)
+    for (int i = 0; i < 4; ++i) m.vertex_tet[m.vertex(w, i)] = w;
+  return true;
+}
+
+TEST(DegenerateDelaunay, CheckerFindsOneFlippedFaceInALargeMesh) {
+  DelaunayResult r = build_and_check(random_cube(20000, 111));
+  TetMesh& m = r.mesh;
+  bool flipped = false;
+  for (TetId t = 0; t < m.num_tet_slots() && !flipped; t += 97) {
+    if (m.is_deleted(t) || m.is_ghost(t)) continue;
+    for (int f = 0; f < 4 && !flipped; ++f)
+      if (!m.is_ghost(m.adjacent(t, f) >> 2)) flipped = flip23(m, t, f);
+  }
+  ASSERT_TRUE(flipped);
+  // Still a valid triangulation of the hull, but no longer Delaunay.
+  EXPECT_TRUE(check(m, CheckLevel::Geometry).ok()) << check(m, CheckLevel::Geometry).message();
+  EXPECT_TRUE(check_point_set_triangulation(m, r.duplicate_of).ok());
+  const CheckResult c = check(m, CheckLevel::Delaunay);
+  ASSERT_FALSE(c.ok());
+  for (const auto& e : c.errors) EXPECT_EQ(e.rfind("not Delaunay:", 0), 0u) << e;
 }
 
 /// A qhull rbox file: line 1 starts with the dimension, line 2 is the count, then coordinates.
