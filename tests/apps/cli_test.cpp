@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -334,6 +335,49 @@ TEST(Cli, AlgorithmFront) {
   EXPECT_EQ(field(front.out, "tetrahedra"), field(insert.out, "tetrahedra"));
   EXPECT_EQ(field(front.out, "hull faces"), field(insert.out, "hull faces"));
   EXPECT_EQ(field(front.out, "valid"), "yes");
+}
+
+/// TetGen as an independent oracle: for random points (general position) the Delaunay
+/// tetrahedralization is unique, so delmesh's tets must be TetGen's, as vertex sets.
+TEST(Cli, SameTetsAsTetgen) {
+  if (std::system("command -v tetgen >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "tetgen not installed (Debian package tetgen)";
+  }
+  TempDir dir;
+  std::uint64_t state = 99;
+  auto uniform = [&state] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  const int n = 3000;
+  std::string node = std::to_string(n) + " 3 0 0\n";
+  for (int i = 0; i < n; ++i) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g\n", i + 1, uniform(), uniform(),
+                  uniform());
+    node += line;
+  }
+  const std::string pts = dir.write("pts.node", node);
+  std::string cmd = "cd ";
+  cmd.append(shell_quote(dir.path().string())).append(" && tetgen -Q pts.node >/dev/null 2>&1");
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  Outcome r = delmesh(dir, {"delaunay", pts, "-o", dir.file("d.ele")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto canonical = [](const delmesh::TetMesh& m) {
+    std::vector<std::array<delmesh::VertexId, 4>> tets;
+    for (delmesh::TetId t = 0; t < m.num_tet_slots(); ++t) {
+      std::array<delmesh::VertexId, 4> v = {m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2),
+                                            m.vertex(t, 3)};
+      std::sort(v.begin(), v.end());
+      tets.push_back(v);
+    }
+    std::sort(tets.begin(), tets.end());
+    return tets;
+  };
+  const auto ours = canonical(delmesh::io::read_mesh(dir.file("d.ele")));
+  const auto theirs = canonical(delmesh::io::read_mesh(dir.file("pts.1.ele")));
+  EXPECT_EQ(ours.size(), theirs.size());
+  EXPECT_TRUE(ours == theirs);
 }
 
 /// What the README's first command runs (`build/delmesh demo -o out`).
