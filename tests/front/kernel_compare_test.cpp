@@ -187,3 +187,46 @@ TEST(FrontVsKernel, StarOfADeletedPoint) {
 
 }  // namespace
 }  // namespace delmesh
+
+namespace delmesh {
+namespace {
+
+TEST(GhostFront, RegionBoundaryAsTrianglesRefillsTheRegion) {
+  const auto xyz = test::uniform_points(3000, 61);
+  const DelaunayResult r = delaunay(xyz);
+  for (std::uint64_t seed = 0; seed < 4; ++seed) {
+    const auto region = test::random_region(r.mesh, 100 + 500 * seed, seed + 70);
+    std::vector<char> in(r.mesh.num_tet_slots(), 0);
+    for (const TetId t : region) in[t] = 1;
+    // Boundary faces, oriented into the region, and the region's vertices.
+    std::vector<VertexId> tris, verts;
+    TetMesh expect_mesh;
+    for (const TetId t : region) {
+      for (int f = 0; f < 4; ++f) {
+        verts.push_back(r.mesh.vertex(t, f));
+        const FaceId A = r.mesh.adjacent(t, f);
+        if (in[A >> 2]) continue;
+        const auto& fv = kFaceVertex[A & 3];
+        for (const int j : fv) tris.push_back(r.mesh.vertex(A >> 2, j));
+      }
+    }
+    TetMesh m;
+    for (VertexId v = 0; v < r.mesh.num_vertices(); ++v) m.add_vertex(r.mesh.point(v));
+    const auto front = ghost_front(m, tris);
+    advance_front(m, front, verts);
+    std::vector<test::Quad> expect;
+    for (const TetId t : region) {
+      test::Quad q{r.mesh.vertex(t, 0), r.mesh.vertex(t, 1), r.mesh.vertex(t, 2),
+                   r.mesh.vertex(t, 3)};
+      std::sort(q.begin(), q.end());
+      expect.push_back(q);
+    }
+    std::sort(expect.begin(), expect.end());
+    EXPECT_EQ(sorted_tets(m), expect) << "seed " << seed;
+    const CheckResult c = check(m, CheckLevel::Delaunay);
+    EXPECT_TRUE(c.ok()) << c.message();
+  }
+}
+
+}  // namespace
+}  // namespace delmesh
