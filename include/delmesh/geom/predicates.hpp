@@ -19,7 +19,11 @@
 ///   insphere(a,b,c,d,e)  > 0  iff e is strictly inside the sphere through a,b,c,d, when
 ///                              orient3d(a,b,c,d) > 0 (the sign flips with that orientation)
 ///
-/// Input range: see docs/predicates.md and `kMaxCoordinate`/`kMinNonzeroCoordinate` below.
+/// Input range: for coordinates that are 0 or of magnitude in [kMinNonzeroCoordinate,
+/// kMaxCoordinate] (check with `coordinate_in_range`), every predicate is exact. Outside it the
+/// filter is still correct when it decides, but the exact stage may underflow or overflow and
+/// return a wrong sign (never undefined behaviour; NaN inputs give Zero or an arbitrary sign).
+/// Derivations in docs/predicates.md.
 ///
 /// The filters are inline so that a caller's loop pays only for the floating-point determinant,
 /// a few absolute values and one comparison; the exact stage (`detail::*_exact`) is out of line.
@@ -32,10 +36,10 @@
 namespace delmesh::geom {
 
 /// Largest coordinate magnitude for which every predicate is exact: 2^200.
-/// Derivation (docs/predicates.md §3): the largest polynomial, insphere, has degree 5 and at most
-/// 120 monomials of magnitude <= 3 (2^(k+1))^5 in the difference form; all partial sums of the
-/// expansions are bounded by the sum of their monomials' magnitudes, which must stay below
-/// 2^1024: 5k + 12 <= 1023 gives k <= 202. 2^200 keeps two bits of margin.
+/// Derivation (docs/predicates.md §3): the largest polynomial, insphere in difference form, has
+/// degree 5 and 72 monomials of magnitude <= (2^(k+1))^5 for |coordinates| <= 2^k; every
+/// expansion component is bounded by the sum of the monomials it represents, which must stay
+/// below 2^1024: 72 * 2^(5k+5) < 2^(5k+12) <= 2^1023 gives k <= 202. 2^200 keeps margin.
 inline constexpr double kMaxCoordinate = 0x1p+200;
 
 /// Smallest non-zero coordinate magnitude for which every predicate is exact: 2^-160.
@@ -52,11 +56,12 @@ constexpr bool coordinate_in_range(double x) {
   return x == 0 || (m >= kMinNonzeroCoordinate && m <= kMaxCoordinate);
 }
 
-Sign orient2d(const double* a, const double* b, const double* c);
-Sign incircle(const double* a, const double* b, const double* c, const double* d);
-Sign orient3d(const double* a, const double* b, const double* c, const double* d);
-Sign insphere(const double* a, const double* b, const double* c, const double* d,
-              const double* e);
+/// The four exact predicates (defined inline below: filter, then the out-of-line exact stage).
+inline Sign orient2d(const double* a, const double* b, const double* c);
+inline Sign incircle(const double* a, const double* b, const double* c, const double* d);
+inline Sign orient3d(const double* a, const double* b, const double* c, const double* d);
+inline Sign insphere(const double* a, const double* b, const double* c, const double* d,
+                     const double* e);
 
 /// Symbolically perturbed variants. Indices must be pairwise distinct; they order the
 /// perturbation. The result equals the exact sign whenever that is non-zero, never is Zero for
