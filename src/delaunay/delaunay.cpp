@@ -32,10 +32,13 @@ namespace delmesh {
 
 namespace {
 
-/// Flag bits used during one insertion; both are cleared before the next one.
-constexpr std::uint8_t kInCavity = kTetMarked;
-/// Tested during this insertion and found not in conflict.
-constexpr std::uint8_t kOutside = 1u << 2;
+/// Marks used during one insertion, kept in the top bit of a vertex id in the tet's own vertex
+/// row (vertex ids stay below 2^31; kGhost, which has that bit, is only ever vertex 3): the row
+/// is loaded anyway to test the tet, so membership costs no access to a separate flag array.
+/// Vertex 0 carries "in the cavity", vertex 1 "tested, not in conflict". Cavity rows are
+/// overwritten by the new tets; the other marks are cleared before the next insertion.
+constexpr VertexId kMark = 0x80000000u;
+constexpr VertexId kIdMask = 0x7FFFFFFFu;
 
 /// For a new tet whose apex (the new point) is at position f, and one of its faces g != f (all of
 /// which contain the apex): the two other vertex positions of face g. Those two vertices form an
@@ -175,7 +178,7 @@ class Kernel {
     cavity_.clear();
     boundary_.clear();
     outside_.clear();
-    flag_[start] |= kInCavity;
+    vert_[4 * std::size_t(start)] |= kMark;
     cavity_.push_back(start);
     for (int f = 0; f < 4; ++f)
       __builtin_prefetch(&vert_[4 * std::size_t(adj_[4 * std::size_t(start) + f] >> 2)]);
@@ -188,26 +191,27 @@ class Kernel {
         const FaceId* na = &adj_[4 * std::size_t(cavity_[i + 1])];
         for (int f = 0; f < 4; ++f) __builtin_prefetch(&vert_[4 * std::size_t(na[f] >> 2)]);
       }
+      const VertexId c0 = cv[0] & kIdMask, c1 = cv[1], c2 = cv[2], c3 = cv[3];
       for (int f = 0; f < 4; ++f) {
         const FaceId adj = adj_[4 * std::size_t(c) + f];
         const TetId n = adj >> 2;
-        const std::uint8_t fl = flag_[n];
-        if (fl & kInCavity) continue;
-        if (!(fl & kOutside)) {
+        VertexId* nv = &vert_[4 * std::size_t(n)];
+        if (nv[0] & kMark) continue;  // in the cavity
+        if (!(nv[1] & kMark)) {
           if (conflict(n, p, k)) {
-            flag_[n] = fl | kInCavity;
+            nv[0] |= kMark;
             cavity_.push_back(n);
             __builtin_prefetch(&adj_[4 * std::size_t(n)]);
             continue;
           }
-          flag_[n] = fl | kOutside;
+          nv[1] |= kMark;
           outside_.push_back(n);
         }
         BoundaryFace& b = boundary_.emplace_back();
-        b.v[0] = cv[0];
-        b.v[1] = cv[1];
-        b.v[2] = cv[2];
-        b.v[3] = cv[3];
+        b.v[0] = c0;
+        b.v[1] = c1;
+        b.v[2] = c2;
+        b.v[3] = c3;
         b.v[f] = k;
         b.outside = adj;
         b.face = static_cast<std::uint32_t>(f);
@@ -235,7 +239,6 @@ class Kernel {
         BoundaryFace& b = boundary_[j];
         b.tet = t;
         std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
-        flag_[t] = 0;
         const int f = static_cast<int>(b.face);
         link(4 * t + b.face, b.outside);
         for (int i = 0; i < 4; ++i)
@@ -263,7 +266,6 @@ class Kernel {
         t = j < cavity_.size() ? cavity_[j] : new_slot();
         const BoundaryFace& b = boundary_[j];
         std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
-        flag_[t] = 0;
         const int f = static_cast<int>(b.face);
         link(4 * t + b.face, b.outside);
         for (int g = 0; g < 4; ++g) {
@@ -279,7 +281,7 @@ class Kernel {
       flag_[cavity_[j]] = kTetDeleted;
       mesh_.free_tets.push_back(cavity_[j]);
     }
-    for (const TetId n : outside_) flag_[n] &= static_cast<std::uint8_t>(~kOutside);
+    for (const TetId n : outside_) vert_[4 * std::size_t(n) + 1] &= kIdMask;
     last_ = t;
   }
 
@@ -337,8 +339,9 @@ class Kernel {
     const int s = orient(point(v[0]), point(v[1]), point(v[2]), p);
     if (s != 0) return s > 0;
     const TetId r = adj_[4 * std::size_t(t) + 3] >> 2;
-    if (flag_[r] & kInCavity) return true;
-    if (flag_[r] & kOutside) return false;
+    const VertexId* rv = &vert_[4 * std::size_t(r)];
+    if (rv[0] & kMark) return true;
+    if (rv[1] & kMark) return false;
     return in_sphere(r, p, k);
   }
 
@@ -415,6 +418,7 @@ class Kernel {
     if (!mesh_.free_tets.empty()) {
       const TetId t = mesh_.free_tets.back();
       mesh_.free_tets.pop_back();
+      flag_[t] = 0;
       return t;
     }
     if (slots_ == mesh_.tet_flags.size()) {
@@ -578,7 +582,7 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
   if (xyz.size() % 3 != 0)
     throw InvalidInputError("delaunay: coordinate count is not a multiple of 3");
   const std::size_t n = xyz.size() / 3;
-  if (n >= kGhost) throw InvalidInputError("delaunay: too many points for 32-bit vertex ids");
+  if (n >= kMark) throw InvalidInputError("delaunay: more than 2^31 - 1 points");
 
   DelaunayResult result;
   DelaunayStats& stats = result.stats;
