@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/geom/predicates.hpp"
 #include "delmesh/io/error.hpp"
 #include "delmesh/io/points.hpp"
 #include "io/text.hpp"
@@ -72,18 +73,25 @@ struct Element {
 
 enum class Encoding { Ascii, LittleEndian, BigEndian };
 
+/// Which element instance is being read; turned into text only for an error message.
+struct Where {
+  const std::string& element;
+  std::uint64_t index;
+  std::string str() const { return element + " " + std::to_string(index); }
+};
+
 /// Reads binary scalars with bounds checks and byte-order conversion.
 class BinaryReader {
  public:
   BinaryReader(const std::string& path, std::string_view data, std::size_t offset, bool swap)
       : path_(path), data_(data), pos_(offset), swap_(swap) {}
 
-  double scalar(Type t, const std::string& what) {
+  double scalar(Type t, const Where& where) {
     std::size_t n = type_size(t);
     if (data_.size() - pos_ < n) {
-      throw ReadError(
-          path_, 0,
-          "unexpected end of file in " + what + " (byte offset " + std::to_string(pos_) + ")");
+      throw ReadError(path_, 0,
+                      "unexpected end of file in " + where.str() + " (byte offset " +
+                          std::to_string(pos_) + ")");
     }
     unsigned char b[8];
     std::memcpy(b, data_.data() + pos_, n);
@@ -112,7 +120,7 @@ class BinaryReader {
     return 0;
   }
 
-  void skip(std::size_t bytes, const std::string& what) {
+  void skip(std::uint64_t bytes, const std::string& what) {
     if (data_.size() - pos_ < bytes) {
       throw ReadError(
           path_, 0,
@@ -338,20 +346,24 @@ std::vector<double> read_ply_points(const std::string& path) {
       double value[3] = {0, 0, 0};
       for (std::size_t p = 0; p < el.properties.size(); ++p) {
         const Property& prop = el.properties[p];
+        const Where where{el.name, i};
         if (prop.is_list) {
-          const std::string what = el.name + " " + std::to_string(i);
-          std::uint64_t n = list_count(in.scalar(prop.count_type, what), path, 0, what);
-          in.skip(n * type_size(prop.type), what);
+          double length = in.scalar(prop.count_type, where);
+          std::uint64_t n = list_count(length, path, 0, where.str());
+          if (n > text.size()) throw ReadError(path, 0, "invalid list length in " + where.str());
+          in.skip(n * type_size(prop.type), where.str());
           continue;
         }
-        double v = in.scalar(prop.type, el.name + " " + std::to_string(i));
+        double v = in.scalar(prop.type, where);
         for (int k = 0; k < 3; ++k) {
           if (is_vertex && axis_property[k] == static_cast<int>(p)) value[k] = v;
         }
       }
       if (is_vertex) {
         for (double v : value) {
-          detail::check_coordinate(v, path, 0, "vertex " + std::to_string(i) + ": ");
+          if (!geom::coordinate_in_range(v)) {
+            detail::check_coordinate(v, path, 0, "vertex " + std::to_string(i) + ": ");
+          }
         }
         xyz.insert(xyz.end(), value, value + 3);
       }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/geom/predicates.hpp"
 #include "delmesh/io/error.hpp"
 #include "delmesh/io/mesh_io.hpp"
 #include "io/mesh_build.hpp"
@@ -280,7 +281,9 @@ TetMesh read_vtu(const std::string& path) {
   }
   mesh.coords = read_array(ctx, points_tag, 3 * nv);
   for (std::size_t i = 0; i < mesh.coords.size(); ++i) {
-    detail::check_coordinate(mesh.coords[i], path, 0, "point " + std::to_string(i / 3) + ": ");
+    if (!geom::coordinate_in_range(mesh.coords[i])) {
+      detail::check_coordinate(mesh.coords[i], path, 0, "point " + std::to_string(i / 3) + ": ");
+    }
   }
   std::vector<double> types = read_array(ctx, types_tag, nc);
   std::vector<double> offsets = read_array(ctx, offsets_tag, nc);
