@@ -333,7 +333,7 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
   std::vector<std::uint8_t> facet_ok(nf, 1);
   std::vector<EdgeUse> edges, local;
   edges.reserve(3 * nf);
-  std::vector<std::uint32_t> loop, all;
+  std::vector<std::uint32_t> loop, all, distinct;
   for (std::uint32_t f = 0; f < nf; ++f) {
     const std::size_t q0 = plc.facet_first_polygon(f), q1 = q0 + plc.facet_num_polygons(f);
     std::size_t good_loops = 0, loops = 0;
@@ -346,7 +346,7 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
     for (std::size_t q = q0; q < q1; ++q) {
       if (plc.polygon(q).size() < 3) continue;  // an isolated point or a segment in the facet
       clean_loop(plc.polygon(q), first, loop);
-      std::vector<std::uint32_t> distinct(loop);
+      distinct.assign(loop.begin(), loop.end());
       std::sort(distinct.begin(), distinct.end());
       distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
       const bool few = distinct.size() < 3;

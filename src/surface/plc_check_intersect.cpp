@@ -193,7 +193,14 @@ class AabbTree {
       nodes_.emplace_back();
       build(0, 0, static_cast<std::uint32_t>(boxes.size()));
     }
+    sorted_.resize(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i) sorted_[i] = boxes[order_[i]];
   }
+
+  /// Triangles in leaf order (spatially coherent): querying in this order keeps the tree's
+  /// upper levels and the leaf boxes in cache.
+  const std::vector<std::uint32_t>& order() const { return order_; }
+  const Box& sorted_box(std::size_t k) const { return sorted_[k]; }
 
   /// Calls visit(j) for every triangle j whose box overlaps `q`.
   template <class F>
@@ -207,7 +214,7 @@ class AabbTree {
       if (!overlap(n.box, q)) continue;
       if (n.count > 0) {
         for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
-          if (overlap(boxes_[order_[i]], q)) visit(order_[i]);
+          if (overlap(sorted_[i], q)) visit(order_[i]);
       } else {
         stack[top++] = n.first;
         stack[top++] = n.first + 1;
@@ -261,6 +268,7 @@ class AabbTree {
 
   const std::vector<Box>& boxes_;
   std::vector<std::uint32_t> order_;
+  std::vector<Box> sorted_;  ///< boxes_[order_[k]], contiguous per leaf
   std::vector<std::array<double, 3>> centers_;
   std::vector<Node> nodes_;
 };
@@ -287,8 +295,9 @@ std::size_t find_intersecting_triangles(
   }
   AabbTree tree(boxes);
   std::size_t tested = 0;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    tree.query(boxes[i], [&](std::uint32_t j) {
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = tree.order()[k];
+    tree.query(tree.sorted_box(k), [&](std::uint32_t j) {
       if (j <= i || group[i] == group[j]) return;
       ++tested;
       if (triangles_intersect_improperly(points, &triangles[3 * std::size_t(i)],
