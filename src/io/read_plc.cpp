@@ -1,8 +1,10 @@
 /// Boundary-description dispatch by file extension.
 
 #include <string>
+#include <vector>
 
 #include "delmesh/io/read_plc.hpp"
+#include "delmesh/io/points.hpp"
 #include "io/text.hpp"
 
 namespace delmesh::io {
@@ -32,6 +34,11 @@ Plc read_plc(const std::string& path) {
     case PlcFormat::Medit: return read_medit(path);
   }
   throw ReadError(path, 0, "unknown boundary format");
+}
+
+void read_extra_points(const std::string& node_path, Plc& plc) {
+  const std::vector<double> pts = read_node_points(node_path);
+  plc.extra_points.insert(plc.extra_points.end(), pts.begin(), pts.end());
 }
 
 }  // namespace delmesh::io

@@ -468,6 +468,14 @@ TEST(PlcReadMedit, CaseInsensitiveAndErrors) {
   EXPECT_NE(e.find("bad3.mesh:2: unknown or unsupported Medit keyword 'Foo'"), std::string::npos) << e;
 }
 
+TEST(PlcReadPlc, ExtraPointsFromNodeFile) {
+  Plc plc;
+  read_extra_points(write_file("extra.a.node", "2 3 0 0\n1 0.5 0.5 0.5\n2 0.25 0.5 0.5\n"), plc);
+  ASSERT_EQ(plc.num_extra_points(), 2u);
+  EXPECT_EQ(plc.extra_points[3], 0.25);
+  EXPECT_THROW(read_extra_points(write_file("bad.a.node", "1 3 0 0\n1 0 0\n"), plc), ReadError);
+}
+
 TEST(PlcReadPlc, UnknownExtension) {
   std::string e = read_error(write_file("x.abc", ""));
   EXPECT_NE(e.find("unknown boundary format .abc"), std::string::npos) << e;

@@ -50,4 +50,8 @@ Plc read_obj(const std::string& path);
 /// Keywords are case-insensitive.
 Plc read_medit(const std::string& path);
 
+/// Appends the points of a TetGen .node file to plc.extra_points: points the mesh must contain
+/// in addition to the boundary's (TetGen's -i switch, conventionally `<base>.a.node`).
+void read_extra_points(const std::string& node_path, Plc& plc);
+
 }  // namespace delmesh::io
