@@ -75,6 +75,7 @@ void append_plc(Plc& plc, const Plc& other, int facet_marker_offset) {
       plc.point_markers.insert(plc.point_markers.end(), other.point_markers.begin(),
                                other.point_markers.end());
   }
+  if (plc.num_points() == 0) plc.num_point_attributes = other.num_point_attributes;
   if (plc.num_point_attributes == other.num_point_attributes) {
     plc.point_attributes.insert(plc.point_attributes.end(), other.point_attributes.begin(),
                                 other.point_attributes.end());

@@ -327,3 +327,20 @@ TEST(PlcCheck, HundredThousandTrianglesInAboutASecond) {
   r = check_plc(plc);
   EXPECT_GT(r.count(K::IntersectingFacets), 0u);
 }
+
+TEST(PlcCheck, PolygonsOfOneFacetSharingAnEdgeAreInterior) {
+  // The cube's bottom face given as one facet of two polygons that share the edge 0-3, plus a
+  // segment and an isolated point inside that facet.
+  Plc plc = cube_quads();
+  const std::uint32_t mid = plc.add_point(0.5, 0.25, 0);
+  Plc split;
+  split.points = plc.points;
+  split.begin_facet(1);
+  split.add_polygon({0, 2, 3});
+  split.add_polygon({0, 3, 1});
+  split.add_polygon({0, mid});
+  split.add_polygon({mid});
+  for (std::size_t f = 1; f < 6; ++f) split.add_facet(plc.polygon(f), plc.facet_markers[f]);
+  PlcCheckReport r = check_plc(split);
+  EXPECT_TRUE(r.problems.empty()) << dump(r);
+}
