@@ -3,14 +3,21 @@
 /// Pellerin, Remacle 2018, "One machine, one minute, three billion tetrahedra"):
 /// BRIO + Hilbert insertion order, visibility walk from the last created tet, cavity by BFS over
 /// the tets in conflict, retriangulation as the star of the new point reusing the cavity's slots,
-/// adjacency of the new tets rebuilt through a small hash table on cavity boundary edges.
+/// adjacency of the new tets rebuilt locally: the boundary vertices get small local numbers and
+/// a stride² table indexed by directed boundary edge pairs the new tets (a hash table on edges
+/// for the rare huge cavity).
 ///
 /// Inside the kernel the vertices are numbered along the Hilbert curve (internal id k = k-th
 /// distinct point on the curve, whatever its BRIO round) with a private copy of their
 /// coordinates in that order, so that the points touched by one insertion sit close together in
-/// memory. Simulation of Simplicity always receives the input indices, so
-/// the tie-breaking (and hence the result) does not depend on the insertion order. The tets are
-/// renumbered to input indices at the end.
+/// memory. Simulation of Simplicity always receives the input indices, so the tie-breaking (and
+/// hence the result) does not depend on the insertion order. The tets are renumbered to input
+/// indices at the end.
+///
+/// Memory (per tet at the peak, ~39 bytes for uniform points): 16 vertex ids + 16 adjacency +
+/// 1 flag byte per slot, slots reserved once for 6.85 tets per point; per point 24 bytes of
+/// curve-ordered coordinates, 4 + 4 for the curve order and the insertion sequence, 4 for
+/// duplicate_of and 4 for the vertex hints (which double as local-numbering tags).
 
 #include "delmesh/delaunay/delaunay.hpp"
 
@@ -119,7 +126,7 @@ void advise_huge_pages([[maybe_unused]] void* p, [[maybe_unused]] std::size_t by
 class Kernel {
  public:
   Kernel(const double* coords, const VertexId* input_id, std::size_t num_points, TetMesh& mesh,
-         std::uint64_t seed, DelaunayStats& stats)
+         const DelaunayOptions& options, DelaunayStats& stats)
       : x_(coords), id_(input_id), mesh_(mesh), stats_(stats) {
     double lo[3] = {coords[0], coords[1], coords[2]}, hi[3] = {lo[0], lo[1], lo[2]};
     for (std::size_t i = 0; i < num_points; ++i)
@@ -128,10 +135,13 @@ class Kernel {
         hi[k] = std::max(hi[k], coords[3 * i + k]);
       }
     bounds_ = detail::static_bounds(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    const std::uint64_t seed = options.seed;
     rng_ = static_cast<std::uint32_t>(seed ^ (seed >> 32)) | 1u;
-    // Expected tets per point for uniform points is 24π²/35 ≈ 6.77 (Dwyer 1991) minus a boundary
-    // deficit, plus the hull's ghosts; reserving once keeps the peak footprint predictable.
-    const std::size_t est = static_cast<std::size_t>(6.85 * double(num_points)) + 256;
+    // Expected tets per point of a Poisson point process is 24π²/35 ≈ 6.77; a bounded sample has
+    // a small boundary deficit, plus the hull's ghosts. Reserving once keeps the peak footprint
+    // predictable (growth beyond is by a quarter, never by doubling).
+    const double per_point = std::clamp(options.reserve_tets_per_point, 0.0, 64.0);
+    const std::size_t est = static_cast<std::size_t>(per_point * double(num_points)) + 256;
     mesh_.tet_vertices.reserve(4 * est);
     mesh_.tet_adjacent.reserve(4 * est);
     mesh_.tet_flags.reserve(est);
@@ -423,17 +433,17 @@ class Kernel {
     }
     if (slots_ == mesh_.tet_flags.size()) {
       const std::size_t cap = mesh_.tet_flags.capacity();
-      std::size_t want = slots_ + std::max<std::size_t>(4096, slots_ / 64);
-      if (want > cap) {
-        const std::size_t grown = std::max(want, cap + cap / 4);
+      const std::size_t chunk = std::max<std::size_t>(4096, slots_ / 64);
+      std::size_t want = std::min(slots_ + chunk, cap);
+      if (want == slots_) {  // the reservation is used up
+        const std::size_t grown = cap + std::max(chunk, cap / 4);
         mesh_.tet_vertices.reserve(4 * grown);
         mesh_.tet_adjacent.reserve(4 * grown);
         mesh_.tet_flags.reserve(grown);
         advise_huge_pages(mesh_.tet_vertices.data(), 4 * grown * sizeof(VertexId));
         advise_huge_pages(mesh_.tet_adjacent.data(), 4 * grown * sizeof(FaceId));
         advise_huge_pages(mesh_.tet_flags.data(), grown);
-      } else {
-        want = std::min(std::max(want, slots_ + 1), cap);
+        want = slots_ + chunk;
       }
       mesh_.tet_vertices.resize(4 * want);
       mesh_.tet_adjacent.resize(4 * want);
@@ -620,7 +630,7 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
 
   TetMesh& mesh = result.mesh;
   {
-    Kernel kernel(coords.data(), order.data(), m, mesh, options.seed, stats);
+    Kernel kernel(coords.data(), order.data(), m, mesh, options, stats);
     kernel.initial_tet(sequence.data());
     constexpr std::size_t kProgressEvery = std::size_t{1} << 16;
     for (std::size_t k = 4; k < m; ++k) {

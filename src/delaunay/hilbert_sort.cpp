@@ -122,8 +122,9 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
       hi[k] = std::max(hi[k], v);
     }
   const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-  constexpr std::uint32_t kMaxCell = (1u << kHilbertBits) - 1;
-  const double scale = extent > 0 ? kMaxCell / extent : 0.0;
+  const int bits = std::clamp((static_cast<int>(std::bit_width(n)) + 2) / 3 + 6, 10, kHilbertBits);
+  const std::uint32_t max_cell = (1u << bits) - 1;
+  const double scale = extent > 0 ? max_cell / extent : 0.0;
 
   std::vector<KeyIndex> keys(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -131,9 +132,9 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
     std::uint32_t q[3];
     for (int k = 0; k < 3; ++k) {
       const double c = std::floor((p[k] - lo[k]) * scale);
-      q[k] = c <= 0 ? 0u : (c >= kMaxCell ? kMaxCell : static_cast<std::uint32_t>(c));
+      q[k] = c <= 0 ? 0u : (c >= max_cell ? max_cell : static_cast<std::uint32_t>(c));
     }
-    keys[i] = {hilbert_index_3d(q[0], q[1], q[2], kHilbertBits), static_cast<std::uint32_t>(i)};
+    keys[i] = {hilbert_index_3d(q[0], q[1], q[2], bits), static_cast<std::uint32_t>(i)};
   }
   radix_sort(keys);
 

@@ -148,6 +148,17 @@ TEST_P(DelaunayRandom, Uniform) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, DelaunayRandom, ::testing::Values(10, 100, 1000, 10000, 100000));
 
+TEST(DelaunayKernel, GrowsBeyondTheReservation) {
+  const std::vector<double> xyz = uniform_points(20000, 4);
+  DelaunayOptions o;
+  const DelaunayResult a = delaunay(xyz, o);
+  o.reserve_tets_per_point = 0.5;  // forces several growth steps
+  const DelaunayResult b = delaunay(xyz, o);
+  expect_valid(b);
+  EXPECT_EQ(a.mesh.tet_vertices, b.mesh.tet_vertices);
+  EXPECT_EQ(a.mesh.tet_adjacent, b.mesh.tet_adjacent);
+}
+
 TEST(DelaunayKernel, ClusteredGaussian) {
   std::mt19937_64 rng(99);
   std::normal_distribution<double> g(0.0, 0.01);

@@ -19,6 +19,10 @@ struct DelaunayOptions {
   bool spatial_sort = true;
   /// Seed of the randomisation (BRIO rounds, walk face order); equal seeds give equal meshes.
   std::uint64_t seed = 0x5eed;
+  /// Tet slots reserved up front per distinct point. Uniform points need about 6.77 (plus the
+  /// hull's ghosts); fewer are fine for flat or spherical sets. Beyond the reservation the arrays
+  /// grow by a quarter at a time, which briefly holds both copies (a higher peak).
+  double reserve_tets_per_point = 6.85;
   /// Called with (points inserted, total) now and then during long runs; may be empty.
   std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -13,8 +13,10 @@
 
 namespace delmesh {
 
-/// Bits per axis of the grid the points are quantised to (the bounding box's longest side is
-/// split into 2^kHilbertBits cells, so cells are cubes and the curve stays isotropic).
+/// Most bits per axis of the grid the points are quantised to (the bounding box's longest side
+/// is split into 2^bits cells, so cells are cubes and the curve stays isotropic). Fewer are used
+/// for fewer points: about 2^6 cells per axis more than the cube root of the point count, which
+/// separates all but strongly clustered points and shortens the key (fewer radix passes).
 inline constexpr int kHilbertBits = 19;
 
 /// Index of grid point (x,y,z), each < 2^bits, along the 3D Hilbert curve of order `bits`
