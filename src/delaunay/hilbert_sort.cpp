@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "delmesh/delaunay/delaunay.hpp"
+#include "delmesh/geom/predicates.hpp"
 
 namespace delmesh {
 
@@ -117,7 +118,11 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
   for (std::size_t i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) {
       const double v = xyz[3 * i + k];
-      if (!std::isfinite(v)) throw InvalidInputError("delaunay: non-finite coordinate");
+      if (!geom::coordinate_in_range(v)) {
+        throw InvalidInputError(std::isfinite(v)
+                                    ? "delaunay: coordinate outside the exact range of the predicates"
+                                    : "delaunay: non-finite coordinate");
+      }
       lo[k] = std::min(lo[k], v);
       hi[k] = std::max(hi[k], v);
     }

@@ -234,6 +234,12 @@ TEST(DelaunayKernel, InvalidInputThrows) {
   EXPECT_THROW(delaunay(xyz), InvalidInputError);
   xyz[7] = std::numeric_limits<double>::infinity();
   EXPECT_THROW(delaunay(xyz), InvalidInputError);
+  xyz[7] = 1e300;  // finite, but beyond the predicates' exact range
+  EXPECT_THROW(delaunay(xyz), InvalidInputError);
+  xyz[7] = 1e-300;
+  EXPECT_THROW(delaunay(xyz), InvalidInputError);
+  xyz[7] = 0.0;
+  expect_valid(delaunay(xyz));
 }
 
 TEST(DelaunayKernel, SeedDeterminismAndUniqueness) {

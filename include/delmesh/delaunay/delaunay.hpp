@@ -45,7 +45,8 @@ struct DelaunayStats {
   std::size_t outside_tests = 0;   ///< tets tested and found not in conflict, over all insertions
 };
 
-/// Raised for input that is not a point set (non-finite coordinates, size not a multiple of 3).
+/// Raised for input that is not a point set (non-finite coordinates, size not a multiple of 3)
+/// or that the exact predicates cannot handle (a coordinate outside geom::coordinate_in_range).
 class InvalidInputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -69,7 +70,7 @@ class DegenerateInputError : public std::runtime_error {
 /// Delaunay tetrahedralization of `xyz` (3 doubles per point). Ties (cospherical points) are
 /// broken by Simulation of Simplicity ordered by point index, so the result is unique.
 /// Throws DegenerateInputError when there is no tetrahedron to build, InvalidInputError for
-/// non-finite coordinates or a size that is not a multiple of 3.
+/// non-finite or out-of-range coordinates or a size that is not a multiple of 3.
 DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& options = {});
 
 }  // namespace delmesh

@@ -42,7 +42,8 @@ struct SpatialOrder {
 /// input order. Keeping the whole curve order in `order` lets a caller store the points in that
 /// order, so points near in space are near in memory whatever their round. Cost: one
 /// bounding-box pass, an LSD radix sort and a counting sort by round.
-/// Throws InvalidInputError (delaunay.hpp) on non-finite coordinates.
+/// Throws InvalidInputError (delaunay.hpp) on non-finite coordinates and on coordinates outside
+/// the range where the predicates are exact (geom::coordinate_in_range).
 SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
                                 bool spatial_sort = true);
 
