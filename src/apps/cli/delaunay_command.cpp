@@ -1,6 +1,7 @@
 /// `delmesh delaunay POINTS [-o OUT] [--json] [--algorithm insert|front] [--check]`.
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
