@@ -110,6 +110,38 @@ inline int scale_raw(int ne, const double* e, double b, double* h) {
   return n;
 }
 
+/// Shewchuk's COMPRESS (§2.8): the same value in as few components as the two sweeps find (the
+/// largest component then approximates the value to within its ulp), nonoverlapping, increasing.
+/// h must hold ne components and must not alias e. Returns the length.
+inline int compress_raw(int ne, const double* e, double* h) {
+  if (ne == 0) return 0;
+  // Downward sweep: accumulate from the largest component, emitting where a sum is inexact.
+  int bottom = ne - 1;
+  double q = e[ne - 1];
+  for (int i = ne - 2; i >= 0; --i) {
+    double sum, err;
+    fast_two_sum(q, e[i], sum, err);
+    if (err != 0) {
+      h[bottom--] = sum;
+      q = err;
+    } else {
+      q = sum;
+    }
+  }
+  h[bottom] = q;
+  // Upward sweep over h[bottom..ne-1], writing the result to the front of h.
+  int top = 0;
+  q = h[bottom];
+  for (int i = bottom + 1; i < ne; ++i) {
+    double sum, err;
+    fast_two_sum(h[i], q, sum, err);
+    if (err != 0) h[top++] = err;
+    q = sum;
+  }
+  if (q != 0) h[top++] = q;
+  return top;
+}
+
 /// The exact product a b as an expansion of at most two components.
 inline Expansion<2> product(double a, double b) {
   Expansion<2> r;
@@ -149,6 +181,28 @@ Expansion<2 * A> operator*(const Expansion<A>& e, double b) {
   Expansion<2 * A> h;
   h.n = scale_raw(e.n, e.c, b, h.c);
   return h;
+}
+
+/// The same value with fewer components (COMPRESS).
+template <int A>
+Expansion<A> compress(const Expansion<A>& e) {
+  Expansion<A> h;
+  h.n = compress_raw(e.n, e.c, h.c);
+  return h;
+}
+
+/// e f, exactly: the sum over the components of f of e scaled by each.
+template <int A, int B>
+Expansion<2 * A * B> operator*(const Expansion<A>& e, const Expansion<B>& f) {
+  Expansion<2 * A * B> acc[2];
+  int cur = 0;
+  double t[2 * A];
+  for (int k = 0; k < f.n; ++k) {
+    const int nt = scale_raw(e.n, e.c, f.c[k], t);
+    acc[1 - cur].n = sum_raw(acc[cur].n, acc[cur].c, nt, t, false, acc[1 - cur].c);
+    cur = 1 - cur;
+  }
+  return acc[cur];
 }
 
 /// a b - c d, exactly.

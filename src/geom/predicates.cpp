@@ -66,22 +66,54 @@ bool exact_differences(const double* p, const double* q, double* out) {
   return exact;
 }
 
+/// |p|^2 exactly, compressed.
+template <int Dim>
+Expansion<2 * Dim> lift_of(const double* p) {
+  if constexpr (Dim == 2) {
+    return expansion::compress(product(p[0], p[0]) + product(p[1], p[1]));
+  } else {
+    return expansion::compress((product(p[0], p[0]) + product(p[1], p[1])) + product(p[2], p[2]));
+  }
+}
+
 /// insphere of raw coordinates: -det[[p, |p|^2, 1]] over a..e
 ///   = sum_r (-1)^(r+1) l_r orient3d(the other four, in order).
-/// Out of line and accumulated in two alternating buffers, so that the exact stage on exact
-/// differences (the common case) does not pay for this path's 120 KB of stack.
+/// Each orient3d and each lift is compressed before their product (which keeps the products short:
+/// a few components each instead of up to 96 and 6), and the terms are accumulated in two
+/// alternating buffers. Out of line, so that the exact stage on exact differences (the common
+/// case) does not pay for this path's stack.
 [[gnu::noinline]] Sign insphere_raw(const double* a, const double* b, const double* c,
                                     const double* d, const double* e) {
   const double* p[5] = {a, b, c, d, e};
-  static constexpr int kTerm = 12 * 96;
+  static constexpr int kTerm = 2 * 96 * 6;
   Expansion<5 * kTerm> acc[2];
   int cur = 0;
   for (int r = 0; r < 5; ++r) {
     const double* o[4];
     for (int i = 0, j = 0; i < 5; ++i)
       if (i != r) o[j++] = p[i];
-    const Expansion<kTerm> t = lift_times_3d(orient3d_raw(o[0], o[1], o[2], o[3]), p[r]);
+    const Expansion<96> o3 = expansion::compress(orient3d_raw(o[0], o[1], o[2], o[3]));
+    const Expansion<kTerm> t = o3 * lift_of<3>(p[r]);
     acc[1 - cur].n = expansion::sum_raw(acc[cur].n, acc[cur].c, t.n, t.c, r % 2 == 0,
+                                        acc[1 - cur].c);
+    cur = 1 - cur;
+  }
+  return acc[cur].sign();
+}
+
+/// incircle of raw coordinates: det[[p, |p|^2, 1]] over a..d = sum_r (-1)^r l_r orient2d(others).
+Sign incircle_raw(const double* a, const double* b, const double* c, const double* d) {
+  const double* p[4] = {a, b, c, d};
+  static constexpr int kTerm = 2 * 12 * 4;
+  Expansion<4 * kTerm> acc[2];
+  int cur = 0;
+  for (int r = 0; r < 4; ++r) {
+    const double* o[3];
+    for (int i = 0, j = 0; i < 4; ++i)
+      if (i != r) o[j++] = p[i];
+    const Expansion<12> o2 = expansion::compress(orient2d_raw(o[0], o[1], o[2]));
+    const Expansion<kTerm> t = o2 * lift_of<2>(p[r]);
+    acc[1 - cur].n = expansion::sum_raw(acc[cur].n, acc[cur].c, t.n, t.c, r % 2 == 1,
                                         acc[1 - cur].c);
     cur = 1 - cur;
   }
@@ -121,12 +153,7 @@ Sign incircle_exact(const double* a, const double* b, const double* c, const dou
     const Expansion<4> mpq = two_by_two(p[0], q[1], p[1], q[0]);
     return ((lift_times_2d(mqr, p) - lift_times_2d(mpr, q)) + lift_times_2d(mpq, r)).sign();
   }
-  // det[[p, |p|^2, 1]] over a,b,c,d = sum_r (-1)^r l_r orient2d(others).
-  const auto ta = lift_times_2d(orient2d_raw(b, c, d), a);
-  const auto tb = lift_times_2d(orient2d_raw(a, c, d), b);
-  const auto tc = lift_times_2d(orient2d_raw(a, b, d), c);
-  const auto td = lift_times_2d(orient2d_raw(a, b, c), d);
-  return ((ta - tb) + (tc - td)).sign();
+  return incircle_raw(a, b, c, d);
 }
 
 Sign insphere_exact(const double* a, const double* b, const double* c, const double* d,
