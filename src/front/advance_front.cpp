@@ -434,10 +434,23 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
   };
 
   // First the bucket nearest the query point, reached by a plain descent: its candidate gives
-  // a small sphere before the pruned traversal starts.
-  std::uint32_t first_leaf = 0;
-  while (!nodes[first_leaf].is_leaf()) {
-    const PointOctree::Node& nd = nodes[first_leaf];
+  // a small sphere before the pruned traversal starts. The descent records the cells of the
+  // nodes on the path (children split their parent's cell at `mid`; a point on a split plane
+  // goes to the upper side), so the traversal can start at the deepest node whose cell holds
+  // the whole sphere: every point inside the sphere is in that node's subtree.
+  struct PathEntry {
+    std::uint32_t node;
+    double lo[3], hi[3];
+  };
+  PathEntry path[PointOctree::kMaxDepth + 2];
+  int depth = 0;
+  path[0].node = 0;
+  for (int k = 0; k < 3; ++k) {
+    path[0].lo[k] = -kInf;
+    path[0].hi[k] = kInf;
+  }
+  while (!nodes[path[depth].node].is_leaf()) {
+    const PointOctree::Node& nd = nodes[path[depth].node];
     const int o = octant_of_q(nd);
     int oc = o;
     for (const int k : kVisitOrder)
@@ -445,13 +458,35 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
         oc = o ^ k;
         break;
       }
-    first_leaf = nd.child(oc);
+    PathEntry& e = path[depth + 1];
+    e.node = nd.child(oc);
+    for (int k = 0; k < 3; ++k) {
+      e.lo[k] = (oc >> k & 1) ? double(nd.mid[k]) : path[depth].lo[k];
+      e.hi[k] = (oc >> k & 1) ? path[depth].hi[k] : double(nd.mid[k]);
+    }
+    ++depth;
   }
+  const std::uint32_t first_leaf = path[depth].node;
   ++st_.nodes_visited;
   scan_leaf(nodes[first_leaf]);
 
+  int start = 0;
+  if (best != kNone && R2 < kInf) {
+    const double r = std::sqrt(R2);
+    for (int d = depth; d > 0; --d) {
+      const PathEntry& e = path[d];
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) inside = inside && e.lo[k] < C[k] - r && C[k] + r < e.hi[k];
+      if (inside) {
+        start = d;
+        break;
+      }
+    }
+  }
+  if (start == depth) return best;  // the sphere lies in the first bucket's cell
+
   stack_.clear();
-  stack_.push_back(0);
+  stack_.push_back(path[start].node);
   while (!stack_.empty()) {
     const PointOctree::Node& nd = nodes[stack_.back()];
     const std::uint32_t id = stack_.back();
@@ -465,9 +500,20 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
     }
     ++st_.nodes_visited;
     const int o = octant_of_q(nd);
+    // Octants the sphere's bounding box reaches, from the split point alone (children's cells
+    // are the octants, so the other children cannot hold a point of the sphere).
+    unsigned reach = nd.mask;
+    if (R2 < kInf) {
+      const double r = std::sqrt(R2);
+      for (int k = 0; k < 3; ++k) {
+        const double m = nd.mid[k];
+        if (C[k] + r < m) reach &= k == 0 ? 0x55u : k == 1 ? 0x33u : 0x0Fu;  // lower side only
+        if (C[k] - r > m) reach &= k == 0 ? 0xAAu : k == 1 ? 0xCCu : 0xF0u;  // upper side only
+      }
+    }
     for (int j = 7; j >= 0; --j) {
       const int oc = o ^ kVisitOrder[j];
-      if (!(nd.mask & (1u << oc))) continue;
+      if (!(reach & (1u << oc))) continue;
       const std::uint32_t child = nd.child(oc);
       if (may_hold(child)) stack_.push_back(child);
     }

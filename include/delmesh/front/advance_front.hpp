@@ -40,8 +40,8 @@ namespace delmesh {
 
 struct FrontOptions {
   /// Maximum number of points in an octree bucket (leaf). Small buckets prune finely but deepen
-  /// the tree; 8..32 is a good range. Must be >= 1.
-  std::size_t bucket_size = 12;
+  /// the tree; 16..64 is a good range (32 measured best on uniform points). Must be >= 1.
+  std::size_t bucket_size = 32;
   /// Order of the face queue; every order gives the same tetrahedra.
   /// - Sweep (default): faces are bucketed by their centroid along the longest axis of the
   ///   points' box and taken lowest slab first, last in first out within a slab. The front
