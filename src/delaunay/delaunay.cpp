@@ -180,7 +180,9 @@ class Kernel {
     last_ = t0;
   }
 
-  void insert(VertexId k) {
+  /// Insert internal vertex k; `next` (or kNone) is the vertex inserted after it, towards which
+  /// the next walk will start.
+  void insert(VertexId k, VertexId next) {
     const double* p = point(k);
     const TetId start = locate(last_, p);
 
@@ -274,7 +276,8 @@ class Kernel {
       next_stamp();
       for (std::size_t j = 0; j < nb; ++j) {
         t = j < cavity_.size() ? cavity_[j] : new_slot();
-        const BoundaryFace& b = boundary_[j];
+        BoundaryFace& b = boundary_[j];
+        b.tet = t;
         std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
         const int f = static_cast<int>(b.face);
         link(4 * t + b.face, b.outside);
@@ -293,6 +296,38 @@ class Kernel {
     }
     for (const TetId n : outside_) vert_[4 * std::size_t(n) + 1] &= kIdMask;
     last_ = t;
+    if (next != kNone) last_ = facing(next);
+  }
+
+  /// The new tet the walk to q (the next point) starts from: the one whose boundary face
+  /// (opposite the new point) has its centroid nearest to q, ghost faces excluded, so that the
+  /// walk leaves the new point's star on q's side. This halves the walk (about 4 tets per point
+  /// instead of 7.7 from an arbitrary new tet, uniform points); the data are in cache.
+  TetId facing(VertexId q_id) const {
+    const double* q = point(q_id);
+    double best = 1e308;
+    TetId tet = boundary_[0].tet;
+    for (const BoundaryFace& b : boundary_) {
+      double c[3] = {-3 * q[0], -3 * q[1], -3 * q[2]};
+      bool ghost = false;
+      for (int i = 0; i < 4; ++i) {
+        if (i == static_cast<int>(b.face)) continue;
+        if (b.v[i] == kGhost) {
+          ghost = true;
+          break;
+        }
+        const double* x = point(b.v[i]);
+        c[0] += x[0];
+        c[1] += x[1];
+        c[2] += x[2];
+      }
+      const double d = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+      if (!ghost && d < best) {
+        best = d;
+        tet = b.tet;
+      }
+    }
+    return tet;
   }
 
   /// Sum of the capacities of the working buffers, in bytes.
@@ -634,7 +669,7 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
     kernel.initial_tet(sequence.data());
     constexpr std::size_t kProgressEvery = std::size_t{1} << 16;
     for (std::size_t k = 4; k < m; ++k) {
-      kernel.insert(sequence[k]);
+      kernel.insert(sequence[k], k + 1 < m ? sequence[k + 1] : kNone);
       if (options.progress && k % kProgressEvery == 0) options.progress(k, m);
     }
     if (options.progress) options.progress(m, m);
