@@ -130,6 +130,26 @@ TEST(DelaunayKernel, PointsOnSphere) {
   expect_valid(r);
 }
 
+TEST(DelaunayKernel, HugeCavity) {
+  // Points near a sphere, then its centre, inserted last (no sort): the centre is inside every
+  // circumsphere, so its cavity is the whole mesh and the retriangulation takes the hash path.
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> g;
+  std::vector<double> xyz;
+  for (int i = 0; i < 1000; ++i) {
+    const double v[3] = {g(rng), g(rng), g(rng)};
+    const double s = 1.0 / std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    xyz.insert(xyz.end(), {v[0] * s, v[1] * s, v[2] * s});
+  }
+  xyz.insert(xyz.end(), {0.0, 0.0, 0.0});
+  DelaunayOptions o;
+  o.spatial_sort = false;
+  const DelaunayResult r = delaunay(xyz, o);
+  expect_valid(r);
+  EXPECT_EQ(r.stats.num_real_tets, r.stats.num_ghost_tets);  // one tet per hull face
+  EXPECT_EQ(vertex_sets(r.mesh), vertex_sets(delaunay(xyz).mesh));
+}
+
 class DelaunayRandom : public ::testing::TestWithParam<std::size_t> {};
 
 TEST_P(DelaunayRandom, Uniform) {
