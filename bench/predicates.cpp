@@ -36,9 +36,16 @@ double thread_ns() {
   return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
 }
 
-/// Time of one pass of `f` over all consecutive tuples of `pts`, in ns per call.
+/// Time of one pass of `f` over all consecutive tuples of `pts`, in ns per call. Not vectorized:
+/// GCC would otherwise evaluate the inline plain determinants eight calls at a time in AVX-512,
+/// which no caller that branches on each sign (every mesh algorithm) can do.
+#if defined(__GNUC__) && !defined(__clang__)
+#define DM_NO_VECTORIZE __attribute__((optimize("no-tree-vectorize")))
+#else
+#define DM_NO_VECTORIZE
+#endif
 template <class F>
-double one_pass(const std::vector<Point>& pts, F f) {
+DM_NO_VECTORIZE double one_pass(const std::vector<Point>& pts, F f) {
   const std::size_t n = pts.size() - 5;
   long acc = 0;
   const double t0 = thread_ns();

@@ -150,6 +150,16 @@ TEST(PredicateExpansion, PrimitivesAreExact) {
     ASSERT_EQ(value(diff), mpq_class(a) - b + mpq_class(c) - d);
     // Cancellation to exactly zero eliminates every component.
     ASSERT_EQ((m - m).n, 0);
+    // Compression keeps the value and the form, and never lengthens.
+    const Expansion<32> cw = compress(w);
+    ASSERT_TRUE(well_formed(cw));
+    ASSERT_LE(cw.n, w.n);
+    ASSERT_EQ(value(cw), value(w));
+    ASSERT_EQ(to_int(cw.sign()), sgn(value(w)));
+    // Expansion times expansion.
+    const Expansion<2 * 12 * 4> pw = t * m;
+    ASSERT_TRUE(well_formed(pw));
+    ASSERT_EQ(value(pw), value(t) * value(m));
   }
 }
 

@@ -20,9 +20,9 @@
 ///                              orient3d(a,b,c,d) > 0 (the sign flips with that orientation)
 ///
 /// Input range: for coordinates that are 0 or of magnitude in [kMinNonzeroCoordinate,
-/// kMaxCoordinate] (check with `coordinate_in_range`), every predicate is exact. Outside it the
-/// filter is still correct when it decides, but the exact stage may underflow or overflow and
-/// return a wrong sign (never undefined behaviour; NaN inputs give Zero or an arbitrary sign).
+/// kMaxCoordinate] (check with `coordinate_in_range`), every predicate is exact. Outside it,
+/// products in the filter or the exact stage may underflow or overflow and the sign may be wrong
+/// (never undefined behaviour; NaN or infinite inputs give an arbitrary sign, often Zero).
 /// Derivations in docs/predicates.md.
 ///
 /// The filters are inline so that a caller's loop pays only for the floating-point determinant,
@@ -109,8 +109,9 @@ inline constexpr double kUnitRoundoff = 0x1p-53;
 /// Lemma 3.1; gamma_k = k u / (1 - k u)). The sum of |monomials| is bounded by T times the product
 /// of the per-axis maxima of the computed |differences| (over (1-u)^n, since those are rounded).
 /// Each constant is T k u times (1 + 2^-40); the factor covers gamma_k / (k u), (1-u)^-n, the
-/// rounding of the bound's own products (1+u)^n, and the absolute errors of underflowing
-/// products, which the range checks below keep under 2^-60 of the bound. docs/predicates.md §2.
+/// rounding of the bound's own products (1+u)^n, and (insphere) the absolute errors of
+/// underflowing products, which the check below keeps under 2^-60 of the bound.
+/// docs/predicates.md §2.
 ///
 /// orient2d: px*qy - py*qx, T = 2 monomials, k = 4 (2 differences, product, subtraction).
 inline constexpr double kOrient2dBound = 8.0 * kUnitRoundoff * (1.0 + 0x1p-40);
@@ -123,13 +124,14 @@ inline constexpr double kIncircleBound = 132.0 * kUnitRoundoff * (1.0 + 0x1p-40)
 /// k = 16 (5 differences, lift 3, minor 5, product, 2 sums).
 inline constexpr double kInsphereBound = 1152.0 * kUnitRoundoff * (1.0 + 0x1p-40);
 
-/// Range of the per-axis maxima of |differences| in which the filters' error analysis holds:
-/// below the lower limit a bound of degree n would fall near the subnormal range (L^n = 2^-960),
-/// above the upper one the determinant could overflow. Outside, the exact stage decides.
-inline constexpr double kOrient2dLo = 0x1p-480, kOrient2dHi = 0x1p+500;
-inline constexpr double kOrient3dLo = 0x1p-320, kOrient3dHi = 0x1p+330;
-inline constexpr double kIncircleLo = 0x1p-240, kIncircleHi = 0x1p+250;
-inline constexpr double kInsphereLo = 0x1p-192, kInsphereHi = 0x1p+200;
+/// Underflow and overflow. For coordinates in range every non-zero difference is a multiple of
+/// g = 2^-212, so every non-zero value of degree j <= 4 computed by the filters (products, minors,
+/// lifts) has magnitude >= g^j >= 2^-848, and no value exceeds 2^1012: the relative error model
+/// above holds without underflow or overflow terms, and orient2d/orient3d/incircle need no range
+/// test. insphere's degree-5 products can be as small as g^5 = 2^-1060 (subnormal), so its filter
+/// also requires every per-axis maximum to be >= 2^-192: then the bound is >= 2^-1002 and the
+/// absolute errors of underflowing products stay under 2^-60 of it. docs/predicates.md §2.
+inline constexpr double kInsphereLo = 0x1p-192;
 
 inline double max2(double x, double y) { return x > y ? x : y; }
 inline double min2(double x, double y) { return x < y ? x : y; }
@@ -155,14 +157,11 @@ inline Sign orient2d(const double* a, const double* b, const double* c) {
   const double det = px * qy - py * qx;
   const double mx = detail::max2(std::fabs(px), std::fabs(qx));
   const double my = detail::max2(std::fabs(py), std::fabs(qy));
-  const double lo = detail::min2(mx, my), hi = detail::max2(mx, my);
-  if (lo >= detail::kOrient2dLo && hi <= detail::kOrient2dHi) {
-    const double bound = detail::kOrient2dBound * mx * my;
-    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
-    // or not) is almost always taken the same way.
-    const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
-    if (sign != 0) return static_cast<Sign>(sign);
-  }
+  const double bound = detail::kOrient2dBound * mx * my;
+  // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
+  // or not) is almost always taken the same way.
+  const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+  if (sign != 0) return static_cast<Sign>(sign);
   return detail::orient2d_exact(a, b, c);
 }
 
@@ -177,14 +176,9 @@ inline Sign orient3d(const double* a, const double* b, const double* c, const do
   const double mx = detail::max3(std::fabs(px), std::fabs(qx), std::fabs(rx));
   const double my = detail::max3(std::fabs(py), std::fabs(qy), std::fabs(ry));
   const double mz = detail::max3(std::fabs(pz), std::fabs(qz), std::fabs(rz));
-  const double lo = detail::min3(mx, my, mz), hi = detail::max3(mx, my, mz);
-  if (lo >= detail::kOrient3dLo && hi <= detail::kOrient3dHi) {
-    const double bound = detail::kOrient3dBound * mx * my * mz;
-    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
-    // or not) is almost always taken the same way.
-    const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
-    if (sign != 0) return static_cast<Sign>(sign);
-  }
+  const double bound = detail::kOrient3dBound * mx * my * mz;
+  const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+  if (sign != 0) return static_cast<Sign>(sign);
   return detail::orient3d_exact(a, b, c, d);
 }
 
@@ -201,14 +195,10 @@ inline Sign incircle(const double* a, const double* b, const double* c, const do
   const double det = (lp * mqr - lq * mpr) + lr * mpq;
   const double mx = detail::max3(std::fabs(px), std::fabs(qx), std::fabs(rx));
   const double my = detail::max3(std::fabs(py), std::fabs(qy), std::fabs(ry));
-  const double lo = detail::min2(mx, my), hi = detail::max2(mx, my);
-  if (lo >= detail::kIncircleLo && hi <= detail::kIncircleHi) {
-    const double bound = detail::kIncircleBound * mx * my * hi * hi;
-    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
-    // or not) is almost always taken the same way.
-    const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
-    if (sign != 0) return static_cast<Sign>(sign);
-  }
+  const double m = detail::max2(mx, my);
+  const double bound = detail::kIncircleBound * mx * my * m * m;
+  const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+  if (sign != 0) return static_cast<Sign>(sign);
   return detail::incircle_exact(a, b, c, d);
 }
 
@@ -234,11 +224,9 @@ inline Sign insphere(const double* a, const double* b, const double* c, const do
   const double mx = detail::max4(std::fabs(px), std::fabs(qx), std::fabs(rx), std::fabs(sx));
   const double my = detail::max4(std::fabs(py), std::fabs(qy), std::fabs(ry), std::fabs(sy));
   const double mz = detail::max4(std::fabs(pz), std::fabs(qz), std::fabs(rz), std::fabs(sz));
-  const double lo = detail::min3(mx, my, mz), hi = detail::max3(mx, my, mz);
-  if (lo >= detail::kInsphereLo && hi <= detail::kInsphereHi) {
-    const double bound = detail::kInsphereBound * mx * my * mz * hi * hi;
-    // Branch-free sign, so that random signs cost no misprediction; the one branch left (decided
-    // or not) is almost always taken the same way.
+  const double lo = detail::min3(mx, my, mz), m = detail::max3(mx, my, mz);
+  if (lo >= detail::kInsphereLo) {
+    const double bound = detail::kInsphereBound * mx * my * mz * m * m;
     const int sign = static_cast<int>(det > bound) - static_cast<int>(det < -bound);
     if (sign != 0) return static_cast<Sign>(sign);
   }
