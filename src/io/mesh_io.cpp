@@ -5,30 +5,50 @@
 #include <string>
 
 #include "delmesh/io/error.hpp"
+#include "delmesh/io/mesh_writers.hpp"
 #include "io/text.hpp"
 
 namespace delmesh::io {
 
 std::optional<MeshFormat> mesh_format_for(const std::string& path) {
   const std::string ext = detail::extension_of(path);
-  if (ext == ".node" || ext == ".ele") return MeshFormat::TetGen;
+  if (ext == ".node" || ext == ".ele" || ext == ".face") return MeshFormat::TetGen;
   if (ext == ".vtu") return MeshFormat::Vtu;
+  if (ext == ".msh") return MeshFormat::Gmsh;
+  if (ext == ".mesh") return MeshFormat::Medit;
   return std::nullopt;
 }
 
 namespace {
-const char* const kMeshExtensions = "expected .node, .ele or .vtu";
+const char* const kMeshExtensions = "expected .node, .ele, .face, .vtu, .msh or .mesh";
+
+/// "out.face" → "out"; any other path unchanged (write_tetgen and read_tetgen strip .node/.ele).
+std::string strip_face(const std::string& path) {
+  const std::string ext = detail::extension_of(path);
+  return ext == ".face" ? path.substr(0, path.size() - ext.size()) : path;
 }
+}  // namespace
 
 void write_mesh(const TetMesh& mesh, const std::string& path) {
   std::optional<MeshFormat> format = mesh_format_for(path);
   if (!format) throw WriteError(path, std::string("unknown mesh format; ") + kMeshExtensions);
   switch (*format) {
     case MeshFormat::TetGen:
-      write_tetgen(mesh, path);
+      if (detail::extension_of(path) == ".face") {
+        write_tetgen(mesh, strip_face(path));
+        write_tetgen_face(mesh, path);
+      } else {
+        write_tetgen(mesh, path);
+      }
       break;
     case MeshFormat::Vtu:
       write_vtu(mesh, path);
+      break;
+    case MeshFormat::Gmsh:
+      write_msh(mesh, path);
+      break;
+    case MeshFormat::Medit:
+      write_medit(mesh, path);
       break;
   }
 }
@@ -38,9 +58,12 @@ TetMesh read_mesh(const std::string& path) {
   if (!format) throw ReadError(path, 0, std::string("unknown mesh format; ") + kMeshExtensions);
   switch (*format) {
     case MeshFormat::TetGen:
-      return read_tetgen(path);
+      return read_tetgen(strip_face(path));
     case MeshFormat::Vtu:
       return read_vtu(path);
+    case MeshFormat::Gmsh:
+    case MeshFormat::Medit:
+      throw ReadError(path, 0, "reading this mesh format is not supported; expected .node, .ele or .vtu");
   }
   return {};
 }

@@ -20,16 +20,19 @@ namespace delmesh::io {
 
 /// The mesh formats delmesh writes and reads.
 enum class MeshFormat {
-  TetGen,  ///< BASE.node + BASE.ele, 1-based
+  TetGen,  ///< BASE.node + BASE.ele (+ BASE.face when the path ends in .face), 1-based
   Vtu,     ///< VTK XML UnstructuredGrid
+  Gmsh,    ///< Gmsh MSH 4.1 ASCII (write only; mesh_writers.hpp)
+  Medit,   ///< Medit .mesh ASCII (write only; mesh_writers.hpp)
 };
 
-/// The format for a path's extension (case-insensitive): .node or .ele → TetGen, .vtu → Vtu;
-/// nullopt for any other extension.
+/// The format for a path's extension (case-insensitive): .node, .ele or .face → TetGen, .vtu →
+/// Vtu, .msh → Gmsh, .mesh → Medit; nullopt for any other extension.
 std::optional<MeshFormat> mesh_format_for(const std::string& path);
 
 /// Write `mesh` to `path` in the format its extension selects. For TetGen, `out.node`, `out.ele`
-/// and `out` all write `out.node` and `out.ele`. Throws WriteError.
+/// and `out` all write `out.node` and `out.ele`; `out.face` writes `out.node`, `out.ele` and the
+/// boundary faces `out.face` (write_tetgen_face). Throws WriteError.
 void write_mesh(const TetMesh& mesh, const std::string& path);
 
 /// TetGen: `base.node` (`N 3 0 0`, then `i x y z`) and `base.ele` (`T 4 A`, then `t a b c d
@@ -44,7 +47,8 @@ void write_vtu(const TetMesh& mesh, const std::string& path);
 
 /// Read a mesh written in one of the formats above (for `delmesh quality` and round trips): the
 /// vertices and real tets, with regions when the file has them; no adjacency and no ghosts
-/// (`tet_adjacent` is filled with kNone). Throws ReadError.
+/// (`tet_adjacent` is filled with kNone). Gmsh and Medit files are not read (ReadError).
+/// Throws ReadError.
 TetMesh read_mesh(const std::string& path);
 
 /// TetGen `.node` + `.ele` given either file name or the base. Indices may start at 0 or 1 (the
