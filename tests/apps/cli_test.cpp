@@ -278,7 +278,7 @@ TEST(Cli, OutputErrors) {
   Outcome r = delmesh(dir, {"delaunay", pts, "-o", dir.file("m.stl")});
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(r.err, "delmesh: error: " + dir.file("m.stl") +
-                       ": unknown mesh format; expected .node, .ele or .vtu\n");
+                       ": unknown mesh format; expected .node, .ele, .face, .vtu, .msh or .mesh\n");
   const std::string deep = dir.file("no/such/dir/m.vtu");
   r = delmesh(dir, {"delaunay", pts, "-o", deep});
   EXPECT_EQ(r.code, 3);

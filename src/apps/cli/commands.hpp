@@ -10,7 +10,7 @@ namespace delmesh::cli {
 
 struct DelaunayCommand {
   std::string input;                 ///< point file (.node .xyz .txt .csv .pts .ply)
-  std::string output;                ///< mesh file (.node/.ele or .vtu); empty: write nothing
+  std::string output;                ///< mesh file (.node/.ele/.face, .vtu, .msh, .mesh); empty: write nothing
   std::string algorithm = "insert";  ///< "insert" (Bowyer–Watson) or "front"
   bool json = false;                 ///< one JSON object instead of text
   bool check = false;                ///< run the validity checker on the result

@@ -12,7 +12,7 @@ namespace delmesh::cli {
 int run_convert(const ConvertCommand& command) {
   if (!io::mesh_format_for(command.output)) {
     throw Failure{kExitWriteError,
-                  command.output + ": unknown mesh format; expected .node, .ele or .vtu"};
+                  command.output + ": unknown mesh format; expected .node, .ele, .face, .vtu, .msh or .mesh"};
   }
   TetMesh mesh = io::read_mesh(command.input);
   io::write_mesh(mesh, command.output);

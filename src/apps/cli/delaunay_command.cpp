@@ -20,6 +20,10 @@ std::vector<std::string> output_files(const std::string& path) {
   std::optional<io::MeshFormat> format = io::mesh_format_for(path);
   if (format == io::MeshFormat::TetGen) {
     std::string base = path.substr(0, path.rfind('.'));
+    if (path.size() >= 5 && (path.compare(path.size() - 5, 5, ".face") == 0 ||
+                             path.compare(path.size() - 5, 5, ".FACE") == 0)) {
+      return {base + ".node", base + ".ele", base + ".face"};
+    }
     return {base + ".node", base + ".ele"};
   }
   return {path};
@@ -31,7 +35,7 @@ int run_delaunay(const DelaunayCommand& command) {
   // Refuse an unknown output extension before doing any work.
   if (!command.output.empty() && !io::mesh_format_for(command.output)) {
     throw Failure{kExitWriteError,
-                  command.output + ": unknown mesh format; expected .node, .ele or .vtu"};
+                  command.output + ": unknown mesh format; expected .node, .ele, .face, .vtu, .msh or .mesh"};
   }
   Phases phases;
   Stopwatch read_watch;

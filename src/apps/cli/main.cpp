@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
       "delaunay", "Delaunay tetrahedralization of a point set (.node .xyz .txt .csv .pts .ply)");
   del_cmd->add_option("POINTS", del.input, "point file")->required();
   del_cmd->add_option("-o,--output", del.output,
-                      "write the mesh: OUT.vtu, or OUT.node/OUT.ele (both are written)");
+                      "write the mesh: OUT.vtu, OUT.msh (Gmsh 4.1), OUT.mesh (Medit), OUT.node/OUT.ele "
+                      "(both are written) or OUT.face (node, ele and boundary faces)");
   del_cmd->add_flag("--json", del.json, "print one JSON object instead of text");
   del_cmd
       ->add_option("--algorithm", del.algorithm,
@@ -68,7 +69,8 @@ int main(int argc, char** argv) {
 
   ConvertCommand convert;
   CLI::App* convert_cmd = app.add_subcommand(
-      "convert", "rewrite a tetrahedral mesh in another format (.node/.ele, .vtu)");
+      "convert", "rewrite a tetrahedral mesh in another format (.node/.ele, .vtu; output also .face, "
+      ".msh, .mesh)");
   convert_cmd->add_option("IN", convert.input, "mesh file")->required();
   convert_cmd->add_option("OUT", convert.output, "output file; its extension picks the format")
       ->required();
