@@ -345,7 +345,7 @@ class Kernel {
   const double* point(VertexId v) const { return x_ + 3 * std::size_t(v); }
 
   /// Sign of orient3d(a,b,c,p): filtered, exact on uncertainty.
-  int orient(const double* a, const double* b, const double* c, const double* p) {
+  [[gnu::always_inline]] int orient(const double* a, const double* b, const double* c, const double* p) {
     const double ad[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]};
     const double bd[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
     const double cd[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
@@ -356,7 +356,7 @@ class Kernel {
   }
 
   /// Is p (internal id k) strictly inside the circumsphere of real tet t (SoS on ties)?
-  bool in_sphere(TetId t, const double* p, VertexId k) {
+  [[gnu::always_inline]] bool in_sphere(TetId t, const double* p, VertexId k) {
     const VertexId* v = &vert_[4 * std::size_t(t)];
     const double* a = point(v[0]);
     const double* b = point(v[1]);
@@ -378,7 +378,7 @@ class Kernel {
   /// across abc: that tet's circumsphere meets the plane in the circumcircle of abc, so this is
   /// the limit of the sphere through a, b, c and a point receding to infinity, and it agrees
   /// with the lifted symbolic perturbation of insphere_sos.
-  bool conflict(TetId t, const double* p, VertexId k) {
+  [[gnu::always_inline]] bool conflict(TetId t, const double* p, VertexId k) {
     const VertexId* v = &vert_[4 * std::size_t(t)];
     if (v[3] != kGhost) return in_sphere(t, p, k);
     const int s = orient(point(v[0]), point(v[1]), point(v[2]), p);

@@ -58,6 +58,21 @@ inline double orient3d_det(const double* ad, const double* bd, const double* cd)
   return ad[0] * bc + bd[0] * ca + cd[0] * ab;
 }
 
+/// Semi-static stage of orient3d_filter, out of line: the permanent is needed only when the
+/// static bound fails (rarely), and keeping its products alive in the fast path costs spills.
+[[gnu::noinline]] inline int orient3d_semi_static(const double* ad, const double* bd,
+                                                  const double* cd) {
+  const double det = orient3d_det(ad, bd, cd);
+  const double perm = (std::fabs(bd[1] * cd[2]) + std::fabs(bd[2] * cd[1])) * std::fabs(ad[0]) +
+                      (std::fabs(cd[1] * ad[2]) + std::fabs(cd[2] * ad[1])) * std::fabs(bd[0]) +
+                      (std::fabs(ad[1] * bd[2]) + std::fabs(ad[2] * bd[1])) * std::fabs(cd[0]);
+  const double bound = kOrient3dBound * perm;
+  if (!(perm >= kMinPermanent)) return 0;
+  if (det > bound) return -1;
+  if (-det > bound) return 1;
+  return 0;
+}
+
 /// Filtered sign of orient3d(a, b, c, p) in delmesh's convention (det[b-a; c-a; p-a]) from the
 /// differences a-p, b-p, c-p. Returns +1 / -1 when certain, 0 when the exact stage must decide.
 inline int orient3d_filter(const double* ad, const double* bd, const double* cd,
@@ -66,10 +81,49 @@ inline int orient3d_filter(const double* ad, const double* bd, const double* cd,
   const double det = orient3d_det(ad, bd, cd);
   if (det > static_bound) return -1;
   if (-det > static_bound) return 1;
-  const double perm = (std::fabs(bd[1] * cd[2]) + std::fabs(bd[2] * cd[1])) * std::fabs(ad[0]) +
-                      (std::fabs(cd[1] * ad[2]) + std::fabs(cd[2] * ad[1])) * std::fabs(bd[0]) +
-                      (std::fabs(ad[1] * bd[2]) + std::fabs(ad[2] * bd[1])) * std::fabs(cd[0]);
-  const double bound = kOrient3dBound * perm;
+  return orient3d_semi_static(ad, bd, cd);
+}
+
+/// The 4x4 determinant of rows (x, y, z, x²+y²+z²) of a-p ... d-p, expanded along the lift
+/// column. It is negative when p is inside the sphere of a positively oriented abcd.
+inline double insphere_det(const double* ae, const double* be, const double* ce,
+                           const double* de) {
+  const double ab = ae[0] * be[1] - be[0] * ae[1], bc = be[0] * ce[1] - ce[0] * be[1];
+  const double cd = ce[0] * de[1] - de[0] * ce[1], da = de[0] * ae[1] - ae[0] * de[1];
+  const double ac = ae[0] * ce[1] - ce[0] * ae[1], bd = be[0] * de[1] - de[0] * be[1];
+  const double abc = ae[2] * bc - be[2] * ac + ce[2] * ab;
+  const double bcd = be[2] * cd - ce[2] * bd + de[2] * bc;
+  const double cda = ce[2] * da + de[2] * ac + ae[2] * cd;
+  const double dab = de[2] * ab + ae[2] * bd + be[2] * da;
+  const double alift = ae[0] * ae[0] + ae[1] * ae[1] + ae[2] * ae[2];
+  const double blift = be[0] * be[0] + be[1] * be[1] + be[2] * be[2];
+  const double clift = ce[0] * ce[0] + ce[1] * ce[1] + ce[2] * ce[2];
+  const double dlift = de[0] * de[0] + de[1] * de[1] + de[2] * de[2];
+  return (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+}
+
+/// Semi-static stage of insphere_filter, out of line for the same reason as
+/// orient3d_semi_static. Recomputes the determinant bit-identically (same expression).
+[[gnu::noinline]] inline int insphere_semi_static(const double* ae, const double* be,
+                                                  const double* ce, const double* de) {
+  const double det = insphere_det(ae, be, ce, de);
+  const double aez = std::fabs(ae[2]), bez = std::fabs(be[2]);
+  const double cez = std::fabs(ce[2]), dez = std::fabs(de[2]);
+  const double abp = std::fabs(ae[0] * be[1]) + std::fabs(be[0] * ae[1]);
+  const double bcp = std::fabs(be[0] * ce[1]) + std::fabs(ce[0] * be[1]);
+  const double cdp = std::fabs(ce[0] * de[1]) + std::fabs(de[0] * ce[1]);
+  const double dap = std::fabs(de[0] * ae[1]) + std::fabs(ae[0] * de[1]);
+  const double acp = std::fabs(ae[0] * ce[1]) + std::fabs(ce[0] * ae[1]);
+  const double bdp = std::fabs(be[0] * de[1]) + std::fabs(de[0] * be[1]);
+  const double alift = ae[0] * ae[0] + ae[1] * ae[1] + ae[2] * ae[2];
+  const double blift = be[0] * be[0] + be[1] * be[1] + be[2] * be[2];
+  const double clift = ce[0] * ce[0] + ce[1] * ce[1] + ce[2] * ce[2];
+  const double dlift = de[0] * de[0] + de[1] * de[1] + de[2] * de[2];
+  const double perm = (cdp * bez + bdp * cez + bcp * dez) * alift +
+                      (dap * cez + acp * dez + cdp * aez) * blift +
+                      (abp * dez + bdp * aez + dap * bez) * clift +
+                      (bcp * aez + acp * bez + abp * cez) * dlift;
+  const double bound = kInsphereBound * perm;
   if (!(perm >= kMinPermanent)) return 0;
   if (det > bound) return -1;
   if (-det > bound) return 1;
@@ -81,45 +135,10 @@ inline int orient3d_filter(const double* ad, const double* bd, const double* cd,
 /// Returns +1 / -1 when certain, 0 when the exact stage must decide.
 inline int insphere_filter(const double* ae, const double* be, const double* ce,
                            const double* de, double static_bound = kNoStaticBound) {
-  const double aexbey = ae[0] * be[1], bexaey = be[0] * ae[1];
-  const double bexcey = be[0] * ce[1], cexbey = ce[0] * be[1];
-  const double cexdey = ce[0] * de[1], dexcey = de[0] * ce[1];
-  const double dexaey = de[0] * ae[1], aexdey = ae[0] * de[1];
-  const double aexcey = ae[0] * ce[1], cexaey = ce[0] * ae[1];
-  const double bexdey = be[0] * de[1], dexbey = de[0] * be[1];
-  const double ab = aexbey - bexaey, bc = bexcey - cexbey, cd = cexdey - dexcey;
-  const double da = dexaey - aexdey, ac = aexcey - cexaey, bd = bexdey - dexbey;
-  const double abc = ae[2] * bc - be[2] * ac + ce[2] * ab;
-  const double bcd = be[2] * cd - ce[2] * bd + de[2] * bc;
-  const double cda = ce[2] * da + de[2] * ac + ae[2] * cd;
-  const double dab = de[2] * ab + ae[2] * bd + be[2] * da;
-  const double alift = ae[0] * ae[0] + ae[1] * ae[1] + ae[2] * ae[2];
-  const double blift = be[0] * be[0] + be[1] * be[1] + be[2] * be[2];
-  const double clift = ce[0] * ce[0] + ce[1] * ce[1] + ce[2] * ce[2];
-  const double dlift = de[0] * de[0] + de[1] * de[1] + de[2] * de[2];
-  // The 4x4 determinant of rows (x, y, z, x²+y²+z²) of a-p ... d-p, expanded along the lift
-  // column. It is negative when p is inside the sphere of a positively oriented abcd.
-  const double det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+  const double det = insphere_det(ae, be, ce, de);
   if (det > static_bound) return -1;
   if (-det > static_bound) return 1;
-
-  const double aez = std::fabs(ae[2]), bez = std::fabs(be[2]);
-  const double cez = std::fabs(ce[2]), dez = std::fabs(de[2]);
-  const double abp = std::fabs(aexbey) + std::fabs(bexaey);
-  const double bcp = std::fabs(bexcey) + std::fabs(cexbey);
-  const double cdp = std::fabs(cexdey) + std::fabs(dexcey);
-  const double dap = std::fabs(dexaey) + std::fabs(aexdey);
-  const double acp = std::fabs(aexcey) + std::fabs(cexaey);
-  const double bdp = std::fabs(bexdey) + std::fabs(dexbey);
-  const double perm = (cdp * bez + bdp * cez + bcp * dez) * alift +
-                      (dap * cez + acp * dez + cdp * aez) * blift +
-                      (abp * dez + bdp * aez + dap * bez) * clift +
-                      (bcp * aez + acp * bez + abp * cez) * dlift;
-  const double bound = kInsphereBound * perm;
-  if (!(perm >= kMinPermanent)) return 0;
-  if (det > bound) return -1;
-  if (-det > bound) return 1;
-  return 0;
+  return insphere_semi_static(ae, be, ce, de);
 }
 
 }  // namespace delmesh::detail
