@@ -198,9 +198,10 @@ class Kernel {
       const TetId c = cavity_[i];
       const VertexId* cv = &vert_[4 * std::size_t(c)];
       // Software pipeline over the cache misses: the adjacency row of a tet is requested when it
-      // joins the cavity, the vertex rows of its neighbours one tet before it is processed.
-      if (i + 1 < cavity_.size()) {
-        const FaceId* na = &adj_[4 * std::size_t(cavity_[i + 1])];
+      // joins the cavity, the vertex rows of its neighbours two tets before it is processed
+      // (two ahead measured faster than one or three on 1M uniform points).
+      if (i + 2 < cavity_.size()) {
+        const FaceId* na = &adj_[4 * std::size_t(cavity_[i + 2])];
         for (int f = 0; f < 4; ++f) __builtin_prefetch(&vert_[4 * std::size_t(na[f] >> 2)]);
       }
       const VertexId c0 = cv[0] & kIdMask, c1 = cv[1], c2 = cv[2], c3 = cv[3];
