@@ -685,23 +685,38 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
   std::vector<double>().swap(coords);
   std::vector<std::uint32_t>().swap(sequence);
 
-  // Renumber to input indices; vertex hints from a pass over the tets (real tets win).
-  for (VertexId& v : mesh.tet_vertices)
-    if (v != kGhost) v = order[v];
+  // Renumber to input indices and take the vertex hints (the lowest real tet wins) in one
+  // pass. The hints are written by internal id, which follows the curve like the tets do, and
+  // scattered to input indices once per vertex: written by input index directly, they were
+  // four random stores per tet.
+  std::vector<TetId>& hint = mesh.vertex_tet;
+  hint.assign(m, kNone);
+  {
+    VertexId* const tv = mesh.tet_vertices.data();
+    const std::uint8_t* const flags = mesh.tet_flags.data();
+    const VertexId* const to_input = order.data();
+    for (std::size_t t = mesh.num_tet_slots(); t-- > 0;) {
+      if (flags[t] & kTetDeleted) continue;
+      VertexId* v = tv + 4 * t;
+      if (v[3] == kGhost) {
+        ++stats.num_ghost_tets;
+        for (int i = 0; i < 3; ++i) v[i] = to_input[v[i]];
+        continue;
+      }
+      ++stats.num_real_tets;
+      for (int i = 0; i < 4; ++i) {
+        hint[v[i]] = static_cast<TetId>(t);
+        v[i] = to_input[v[i]];
+      }
+    }
+  }
+  {
+    std::vector<TetId> by_input(n, kNone);
+    for (std::size_t i = 0; i < m; ++i) by_input[order[i]] = hint[i];
+    mesh.vertex_tet.swap(by_input);
+  }
   std::vector<VertexId>().swap(order);
   mesh.coords.assign(xyz.begin(), xyz.end());
-  mesh.vertex_tet.assign(n, kNone);
-  const std::size_t slots = mesh.num_tet_slots();
-  for (std::size_t t = slots; t-- > 0;) {
-    if (mesh.tet_flags[t] & kTetDeleted) continue;
-    const VertexId* v = &mesh.tet_vertices[4 * t];
-    if (v[3] == kGhost) {
-      ++stats.num_ghost_tets;
-      continue;
-    }
-    ++stats.num_real_tets;
-    for (int i = 0; i < 4; ++i) mesh.vertex_tet[v[i]] = static_cast<TetId>(t);
-  }
   stats.insert_seconds = seconds_since(t0);
   return result;
 }
