@@ -527,15 +527,42 @@ for name in sys.argv[2:]:
   }
 }
 
+/// Element counts by Gmsh element type in an MSH 4.1 ASCII file written by any program.
+std::map<int, std::size_t> msh_element_counts(const std::string& path) {
+  std::istringstream in(slurp(path));
+  std::string word;
+  while (in >> word && word != "$Elements") {
+  }
+  std::map<int, std::size_t> counts;
+  std::size_t blocks = 0, total = 0, min_tag = 0, max_tag = 0;
+  in >> blocks >> total >> min_tag >> max_tag;
+  std::string line;
+  for (std::size_t b = 0; b < blocks && in; ++b) {
+    int dim = 0, entity = 0, type = 0;
+    std::size_t n = 0;
+    in >> dim >> entity >> type >> n;
+    counts[type] += n;
+    std::getline(in, line);
+    for (std::size_t i = 0; i < n; ++i) std::getline(in, line);
+  }
+  return counts;
+}
+
 TEST(MeshWriters, CheckedByGmsh) {
   if (!run("command -v gmsh >/dev/null 2>&1")) GTEST_SKIP() << "gmsh is not installed";
   TempDir dir;
-  write_msh(cube5(true), dir.file("cube.msh"));
-  write_msh(random_delaunay(1000, 13), dir.file("d.msh"));
-  for (const char* name : {"cube.msh", "d.msh"}) {
-    EXPECT_TRUE(run("gmsh " + dir.file(name) + " -0 -o " + dir.file("again.msh") +
-                    " >/dev/null 2>&1"))
-        << name;
+  const TetMesh cube = cube5(true);
+  const TetMesh random = random_delaunay(1000, 13);
+  write_msh(cube, dir.file("cube.msh"));
+  write_msh(random, dir.file("d.msh"));
+  for (const auto& [name, mesh] : {std::pair{"cube", &cube}, std::pair{"d", &random}}) {
+    const std::string in = dir.file(std::string(name) + ".msh");
+    const std::string again = dir.file(std::string(name) + "_gmsh.msh");
+    // Gmsh reads the file and writes it again in its own MSH 4.1: the element counts survive.
+    ASSERT_TRUE(run("gmsh " + in + " -0 -format msh41 -o " + again + " >/dev/null 2>&1")) << name;
+    const auto counts = msh_element_counts(again);
+    EXPECT_EQ(counts.count(4) ? counts.at(4) : 0, mesh->num_real_tets()) << name;
+    EXPECT_EQ(counts.count(2) ? counts.at(2) : 0, boundary_faces(*mesh).size()) << name;
   }
 }
 
