@@ -47,8 +47,16 @@ std::array<VertexId, 3> face_of(const TetMesh& m, FaceId F) {
 }
 
 std::string face_text(const std::array<VertexId, 3>& f) {
-  return "(" + std::to_string(f[0]) + ", " + std::to_string(f[1]) + ", " + std::to_string(f[2]) +
-         ")";
+  // Appended piece by piece: GCC 12 reports a false -Wrestrict on `"(" + std::string` under the
+  // sanitizer flags (GCC bug 105329).
+  std::string s = "(";
+  s += std::to_string(f[0]);
+  s += ", ";
+  s += std::to_string(f[1]);
+  s += ", ";
+  s += std::to_string(f[2]);
+  s += ")";
+  return s;
 }
 
 /// True iff (x,y,z) is a cyclic rotation of (p,q,r) reversed, i.e. the two triangles have the
