@@ -1,0 +1,75 @@
+// The mesh() pipeline: input check, conforming surface, classification, fill (mesh.hpp).
+
+#include "delmesh/volume/mesh.hpp"
+
+#include <chrono>
+#include <string>
+
+#include "delmesh/delaunay/delaunay.hpp"
+#include "delmesh/surface/conforming_surface.hpp"
+#include "volume/volume_detail.hpp"
+
+namespace delmesh {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+MeshResult mesh(const Plc& plc, const MeshOptions& options) {
+  const auto t_start = std::chrono::steady_clock::now();
+  MeshResult res;
+  res.stats.input_points = plc.num_points();
+
+  // 1. check: the caller's Plc is checked as given, so the report names its own indices; the
+  // checks compare vertices after merging exact duplicates and skip repeated facets.
+  auto t0 = std::chrono::steady_clock::now();
+  if (options.progress) options.progress("check", 0, 0);
+  try {
+    res.input_report = require_valid_plc(plc, options.plc_check);
+  } catch (const PlcError& e) {
+    throw MeshError(MeshError::Kind::InvalidInput,
+                    std::string("invalid input: ") + e.what(), e.report());
+  }
+  MergedPlc merged = merge_duplicate_vertices(plc);
+  volume_detail::InputMaps maps;
+  std::vector<std::uint32_t> kept;
+  Plc clean = remove_duplicate_facets(merged.plc, &kept);
+  maps.caller_facet = std::move(kept);
+  maps.caller_point = std::move(merged.old_to_new);
+  maps.caller_facet_marker = plc.facet_markers;
+  res.stats.merged_duplicates = merged.num_merged;
+  res.stats.removed_facets = plc.num_facets() - clean.num_facets();
+  res.stats.check_seconds = seconds_since(t0);
+
+  // 2. surface.
+  t0 = std::chrono::steady_clock::now();
+  if (options.progress) options.progress("surface", 0, 0);
+  ConformingOptions copt;
+  copt.feature_angle_degrees = options.feature_angle_degrees;
+  copt.max_steiner_points = options.max_steiner_points;
+  if (options.progress)
+    copt.progress = [&](const char*, std::size_t done, std::size_t total) {
+      options.progress("surface", done, total);
+    };
+  ConformingSurface surface;
+  try {
+    surface = conforming_surface(clean, copt);
+  } catch (const ConformingError& e) {
+    throw MeshError(MeshError::Kind::Surface, std::string("conforming surface: ") + e.what());
+  } catch (const DegenerateInputError& e) {
+    throw MeshError(MeshError::Kind::Surface, std::string("conforming surface: ") + e.what());
+  } catch (const InvalidInputError& e) {
+    throw MeshError(MeshError::Kind::Surface, std::string("conforming surface: ") + e.what());
+  }
+  res.stats.surface_seconds = seconds_since(t0);
+
+  // 3-4. classify and fill.
+  volume_detail::classify_and_fill(surface, clean, maps, options, res);
+  res.stats.total_seconds = seconds_since(t_start);
+  return res;
+}
+
+}  // namespace delmesh
