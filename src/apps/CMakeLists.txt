@@ -6,6 +6,12 @@ endif()
 find_package(CLI11 CONFIG REQUIRED)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+# `mesh` and `demo` run the meshing pipeline of the volume layer; without it they are refused.
+if(NOT TARGET delmesh_volume)
+  list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_command.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_report.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_command.cpp)
+endif()
 add_executable(delmesh ${cli_sources})
 target_include_directories(delmesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(delmesh PRIVATE delmesh::io delmesh::delaunay delmesh::mesh CLI11::CLI11
@@ -17,3 +23,7 @@ if(TARGET delmesh_front)
   target_compile_definitions(delmesh PRIVATE DELMESH_HAVE_FRONT=1)
 endif()
 set_target_properties(delmesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+if(TARGET delmesh_volume)
+  target_link_libraries(delmesh PRIVATE delmesh::volume)
+  target_compile_definitions(delmesh PRIVATE DELMESH_HAVE_VOLUME=1)
+endif()

@@ -1,5 +1,5 @@
 /// Reader for .vtu files holding tetrahedra: the subset of VTK's XML UnstructuredGrid that
-/// write_vtu produces (raw appended data) plus ascii DataArrays.
+/// write_vtu produces (raw appended data, boundary triangles skipped) plus ascii DataArrays.
 
 #include <bit>
 #include <cmath>
@@ -287,27 +287,39 @@ TetMesh read_vtu(const std::string& path) {
   }
   std::vector<double> types = read_array(ctx, types_tag, nc);
   std::vector<double> offsets = read_array(ctx, offsets_tag, nc);
+  // Tetrahedra are kept; triangles (write_vtu's boundary block) are skipped.
+  std::vector<std::uint64_t> tet_cells;
+  tet_cells.reserve(nc);
+  double previous = 0;
   for (std::uint64_t c = 0; c < nc; ++c) {
-    if (types[c] != 10 || offsets[c] != 4.0 * double(c + 1)) {
+    const double size = offsets[c] - previous;
+    if (types[c] == 10 && size == 4) {
+      tet_cells.push_back(c);
+    } else if (!(types[c] == 5 && size == 3)) {
       parser.fail(types_tag.begin, "cell " + std::to_string(c) +
                                        " is not a tetrahedron (only VTK_TETRA cells, type 10, "
-                                       "are supported)");
+                                       "and VTK_TRIANGLE cells, type 5, which are skipped, are "
+                                       "supported)");
     }
+    previous = offsets[c];
   }
-  std::vector<double> conn = read_array(ctx, conn_tag, 4 * nc);
-  mesh.tet_vertices.reserve(4 * nc);
-  for (std::uint64_t i = 0; i < 4 * nc; ++i) {
-    if (!(conn[i] >= 0 && conn[i] < double(nv))) {
-      parser.fail(conn_tag.begin, "cell " + std::to_string(i / 4) + " has point index " +
-                                      std::to_string(conn[i]) + " outside 0.." +
-                                      std::to_string(nv) + "-1");
+  std::vector<double> conn = read_array(ctx, conn_tag, static_cast<std::size_t>(previous));
+  mesh.tet_vertices.reserve(4 * tet_cells.size());
+  for (std::uint64_t c : tet_cells) {
+    const std::size_t first = static_cast<std::size_t>(offsets[c]) - 4;
+    for (std::size_t i = first; i < first + 4; ++i) {
+      if (!(conn[i] >= 0 && conn[i] < double(nv))) {
+        parser.fail(conn_tag.begin, "cell " + std::to_string(c) + " has point index " +
+                                        std::to_string(conn[i]) + " outside 0.." +
+                                        std::to_string(nv) + "-1");
+      }
+      mesh.tet_vertices.push_back(static_cast<VertexId>(conn[i]));
     }
-    mesh.tet_vertices.push_back(static_cast<VertexId>(conn[i]));
   }
   if (have_region) {
     std::vector<double> region = read_array(ctx, region_tag, nc);
-    mesh.tet_region.reserve(nc);
-    for (double r : region) mesh.tet_region.push_back(static_cast<std::int32_t>(r));
+    mesh.tet_region.reserve(tet_cells.size());
+    for (std::uint64_t c : tet_cells) mesh.tet_region.push_back(static_cast<std::int32_t>(region[c]));
   }
   detail::finish_read_mesh(mesh);
   return mesh;

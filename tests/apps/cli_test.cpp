@@ -305,16 +305,6 @@ TEST(Cli, JsonOutputParses) {
       "assert d['valid'] is True, d\n"
       "assert len(d['outputs']) == 1 and d['outputs'][0].endswith('o.vtu'), d\n";
   EXPECT_EQ(python(dir, script, r.out), 0) << r.out;
-
-  r = delmesh(dir, {"demo", "--points", "3000", "--json"});
-  ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(python(dir,
-                   "import json, sys\nd = json.load(sys.stdin)\n"
-                   "assert d['command'] == 'demo' and d['points'] == 3000, d\n"
-                   "assert d['valid'] is True and isinstance(d['quality'], dict), d\n",
-                   r.out),
-            0)
-      << r.out;
 }
 
 TEST(Cli, AlgorithmFront) {
@@ -378,25 +368,6 @@ TEST(Cli, SameTetsAsTetgen) {
   const auto theirs = canonical(delmesh::io::read_mesh(dir.file("pts.1.ele")));
   EXPECT_EQ(ours.size(), theirs.size());
   EXPECT_TRUE(ours == theirs);
-}
-
-/// What the README's first command runs (`build/delmesh demo -o out`).
-TEST(Cli, Demo) {
-  TempDir dir;
-  const std::string out = dir.file("out");
-  Outcome r = delmesh(dir, {"demo", "-o", out});
-  ASSERT_EQ(r.code, 0) << r.out << r.err;
-  EXPECT_EQ(r.err, "");
-  EXPECT_EQ(field(r.out, "points"), "200000");
-  EXPECT_EQ(field(r.out, "valid"), "yes");
-  std::set<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(out)) {
-    files.insert(e.path().filename().string());
-  }
-  EXPECT_EQ(files, (std::set<std::string>{"demo.vtu", "demo.node", "demo.ele"}));
-  const std::size_t tets = std::stoul(field(r.out, "tetrahedra"));
-  EXPECT_EQ(delmesh::io::read_mesh(out + "/demo.vtu").num_real_tets(), tets);
-  EXPECT_EQ(delmesh::io::read_mesh(out + "/demo.ele").num_real_tets(), tets);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 
 namespace delmesh::io {
 
+struct BoundaryFaces;  // mesh_writers.hpp
+
 /// The mesh formats delmesh writes and reads.
 enum class MeshFormat {
   TetGen,  ///< BASE.node + BASE.ele (+ BASE.face when the path ends in .face), 1-based
@@ -43,7 +45,18 @@ void write_tetgen(const TetMesh& mesh, const std::string& base);
 /// VTK XML UnstructuredGrid, little-endian, with the arrays in one raw appended block (UInt64
 /// block headers): Points (Float64), connectivity/offsets (Int64), types (UInt8, VTK_TETRA=10),
 /// and cell data "region" (Int32) when present. Read by ParaView, VTK and meshio.
-void write_vtu(const TetMesh& mesh, const std::string& path);
+///
+/// With `faces` (boundary_faces(), mesh_writers.hpp), the boundary triangles follow the tets in
+/// the same grid as VTK_TRIANGLE (5) cells, in the order of `faces`, and the cell data are
+///   - "region" (Int32): the tet's region; 0 for the triangles (written when the mesh has
+///     regions);
+///   - "marker" (Int32): the triangle's marker; -1 for the tets.
+/// So cell c < #tets is a tet and cell #tets + i is faces->tri[3i..3i+2]. meshio returns the
+/// two kinds as a "tetra" and a "triangle" cell block with one cell_data array per block;
+/// in ParaView, "Extract Cells By Type" (or Threshold on region >= 1 / marker) separates them.
+/// read_vtu skips the triangles.
+void write_vtu(const TetMesh& mesh, const std::string& path,
+               const BoundaryFaces* faces = nullptr);
 
 /// Read a mesh written in one of the formats above (for `delmesh quality` and round trips): the
 /// vertices and real tets, with regions when the file has them; no adjacency and no ghosts
@@ -55,8 +68,9 @@ TetMesh read_mesh(const std::string& path);
 /// .node file's first index decides, as in TetGen); the first .ele attribute becomes the region.
 TetMesh read_tetgen(const std::string& path);
 
-/// A .vtu holding only tetrahedra, as write_vtu writes it: raw appended or ascii DataArrays
-/// (base64 and compressed data are not supported).
+/// A .vtu holding tetrahedra, as write_vtu writes it: raw appended or ascii DataArrays
+/// (base64 and compressed data are not supported). Triangle cells (a boundary block written by
+/// write_vtu) are skipped; any other cell type is an error.
 TetMesh read_vtu(const std::string& path);
 
 }  // namespace delmesh::io

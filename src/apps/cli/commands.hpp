@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace delmesh::cli {
 
@@ -17,11 +18,25 @@ struct DelaunayCommand {
 };
 int run_delaunay(const DelaunayCommand& command);
 
+struct MeshCommand {
+  std::vector<std::string> inputs;   ///< boundary descriptions, appended into one Plc
+  std::vector<std::string> outputs;  ///< mesh files (.vtu, .msh, .mesh, .node/.ele/.face)
+  std::string fill = "insert";       ///< "insert" or "front"
+  double feature_angle = 0;          ///< MeshOptions::feature_angle_degrees
+  std::vector<std::string> extra;    ///< TetGen .node files of extra points (-i)
+  bool json = false;                 ///< one JSON object instead of text
+  bool check = false;                ///< run check_mesh_conformity on the result
+  bool quiet = false;                ///< no progress lines on stderr
+  bool check_input_intersections = true;  ///< PlcCheckOptions::check_intersections
+};
+int run_mesh(const MeshCommand& command);
+
 struct DemoCommand {
-  std::string output_dir;  ///< empty: write nothing
-  std::size_t points = 200000;
+  std::string output_dir = "out";  ///< empty: write nothing
+  std::string fill = "insert";
   bool json = false;
   bool check = true;
+  bool quiet = false;
 };
 int run_demo(const DemoCommand& command);
 
@@ -39,5 +54,7 @@ int run_convert(const ConvertCommand& command);
 
 /// Whether `--algorithm front` is available in this build.
 bool have_front();
+/// Whether `mesh` and `demo` are available in this build (the volume layer is built).
+bool have_volume();
 
 }  // namespace delmesh::cli

@@ -1,39 +1,34 @@
-/// `delmesh demo [-o DIR] [--points N] [--json]`: the Delaunay kernel on the built-in graded
-/// point set, with the validity check and the quality report.
+/// `delmesh demo [-o DIR] [--fill insert|front] [--json] [--no-check] [--quiet]`: the meshing
+/// pipeline on the built-in MOS transistor (mosfet.hpp), checked, reported per region, and
+/// written to DIR/mosfet.vtu and DIR/mosfet.msh.
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "apps/cli/commands.hpp"
-#include "apps/cli/demo_points.hpp"
-#include "apps/cli/report.hpp"
-#include "apps/cli/triangulate.hpp"
-#include "delmesh/io/mesh_io.hpp"
-#include "delmesh/mesh/quality.hpp"
+#include "apps/cli/mesh_report.hpp"
+#include "apps/cli/mosfet.hpp"
 
 namespace delmesh::cli {
 
 int run_demo(const DemoCommand& command) {
-  Phases phases;
+  StageLog log(command.quiet);
+  MeshRun run;
+  log.stage("generate");
   Stopwatch generate_watch;
-  std::vector<double> xyz = demo_points(command.points);
-  phases.add("generate", generate_watch.seconds());
+  const Plc plc = mosfet_plc();
+  run.phases.add("generate", generate_watch.seconds());
 
-  DelaunayResult result = triangulate(xyz, "insert", "demo", phases);
-  xyz = {};
-  const Counts counts = count(result);
-  std::string problems;
-  if (command.check) problems = check_result(result, phases);
+  MeshOptions options;
+  options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;
+  run_pipeline(plc, options, command.check, "demo", {}, log, run);
 
-  Stopwatch quality_watch;
-  const QualityReport quality = quality_report(result.mesh);
-  phases.add("quality", quality_watch.seconds());
-
-  std::vector<std::string> written;
   if (!command.output_dir.empty()) {
+    log.stage("write");
     Stopwatch write_watch;
     std::error_code ec;
     std::filesystem::create_directories(command.output_dir, ec);
@@ -41,34 +36,56 @@ int run_demo(const DemoCommand& command) {
       throw Failure{kExitWriteError,
                     command.output_dir + ": cannot create the directory: " + ec.message()};
     }
-    const std::string base = (std::filesystem::path(command.output_dir) / "demo").string();
-    io::write_vtu(result.mesh, base + ".vtu");
-    io::write_tetgen(result.mesh, base);
-    written = {base + ".vtu", base + ".node", base + ".ele"};
-    phases.add("write", write_watch.seconds());
+    const std::string base = (std::filesystem::path(command.output_dir) / "mosfet").string();
+    for (const char* ext : {".vtu", ".msh"}) {
+      for (std::string& f : write_mesh_result(run.result, base + ext)) {
+        run.written.push_back(f);
+      }
+    }
+    run.phases.add("write", write_watch.seconds());
   }
 
+  // Surface triangles per facet marker: the contacts and interfaces as the mesh has them.
+  std::map<int, std::size_t> per_marker;
+  for (std::uint32_t f : run.result.surface_facet) ++per_marker[plc.facet_markers[f]];
+
+  const RegionNamer region_name = [](int id) -> std::string {
+    for (const MosfetRegionInfo& r : mosfet_regions()) {
+      if (r.id == id) return r.name;
+    }
+    return "";
+  };
   if (command.json) {
     JsonObject json;
-    json.add("command", "demo").add("algorithm", "insert");
-    add_json(json, counts, phases);
-    json.add_raw("outputs", json_array(written));
-    if (command.check) json.add_bool("valid", problems.empty());
-    json.add_raw("quality", quality_report_json(quality));
+    json.add("command", "demo").add("fill", command.fill);
+    add_mesh_json(json, plc, run, region_name);
+    std::string markers = "[";
+    for (const auto& [marker, n] : per_marker) {
+      JsonObject o;
+      o.add("marker", static_cast<double>(marker))
+          .add("name", mosfet_marker_name(marker))
+          .add("triangles", std::uint64_t{n});
+      if (markers.size() > 1) markers += ',';
+      markers += o.str();
+    }
+    json.add_raw("markers", markers + "]");
     std::printf("%s\n", json.str().c_str());
   } else {
     TextTable table;
-    add_rows(table, counts, phases);
-    for (const std::string& f : written) table.row("wrote", f);
-    if (command.check) table.row("valid", problems.empty() ? "yes" : "NO");
+    add_mesh_rows(table, plc, run, region_name);
+    TextTable boundary;
+    for (const auto& [marker, n] : per_marker) {
+      boundary.row("marker " + std::to_string(marker),
+                   std::to_string(n) + " triangles  (" + mosfet_marker_name(marker) + ")");
+    }
     std::printf(
-        "delmesh demo: Delaunay tetrahedralization of %zu points (uniform in the unit cube plus "
-        "a Gaussian cluster)\n%s\n%s",
-        counts.points, table.str().c_str(), format_quality_report(quality).c_str());
+        "delmesh demo: a MOS transistor (substrate, source and drain wells, gate oxide, gate) "
+        "meshed with fill %s\n%s\nboundary triangles per facet marker:\n%s",
+        command.fill.c_str(), table.str().c_str(), boundary.str().c_str());
   }
   std::fflush(stdout);
-  if (!problems.empty()) {
-    throw Failure{kExitCheckFailed, "demo: the validity check failed:\n" + problems};
+  if (!run.problems.empty()) {
+    throw Failure{kExitCheckFailed, "demo: the conformity check failed:\n" + run.problems};
   }
   return kExitOk;
 }

@@ -22,6 +22,19 @@ int fail(int code, const std::string& message) {
 
 }  // namespace
 
+#ifndef DELMESH_HAVE_VOLUME
+// Without the volume layer the meshing commands are refused (exit code 2).
+namespace delmesh::cli {
+bool have_volume() { return false; }
+int run_mesh(const MeshCommand&) {
+  throw Failure{kExitBadInput, "mesh: the volume layer is not part of this build"};
+}
+int run_demo(const DemoCommand&) {
+  throw Failure{kExitBadInput, "demo: the volume layer is not part of this build"};
+}
+}  // namespace delmesh::cli
+#endif
+
 int main(int argc, char** argv) {
   using namespace delmesh::cli;
   CLI::App app{
@@ -48,18 +61,47 @@ int main(int argc, char** argv) {
   del_cmd->add_flag("--check", del.check,
                     "run the validity checker (topology, orientation, Delaunay, hull)");
 
+  MeshCommand mesh;
+  bool mesh_no_check_input = false;
+  CLI::App* mesh_cmd = app.add_subcommand(
+      "mesh",
+      "boundary-conforming Delaunay tetrahedral mesh of a boundary description (.poly .smesh .off "
+      ".stl .ply .obj .mesh); several files are meshed together");
+  mesh_cmd->add_option("IN", mesh.inputs, "boundary description file(s)")->required();
+  mesh_cmd->add_option("-o,--output", mesh.outputs,
+                       "write the mesh (may be repeated): OUT.vtu (with the boundary triangles), "
+                       "OUT.msh (Gmsh 4.1), OUT.mesh (Medit), OUT.node/OUT.ele/OUT.face (all three)");
+  mesh_cmd->add_option("--fill", mesh.fill, "insert (keep the Delaunay tets, default) or front "
+                                            "(advancing front from the surface)")
+      ->check(CLI::IsMember({"insert", "front"}));
+  mesh_cmd->add_option("--feature-angle", mesh.feature_angle,
+                       "facets within DEG degrees of flat are treated as one patch (default 0: "
+                       "only exactly coplanar facets)")
+      ->check(CLI::Range(0.0, 90.0));
+  mesh_cmd->add_option("--extra", mesh.extra, "TetGen .node file of extra points the mesh must "
+                                              "contain (TetGen -i; may be repeated)");
+  mesh_cmd->add_flag("--json", mesh.json, "print one JSON object instead of text");
+  mesh_cmd->add_flag("--check", mesh.check,
+                     "run the conformity checker (Delaunay, surface, interfaces, facet coverage, "
+                     "region volumes)");
+  mesh_cmd->add_flag("-q,--quiet", mesh.quiet, "no progress lines on standard error");
+  mesh_cmd->add_flag("--no-check-input", mesh_no_check_input,
+                     "skip the facet intersection test of the input check (faster; an input "
+                     "whose facets cross then fails later, in the surface stage)");
+
   DemoCommand demo;
   bool demo_no_check = false;
   CLI::App* demo_cmd = app.add_subcommand(
       "demo",
-      "the built-in example: a graded point set of 200000 points, tetrahedralized, "
-      "checked and reported");
+      "the built-in example: a MOS transistor (substrate, source and drain wells, gate oxide, "
+      "gate) meshed, checked and reported");
   demo_cmd->add_option("-o,--output", demo.output_dir,
-                       "directory for demo.vtu, demo.node and demo.ele (created if missing)");
-  demo_cmd->add_option("--points", demo.points, "number of points (default 200000)")
-      ->check(CLI::Range(std::size_t{4}, std::size_t{1} << 31));
+                       "directory for mosfet.vtu and mosfet.msh (default out; created if missing)");
+  demo_cmd->add_option("--fill", demo.fill, "insert (default) or front")
+      ->check(CLI::IsMember({"insert", "front"}));
   demo_cmd->add_flag("--json", demo.json, "print one JSON object instead of text");
-  demo_cmd->add_flag("--no-check", demo_no_check, "skip the validity check");
+  demo_cmd->add_flag("--no-check", demo_no_check, "skip the conformity check");
+  demo_cmd->add_flag("-q,--quiet", demo.quiet, "no progress lines on standard error");
 
   QualityCommand quality;
   CLI::App* quality_cmd =
@@ -78,7 +120,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) {
-      throw CLI::RequiredError("A command (delaunay, demo, quality or convert)");
+      throw CLI::RequiredError("A command (mesh, demo, delaunay, quality or convert)");
     }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
@@ -86,6 +128,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*del_cmd) return run_delaunay(del);
+    if (*mesh_cmd) {
+      mesh.check_input_intersections = !mesh_no_check_input;
+      return run_mesh(mesh);
+    }
     if (*demo_cmd) {
       demo.check = !demo_no_check;
       return run_demo(demo);

@@ -1,0 +1,109 @@
+/// `delmesh mesh IN... [-o OUT]... [--fill insert|front] [--feature-angle DEG] [--extra NODE]
+/// [--json] [--check] [--quiet] [--no-check-input]`: the meshing pipeline (volume/mesh.hpp) on
+/// boundary descriptions read with io::read_plc.
+
+#include <algorithm>
+#include <climits>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "apps/cli/commands.hpp"
+#include "apps/cli/mesh_report.hpp"
+#include "delmesh/io/read_plc.hpp"
+
+namespace delmesh::cli {
+
+bool have_volume() { return true; }
+
+namespace {
+
+std::string join(const std::vector<std::string>& items, const char* sep) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i) s += sep;
+    s += items[i];
+  }
+  return s;
+}
+
+}  // namespace
+
+int run_mesh(const MeshCommand& command) {
+  // Refuse an unknown output extension before doing any work.
+  for (const std::string& out : command.outputs) require_mesh_format(out);
+  StageLog log(command.quiet);
+  MeshRun run;
+
+  // Read and append. With several inputs each file's facet markers are shifted to follow the
+  // previous files' markers, so that every file's surfaces stay distinguishable (three STL
+  // files, each with marker 1, become markers 1, 2, 3).
+  log.stage("read");
+  Stopwatch read_watch;
+  Plc plc;
+  std::vector<InputRange> ranges;
+  int max_marker = 0;
+  for (std::size_t i = 0; i < command.inputs.size(); ++i) {
+    Plc part = io::read_plc(command.inputs[i]);
+    ranges.push_back({command.inputs[i], plc.num_facets()});
+    if (i == 0) {
+      plc = std::move(part);
+    } else {
+      int offset = 0;
+      if (!part.facet_markers.empty()) {
+        const auto [lo, hi] =
+            std::minmax_element(part.facet_markers.begin(), part.facet_markers.end());
+        const long long shift = static_cast<long long>(max_marker) + 1 - *lo;
+        if (shift + *hi > INT_MAX || shift + *lo < INT_MIN) {
+          throw Failure{kExitBadInput, command.inputs[i] +
+                                           ": facet markers too large to be shifted after the "
+                                           "previous inputs' markers"};
+        }
+        offset = static_cast<int>(shift);
+      }
+      append_plc(plc, part, offset);
+    }
+    for (int m : plc.facet_markers) max_marker = std::max(max_marker, m);
+  }
+  for (const std::string& extra : command.extra) io::read_extra_points(extra, plc);
+  run.phases.add("read", read_watch.seconds());
+
+  MeshOptions options;
+  options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;
+  options.feature_angle_degrees = command.feature_angle;
+  options.plc_check.check_intersections = command.check_input_intersections;
+  const std::string source = join(command.inputs, " + ");
+  run_pipeline(plc, options, command.check, source, ranges, log, run);
+
+  if (!command.outputs.empty()) {
+    log.stage("write");
+    Stopwatch write_watch;
+    for (const std::string& out : command.outputs) {
+      for (std::string& f : write_mesh_result(run.result, out)) run.written.push_back(f);
+    }
+    run.phases.add("write", write_watch.seconds());
+  }
+
+  if (command.json) {
+    JsonObject json;
+    json.add("command", "mesh")
+        .add_raw("inputs", json_array(command.inputs))
+        .add_raw("extra", json_array(command.extra))
+        .add("fill", command.fill)
+        .add("feature_angle", command.feature_angle);
+    add_mesh_json(json, plc, run);
+    std::printf("%s\n", json.str().c_str());
+  } else {
+    TextTable table;
+    add_mesh_rows(table, plc, run);
+    std::printf("delmesh mesh %s (fill %s)\n%s", source.c_str(), command.fill.c_str(),
+                table.str().c_str());
+  }
+  std::fflush(stdout);
+  if (!run.problems.empty()) {
+    throw Failure{kExitCheckFailed, source + ": the conformity check failed:\n" + run.problems};
+  }
+  return kExitOk;
+}
+
+}  // namespace delmesh::cli

@@ -1,0 +1,248 @@
+#include "apps/cli/mesh_report.hpp"
+
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "delmesh/io/mesh_io.hpp"
+#include "delmesh/io/mesh_writers.hpp"
+#include "delmesh/volume/check_mesh.hpp"
+
+namespace delmesh::cli {
+
+namespace {
+
+std::string number(double v, const char* format = "%.6g") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+std::string count_of(std::size_t n, const char* what) {
+  return std::to_string(n) + " " + what;
+}
+
+const RegionQuality* region_quality(const QualityReport& q, int id) {
+  for (const RegionQuality& r : q.regions) {
+    if (r.region == id) return &r;
+  }
+  return nullptr;
+}
+
+/// "facets 0..11 are from a.poly, 12..40 from b.stl".
+std::string describe_ranges(const std::vector<InputRange>& ranges, std::size_t num_facets) {
+  std::string s = "facets ";
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const std::size_t end = i + 1 < ranges.size() ? ranges[i + 1].first_facet : num_facets;
+    if (i) s += ", ";
+    s += std::to_string(ranges[i].first_facet) + ".." +
+         std::to_string(end == 0 ? 0 : end - 1) + (i == 0 ? " are from " : " from ") +
+         ranges[i].file;
+  }
+  return s;
+}
+
+}  // namespace
+
+void StageLog::stage(const char* name) {
+  if (quiet_ || last_ == name) return;
+  last_ = name;
+  std::fprintf(stderr, "delmesh: %-10s %s\n", name, format_seconds(watch_.seconds()).c_str());
+  std::fflush(stderr);
+}
+
+std::function<void(const char*, std::size_t, std::size_t)> StageLog::callback() {
+  return [this](const char* stage_name, std::size_t, std::size_t) { stage(stage_name); };
+}
+
+void run_pipeline(const Plc& plc, const MeshOptions& options, bool check,
+                  const std::string& source, const std::vector<InputRange>& ranges,
+                  StageLog& log, MeshRun& run) {
+  MeshOptions opts = options;
+  if (!opts.progress) opts.progress = log.callback();
+  try {
+    run.result = mesh(plc, opts);
+  } catch (const MeshError& e) {
+    std::string message = source + ": " + e.what();
+    switch (e.kind()) {
+      case MeshError::Kind::InvalidInput: {
+        const std::string summary = e.report().summary();
+        if (!summary.empty() && message.find(summary) == std::string::npos) {
+          message.append("\n").append(summary);
+        }
+        while (!message.empty() && message.back() == '\n') message.pop_back();
+        if (ranges.size() > 1) message.append("\n").append(describe_ranges(ranges, plc.num_facets()));
+        throw Failure{kExitBadInput, message};
+      }
+      case MeshError::Kind::Empty:
+      case MeshError::Kind::Surface:
+        throw Failure{kExitBadInput, message};
+      case MeshError::Kind::Fill:
+        throw Failure{kExitInternal, message};
+    }
+    throw Failure{kExitInternal, message};
+  }
+  const MeshStats& st = run.result.stats;
+  run.phases.add("check", st.check_seconds);
+  run.phases.add("surface", st.surface_seconds);
+  run.phases.add("classify", st.classify_seconds);
+  run.phases.add("fill", st.fill_seconds);
+
+  log.stage("quality");
+  Stopwatch quality_watch;
+  run.quality = quality_report(run.result.mesh);
+  run.phases.add("quality", quality_watch.seconds());
+
+  if (check) {
+    log.stage("verify");
+    Stopwatch check_watch;
+    const CheckResult r = check_mesh_conformity(run.result, plc);
+    run.checked = true;
+    run.problems = r.ok() ? "" : r.message();
+    run.phases.add("verify", check_watch.seconds());
+  }
+}
+
+void require_mesh_format(const std::string& path) {
+  if (!io::mesh_format_for(path)) {
+    throw Failure{kExitWriteError,
+                  path + ": unknown mesh format; expected .vtu, .msh, .mesh, .node, .ele or .face"};
+  }
+}
+
+std::vector<std::string> write_mesh_result(const MeshResult& result, const std::string& path) {
+  const io::BoundaryFaces faces = io::boundary_faces(result.mesh, result.face_marker);
+  switch (*io::mesh_format_for(path)) {
+    case io::MeshFormat::Vtu:
+      io::write_vtu(result.mesh, path, &faces);
+      return {path};
+    case io::MeshFormat::Gmsh:
+      io::write_msh(result.mesh, path, &faces);
+      return {path};
+    case io::MeshFormat::Medit:
+      io::write_medit(result.mesh, path, &faces);
+      return {path};
+    case io::MeshFormat::TetGen: {
+      const std::string base = path.substr(0, path.rfind('.'));
+      io::write_tetgen(result.mesh, base);
+      io::write_tetgen_face(result.mesh, base + ".face", &faces);
+      return {base + ".node", base + ".ele", base + ".face"};
+    }
+  }
+  return {};
+}
+
+void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run,
+                   const RegionNamer& name) {
+  const MeshResult& r = run.result;
+  const MeshStats& st = r.stats;
+  table.row("input", count_of(plc.num_points(), "points, ") +
+                         count_of(plc.num_facets(), "facets, ") +
+                         count_of(plc.num_segments(), "segments"));
+  table.row("", count_of(plc.regions.size(), "region seeds, ") +
+                    count_of(plc.num_holes(), "holes, ") +
+                    count_of(plc.num_extra_points(), "extra points"));
+  table.row("merged", count_of(st.merged_duplicates, "duplicate points, ") +
+                          count_of(st.removed_facets, "repeated facets"));
+  if (st.extra_points) {
+    table.row("extra points", std::to_string(st.extra_points_used) + " of " +
+                                  std::to_string(st.extra_points) + " inside the domain");
+  }
+  table.row("Steiner points", count_of(st.segment_steiner, "on segments, ") +
+                                  count_of(st.facet_steiner, "in facets"));
+  table.row("surface", count_of(st.surface_triangles, "triangles, ") +
+                           count_of(st.delaunay_rounds, "rounds"));
+  table.row("vertices", std::to_string(st.vertices));
+  table.row("tetrahedra", std::to_string(st.tets));
+  for (const RegionSummary& reg : r.regions) {
+    std::string label = "region " + std::to_string(reg.id);
+    std::string value = count_of(reg.tets, "tets, volume ") + number(reg.volume);
+    if (name) {
+      const std::string n = name(reg.id);
+      if (!n.empty()) value += "  (" + n + ")";
+    }
+    table.row(std::move(label), std::move(value));
+  }
+  const QualityReport& q = run.quality;
+  table.row("dihedral", number(q.min_dihedral, "%.2f") + " .. " + number(q.max_dihedral, "%.2f") +
+                            " degrees");
+  table.row("radius-edge", "max " + number(q.max_radius_edge, "%.4g") + ", mean " +
+                               number(q.mean_radius_edge, "%.4g"));
+  for (const auto& [phase, seconds] : run.phases.list) table.row(phase, format_seconds(seconds));
+  table.row("total", format_seconds(run.phases.total()));
+  table.row("peak memory", format_bytes(peak_rss_bytes()));
+  for (std::size_t k = 0; k < kNumPlcProblemKinds; ++k) {
+    if (const std::size_t n = r.input_report.counts[k]) {
+      table.row("input warning", std::to_string(n) + " " +
+                                     to_string(static_cast<PlcProblemKind>(k)));
+    }
+  }
+  for (const std::string& w : r.warnings) table.row("warning", w);
+  for (const std::string& f : run.written) table.row("wrote", f);
+  if (run.checked) table.row("valid", run.problems.empty() ? "yes" : "NO");
+}
+
+void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run,
+                   const RegionNamer& name) {
+  const MeshResult& r = run.result;
+  const MeshStats& st = r.stats;
+  json.add("points", std::uint64_t{plc.num_points()})
+      .add("facets", std::uint64_t{plc.num_facets()})
+      .add("segments", std::uint64_t{plc.num_segments()})
+      .add("region_seeds", std::uint64_t{plc.regions.size()})
+      .add("holes", std::uint64_t{plc.num_holes()})
+      .add("extra_points", std::uint64_t{st.extra_points})
+      .add("extra_points_used", std::uint64_t{st.extra_points_used})
+      .add("merged_duplicates", std::uint64_t{st.merged_duplicates})
+      .add("removed_facets", std::uint64_t{st.removed_facets})
+      .add("segment_steiner", std::uint64_t{st.segment_steiner})
+      .add("facet_steiner", std::uint64_t{st.facet_steiner})
+      .add("surface_triangles", std::uint64_t{st.surface_triangles})
+      .add("delaunay_rounds", std::uint64_t{st.delaunay_rounds})
+      .add("max_surface_deviation", st.max_surface_deviation)
+      .add("vertices", std::uint64_t{st.vertices})
+      .add("tets", std::uint64_t{st.tets});
+  std::string regions = "[";
+  for (const RegionSummary& reg : r.regions) {
+    JsonObject o;
+    o.add("id", static_cast<double>(reg.id)).add("attribute", reg.attribute);
+    if (name) {
+      const std::string n = name(reg.id);
+      if (!n.empty()) o.add("name", n);
+    }
+    o.add("tets", std::uint64_t{reg.tets}).add("volume", reg.volume);
+    if (const RegionQuality* rq = region_quality(run.quality, reg.id)) {
+      o.add("min_dihedral", rq->min_dihedral)
+          .add("max_dihedral", rq->max_dihedral)
+          .add("max_radius_edge", rq->max_radius_edge);
+    }
+    if (regions.size() > 1) regions += ',';
+    regions += o.str();
+  }
+  json.add_raw("regions", regions + "]");
+  JsonObject quality;
+  quality.add("min_dihedral", run.quality.min_dihedral)
+      .add("max_dihedral", run.quality.max_dihedral)
+      .add("max_radius_edge", run.quality.max_radius_edge)
+      .add("mean_radius_edge", run.quality.mean_radius_edge)
+      .add("min_radius_ratio", run.quality.min_radius_ratio);
+  json.add_raw("quality", quality.str());
+  JsonObject seconds;
+  for (const auto& [phase, s] : run.phases.list) seconds.add(phase, s);
+  seconds.add("total", run.phases.total());
+  json.add_raw("seconds", seconds.str());
+  json.add("peak_rss_bytes", peak_rss_bytes());
+  JsonObject input_warnings;
+  for (std::size_t k = 0; k < kNumPlcProblemKinds; ++k) {
+    if (const std::size_t n = r.input_report.counts[k]) {
+      input_warnings.add(to_string(static_cast<PlcProblemKind>(k)), std::uint64_t{n});
+    }
+  }
+  json.add_raw("input_warnings", input_warnings.str());
+  json.add_raw("warnings", json_array(r.warnings));
+  json.add_raw("outputs", json_array(run.written));
+  if (run.checked) json.add_bool("valid", run.problems.empty());
+}
+
+}  // namespace delmesh::cli
