@@ -1,13 +1,17 @@
 /// \file
 /// Exact stages of the predicates and their plain floating-point values.
 ///
-/// Two exact paths per predicate (docs/predicates.md §2):
-///  - the differences of the coordinates (relative to one point) are computed with two-sum; when
-///    all of them are exact doubles (the common case for degenerate input: lattice points, points
-///    that share exponents), the determinant of the differences is evaluated in expansion
-///    arithmetic with double entries;
-///  - otherwise the determinant of the raw coordinates with a column of ones (and of lifts) is
-///    evaluated in expansion arithmetic, so no difference needs to be exact.
+/// Three paths per predicate (docs/predicates.md §2):
+///  - the differences of the coordinates (relative to one point) are computed with two-sum,
+///    d = D + t exactly with D the rounded difference and |t| <= u|D|; when every tail t is zero
+///    (the common case for degenerate input: lattice points, points that share exponents), the
+///    determinant of the differences is evaluated in expansion arithmetic with double entries;
+///  - otherwise (orient3d and insphere) an adaptive stage in the manner of Shewchuk's stages B
+///    and C: the determinant of the rounded differences D exactly, plus the first-order effect of
+///    the tails in floating point, accepted when it exceeds a bound on everything neglected
+///    (second-order tail terms and all rounding errors, in units of u^2 times the permanent);
+///  - when that is not decisive, the determinant of the raw coordinates with a column of ones
+///    (and of lifts) in expansion arithmetic, so no difference needs to be exact.
 
 #include <cmath>
 
@@ -64,6 +68,122 @@ bool exact_differences(const double* p, const double* q, double* out) {
     exact = exact && e.n <= 1;
   }
   return exact;
+}
+
+/// Rounded differences and their tails: p[k] - q[k] = hi[k] + lo[k] exactly, |lo[k]| <= u|hi[k]|.
+/// Returns true when every tail is zero.
+template <int Dim>
+bool split_differences(const double* p, const double* q, double* hi, double* lo) {
+  bool exact = true;
+  for (int k = 0; k < Dim; ++k) {
+    expansion::two_sum(p[k], -q[k], hi[k], lo[k]);
+    exact = exact && lo[k] == 0;
+  }
+  return exact;
+}
+
+constexpr double kU = 0x1p-53;  // unit roundoff
+
+/// det[u; v; w] in floating point, the same expansion as det3.
+double det3_value(const double* u, const double* v, const double* w) {
+  const double mvw = v[0] * w[1] - v[1] * w[0];
+  const double muw = u[0] * w[1] - u[1] * w[0];
+  const double muv = u[0] * v[1] - u[1] * v[0];
+  return (u[2] * mvw - v[2] * muw) + w[2] * muv;
+}
+
+/// The permanent of det3: every product in absolute value.
+double det3_permanent(const double* u, const double* v, const double* w) {
+  using std::fabs;
+  const double mvw = fabs(v[0] * w[1]) + fabs(v[1] * w[0]);
+  const double muw = fabs(u[0] * w[1]) + fabs(u[1] * w[0]);
+  const double muv = fabs(u[0] * v[1]) + fabs(u[1] * v[0]);
+  return (fabs(u[2]) * mvw + fabs(v[2]) * muw) + fabs(w[2]) * muv;
+}
+
+/// Bound on the error of an expansion's estimate(): n u sum|c_i|.
+template <int N>
+double estimate_error(const Expansion<N>& e) {
+  double a = 0;
+  for (int i = 0; i < e.n; ++i) a += std::fabs(e.c[i]);
+  return e.n * kU * a;
+}
+
+/// Decides sign(x) from an estimate s of x when |x - s| <= err (err computed in floating point
+/// from nonnegative terms, so a relative margin covers its own rounding). Zero when undecided.
+/// The permanent must be normal and far from underflow for the bounds to hold.
+Sign decided(double s, double err, double permanent) {
+  if (!(permanent >= 0x1p-800) || !std::isfinite(permanent)) return Sign::Zero;
+  if (std::fabs(s) > err * (1 + 0x1p-20)) return sign_of(s);
+  return Sign::Zero;
+}
+
+/// Double-word ("double-double") numbers h + l, |l| <= u|h|, with the operations of Joldes,
+/// Muller & Popescu (2017, "Tight and rigorous error bounds for basic building blocks of
+/// double-word arithmetic"). Relative error bounds of the results: add (their Algorithm 6,
+/// AccurateDWPlusDW) 3u^2/(1-4u); times a double (Algorithm 7, DWTimesFP1) 1.5u^2 + 4u^3;
+/// times a double-word (Algorithm 10, DWTimesDW1) 7u^2. No underflow or overflow assumed.
+struct Dw {
+  double h = 0, l = 0;
+};
+
+Dw dw_product(double a, double b) {
+  Dw r;
+  expansion::two_product(a, b, r.h, r.l);
+  return r;
+}
+
+Dw dw_add(Dw x, Dw y) {
+  double sh, sl, th, tl, vh, vl;
+  expansion::two_sum(x.h, y.h, sh, sl);
+  expansion::two_sum(x.l, y.l, th, tl);
+  const double c = sl + th;
+  expansion::fast_two_sum(sh, c, vh, vl);
+  const double w = tl + vl;
+  Dw z;
+  expansion::fast_two_sum(vh, w, z.h, z.l);
+  return z;
+}
+
+Dw dw_neg(Dw x) { return {-x.h, -x.l}; }
+Dw dw_sub(Dw x, Dw y) { return dw_add(x, dw_neg(y)); }
+
+Dw dw_scale(Dw x, double y) {
+  double ch, cl1, th, tl1;
+  expansion::two_product(x.h, y, ch, cl1);
+  const double cl2 = x.l * y;
+  expansion::fast_two_sum(ch, cl2, th, tl1);
+  const double tl2 = tl1 + cl1;
+  Dw z;
+  expansion::fast_two_sum(th, tl2, z.h, z.l);
+  return z;
+}
+
+Dw dw_mul(Dw x, Dw y) {
+  double ch, cl1;
+  expansion::two_product(x.h, y.h, ch, cl1);
+  const double tl1 = x.h * y.l, tl2 = x.l * y.h;
+  const double cl2 = tl1 + tl2;
+  const double cl3 = cl1 + cl2;
+  Dw z;
+  expansion::fast_two_sum(ch, cl3, z.h, z.l);
+  return z;
+}
+
+/// m(u,v) = u_x v_y - u_y v_x: error <= 3.01 u^2 (|u_x v_y| + |u_y v_x|).
+Dw dw_minor(const double* u, const double* v) {
+  return dw_sub(dw_product(u[0], v[1]), dw_product(u[1], v[0]));
+}
+
+/// det[u;v;w] from the minors of its rows' (x,y) parts, as det3: error <= 11.04 u^2 perm.
+/// (Each minor 3.01, times a coordinate +2.01, two additions +3.01 each.)
+Dw dw_det3(const double* u, const double* v, const double* w, Dw mvw, Dw muw, Dw muv) {
+  return dw_add(dw_sub(dw_scale(mvw, u[2]), dw_scale(muw, v[2])), dw_scale(muv, w[2]));
+}
+
+/// |x|^2: exact squares, two additions: error <= 6.02 u^2 |x|^2.
+Dw dw_lift(const double* x) {
+  return dw_add(dw_add(dw_product(x[0], x[0]), dw_product(x[1], x[1])), dw_product(x[2], x[2]));
 }
 
 /// |p|^2 exactly, compressed.
@@ -133,11 +253,29 @@ Sign orient2d_exact(const double* a, const double* b, const double* c) {
 }
 
 Sign orient3d_exact(const double* a, const double* b, const double* c, const double* d) {
-  double p[3], q[3], r[3];
-  const bool ep = exact_differences<3>(b, a, p);
-  const bool eq = exact_differences<3>(c, a, q);
-  const bool er = exact_differences<3>(d, a, r);
-  if (ep && eq && er) return det3(p, q, r).sign();
+  double p[3], q[3], r[3], tp[3], tq[3], tr[3];
+  const bool ep = split_differences<3>(b, a, p, tp);
+  const bool eq = split_differences<3>(c, a, q, tq);
+  const bool er = split_differences<3>(d, a, r, tr);
+  // det(p+tp, q+tq, r+tr) = det(p,q,r) + [det(tp,q,r) + det(p,tq,r) + det(p,q,tr)] + R, with
+  // |R| <= (3u^2 + u^3) perm(p,q,r) since |t| <= u|D| entrywise. The first-order sum is
+  // evaluated in floating point: each det3_value errs by at most 6u of its permanent, which is
+  // at most u perm(p,q,r), and the two additions by 2u of the sum (<= 3u perm): in all below
+  // 32 u^2 perm; with the estimate's own error and the final addition, 64 u^2 perm is safe.
+  const double first = (det3_value(tp, q, r) + det3_value(p, tq, r)) + det3_value(p, q, tr);
+  const double perm = det3_permanent(p, q, r);
+  // First try: det(p,q,r) in double-word arithmetic, error below 11.04 u^2 perm (dw_det3); with
+  // the rest of the bound above and the final roundings, 128 u^2 perm + 2u|s| is safe.
+  const Dw wdet = dw_det3(p, q, r, dw_minor(q, r), dw_minor(p, r), dw_minor(p, q));
+  const double wsum = wdet.h + (wdet.l + first);
+  const Sign wsign = decided(wsum, 2 * kU * std::fabs(wsum) + 128 * kU * kU * perm, perm);
+  if (wsign != Sign::Zero) return wsign;
+  const Expansion<24> det = det3(p, q, r);
+  if (ep && eq && er) return det.sign();
+  const double s = det.estimate() + first;
+  const double err = estimate_error(det) + kU * std::fabs(s) + 64 * kU * kU * perm;
+  const Sign sign = decided(s, err, perm);
+  if (sign != Sign::Zero) return sign;
   return orient3d_raw(a, b, c, d).sign();
 }
 
@@ -158,19 +296,69 @@ Sign incircle_exact(const double* a, const double* b, const double* c, const dou
 
 Sign insphere_exact(const double* a, const double* b, const double* c, const double* d,
                     const double* e) {
-  double p[3], q[3], r[3], s[3];
-  const bool ep = exact_differences<3>(a, e, p);
-  const bool eq = exact_differences<3>(b, e, q);
-  const bool er = exact_differences<3>(c, e, r);
-  const bool es = exact_differences<3>(d, e, s);
+  double p[3], q[3], r[3], s[3], xp[3], xq[3], xr[3], xs[3];
+  const bool ep = split_differences<3>(a, e, p, xp);
+  const bool eq = split_differences<3>(b, e, q, xq);
+  const bool er = split_differences<3>(c, e, r, xr);
+  const bool es = split_differences<3>(d, e, s, xs);
+  // lp det3(q,r,s) - lq det3(p,r,s) + lr det3(p,q,s) - ls det3(p,q,r), relative to e.
+  // Adaptive stage: the value at the rounded differences plus the first-order effect of the
+  // tails, d(l_x) = 2 x.xt and d(det3) = one row replaced by its tails at a time.
+  // The polynomial has degree 5 and |tail| <= u|D| entrywise, so the neglected higher orders are
+  // at most ((1+u)^5 - 1 - 5u) perm <= 10.01 u^2 perm. Each first-order term is evaluated with
+  // relative error below 16u of its own permanent, and those permanents sum to at most 5u perm;
+  // the eight-term sum adds 8u of at most 5u perm: below 128 u^2 perm in all. With the
+  // exact value (second try below), 256 u^2 perm plus the estimate's error and the final
+  // rounding is safe.
+  auto dot = [](const double* x, const double* y) { return (x[0] * y[0] + x[1] * y[1]) + x[2] * y[2]; };
+  auto lift = [&](const double* x) { return dot(x, x); };
+  const double dqrs = det3_value(q, r, s), dprs = det3_value(p, r, s);
+  const double dpqs = det3_value(p, q, s), dpqr = det3_value(p, q, r);
+  const double ddqrs = (det3_value(xq, r, s) + det3_value(q, xr, s)) + det3_value(q, r, xs);
+  const double ddprs = (det3_value(xp, r, s) + det3_value(p, xr, s)) + det3_value(p, r, xs);
+  const double ddpqs = (det3_value(xp, q, s) + det3_value(p, xq, s)) + det3_value(p, q, xs);
+  const double ddpqr = (det3_value(xp, q, r) + det3_value(p, xq, r)) + det3_value(p, q, xr);
+  const double first = ((2 * dot(p, xp) * dqrs + lift(p) * ddqrs) -
+                        (2 * dot(q, xq) * dprs + lift(q) * ddprs)) +
+                       ((2 * dot(r, xr) * dpqs + lift(r) * ddpqs) -
+                        (2 * dot(s, xs) * dpqr + lift(s) * ddpqr));
+  const double perm = (lift(p) * det3_permanent(q, r, s) + lift(q) * det3_permanent(p, r, s)) +
+                      (lift(r) * det3_permanent(p, q, s) + lift(s) * det3_permanent(p, q, r));
+  // Adaptive stage, first try: the value at the rounded differences in double-word arithmetic.
+  // Each term l_x det3 errs by at most (7 + 6.02 + 11.04) u^2 of its permanent (the product's
+  // own error plus the factors' errors), and the three additions add 3.01 u^2 each of the total
+  // permanent: below 34 u^2 perm. With the neglected higher tail orders (10.01), the first-order
+  // sum's evaluation (128) and the final two roundings (u|s| plus below 7 u^2 perm), everything
+  // neglected is below 180 u^2 perm + u|s|; 512 u^2 perm + 2u|s| is safe.
+  const Dw mpq = dw_minor(p, q), mpr = dw_minor(p, r), mps = dw_minor(p, s);
+  const Dw mqr = dw_minor(q, r), mqs = dw_minor(q, s), mrs = dw_minor(r, s);
+  const Dw wqrs = dw_det3(q, r, s, mrs, mqs, mqr), wprs = dw_det3(p, r, s, mrs, mps, mpr);
+  const Dw wpqs = dw_det3(p, q, s, mqs, mps, mpq), wpqr = dw_det3(p, q, r, mqr, mpr, mpq);
+  const Dw wdet = dw_add(dw_sub(dw_mul(dw_lift(p), wqrs), dw_mul(dw_lift(q), wprs)),
+                         dw_sub(dw_mul(dw_lift(r), wpqs), dw_mul(dw_lift(s), wpqr)));
+  const double wsum = wdet.h + (wdet.l + first);
+  const Sign wsign = decided(wsum, 2 * kU * std::fabs(wsum) + 512 * kU * kU * perm, perm);
+  if (wsign != Sign::Zero) return wsign;
   if (ep && eq && er && es) {
-    // lp det3(q,r,s) - lq det3(p,r,s) + lr det3(p,q,s) - ls det3(p,q,r), relative to e.
+    // No tails: the exact value of the differences is the answer (short expansions on lattice
+    // and other low-precision input).
     const auto tp = lift_times_3d(det3(q, r, s), p);
     const auto tq = lift_times_3d(det3(p, r, s), q);
     const auto tr = lift_times_3d(det3(p, q, s), r);
     const auto ts = lift_times_3d(det3(p, q, r), s);
     return ((tp - tq) + (tr - ts)).sign();
   }
+  // Second try: the value at the rounded differences exactly.
+  // Full-precision rounded differences make long minors: compress each determinant and lift
+  // before their product (a few components each instead of 24 and 6).
+  auto term = [](const double* u, const double* v, const double* w, const double* x) {
+    return expansion::compress(det3(u, v, w)) * lift_of<3>(x);
+  };
+  const auto det = (term(q, r, s, p) - term(p, r, s, q)) + (term(p, q, s, r) - term(p, q, r, s));
+  const double sum = det.estimate() + first;
+  const double err = estimate_error(det) + kU * std::fabs(sum) + 256 * kU * kU * perm;
+  const Sign sign = decided(sum, err, perm);
+  if (sign != Sign::Zero) return sign;
   return insphere_raw(a, b, c, d, e);
 }
 
