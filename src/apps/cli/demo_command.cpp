@@ -62,7 +62,7 @@ int run_demo(const DemoCommand& command) {
     std::string markers = "[";
     for (const auto& [marker, n] : per_marker) {
       JsonObject o;
-      o.add("marker", static_cast<double>(marker))
+      o.add_raw("marker", std::to_string(marker))
           .add("name", mosfet_marker_name(marker))
           .add("triangles", std::uint64_t{n});
       if (markers.size() > 1) markers += ',';

@@ -206,7 +206,7 @@ void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run,
   std::string regions = "[";
   for (const RegionSummary& reg : r.regions) {
     JsonObject o;
-    o.add("id", static_cast<double>(reg.id)).add("attribute", reg.attribute);
+    o.add_raw("id", std::to_string(reg.id)).add("attribute", reg.attribute);
     if (name) {
       const std::string n = name(reg.id);
       if (!n.empty()) o.add("name", n);
