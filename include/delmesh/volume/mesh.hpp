@@ -98,6 +98,9 @@ struct MeshResult {
   /// facet) and the facet index of each in the Plc passed to mesh().
   std::vector<std::uint32_t> surface_triangles;
   std::vector<std::uint32_t> surface_facet;
+  /// The feature subsegments of the conforming surface (ConformingSurface::segments) with both
+  /// ends in the mesh: 2 mesh vertex ids each, smaller first. Every one is a mesh edge.
+  std::vector<std::uint32_t> segments;
   /// One per input point: its mesh vertex (merged duplicates map to the kept copy), or kNone
   /// when the point is in no tet (an unused extra point never is; see extra_vertex).
   std::vector<VertexId> input_vertex;
