@@ -201,16 +201,39 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     return r;
   };
 
-  // Facets repeated with the same vertex coordinates (the pipeline keeps one copy).
-  std::vector<std::uint32_t> repeat_of(plc.num_facets(), kNone);
+  // Points with equal coordinates count as one (the pipeline merges them).
+  const std::size_t np = plc.num_points();
+  std::vector<std::uint32_t> canon(np);
   {
-    std::map<std::vector<std::array<double, 3>>, std::uint32_t> seen;
-    for (std::uint32_t f = 0; f < plc.num_facets(); ++f) {
+    std::vector<std::uint32_t> order(np);
+    for (std::uint32_t i = 0; i < np; ++i) order[i] = i;
+    auto less = [&](std::uint32_t x, std::uint32_t y) {
+      const double* p = plc.point(x);
+      const double* q = plc.point(y);
+      if (p[0] != q[0]) return p[0] < q[0];
+      if (p[1] != q[1]) return p[1] < q[1];
+      if (p[2] != q[2]) return p[2] < q[2];
+      return x < y;
+    };
+    std::sort(order.begin(), order.end(), less);
+    for (std::size_t i = 0; i < np; ++i) {
+      const bool same = i > 0 && plc.point(order[i])[0] == plc.point(order[i - 1])[0] &&
+                        plc.point(order[i])[1] == plc.point(order[i - 1])[1] &&
+                        plc.point(order[i])[2] == plc.point(order[i - 1])[2];
+      canon[order[i]] = same ? canon[order[i - 1]] : order[i];
+    }
+  }
+  const std::size_t nf = plc.num_facets();
+
+  // Facets repeating an earlier one (one polygon, no holes, the same points): one copy is kept.
+  std::vector<std::uint32_t> repeat_of(nf, kNone);
+  {
+    std::map<std::vector<std::uint32_t>, std::uint32_t> seen;
+    for (std::uint32_t f = 0; f < nf; ++f) {
       if (plc.facet_polygon_offsets[f + 1] - plc.facet_polygon_offsets[f] != 1) continue;
       if (plc.facet_hole_offsets[f + 1] != plc.facet_hole_offsets[f]) continue;
-      const auto loop = plc.polygon(plc.facet_polygon_offsets[f]);
-      std::vector<std::array<double, 3>> key;
-      for (const std::uint32_t v : loop) key.push_back({plc.point(v)[0], plc.point(v)[1], plc.point(v)[2]});
+      std::vector<std::uint32_t> key;
+      for (const std::uint32_t v : plc.polygon(plc.facet_polygon_offsets[f])) key.push_back(canon[v]);
       std::sort(key.begin(), key.end());
       key.erase(std::unique(key.begin(), key.end()), key.end());
       auto [it, fresh] = seen.emplace(std::move(key), f);
@@ -218,14 +241,121 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     }
   }
 
-  std::vector<std::vector<std::uint32_t>> facet_tris(plc.num_facets());
-  for (std::size_t i = 0; i < ns; ++i) facet_tris[result.surface_facet[i]].push_back(static_cast<std::uint32_t>(i));
+  std::vector<std::vector<std::uint32_t>> facet_tris(nf);
+  for (std::size_t i = 0; i < ns; ++i)
+    facet_tris[result.surface_facet[i]].push_back(static_cast<std::uint32_t>(i));
+
+  // Every facet triangulated on its own, with its plane.
+  struct FacetGeom {
+    surface::FacetTriangulation ft;
+    bool ok = false;
+    double nu[3] = {0, 0, 0}, cen[3] = {0, 0, 0};
+    double dev = 0, diam = 0, area = 0;
+  };
+  std::vector<FacetGeom> geo(nf);
+  for (std::uint32_t f = 0; f < nf; ++f) {
+    if (repeat_of[f] != kNone) {
+      if (!facet_tris[f].empty())
+        err.add("facet coverage: facet " + std::to_string(f) + " repeats facet " +
+                std::to_string(repeat_of[f]) + " but has surface triangles of its own");
+      continue;
+    }
+    FacetGeom& g = geo[f];
+    const std::uint32_t p0 = plc.facet_polygon_offsets[f], p1 = plc.facet_polygon_offsets[f + 1];
+    const std::uint32_t h0 = plc.facet_hole_offsets[f], h1 = plc.facet_hole_offsets[f + 1];
+    try {
+      g.ft = surface::triangulate_facet(
+          plc.points, plc.polygon_vertices,
+          std::span<const std::uint32_t>(plc.polygon_offsets.data() + p0, p1 - p0 + 1),
+          std::span<const double>(plc.facet_holes.data() + 3 * std::size_t(h0),
+                                  3 * std::size_t(h1 - h0)));
+    } catch (const surface::FacetError& e) {
+      if (!facet_tris[f].empty())
+        err.add("facet coverage: facet " + std::to_string(f) + " cannot be triangulated: " +
+                e.what());
+      continue;
+    }
+    if (g.ft.triangles.empty()) continue;
+    g.ok = true;
+    const double nlen = std::sqrt(g.ft.normal[0] * g.ft.normal[0] +
+                                  g.ft.normal[1] * g.ft.normal[1] +
+                                  g.ft.normal[2] * g.ft.normal[2]);
+    for (int k = 0; k < 3; ++k) g.nu[k] = g.ft.normal[k] / nlen;
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (const std::uint32_t v : g.ft.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const double x = plc.point(v)[k];
+        lo[k] = std::min(lo[k], x);
+        hi[k] = std::max(hi[k], x);
+        g.cen[k] += x / double(g.ft.triangles.size());
+      }
+    g.diam = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                       (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    for (std::size_t j = 0; j < g.ft.triangles.size(); j += 3)
+      g.area += geom::triangle_area(plc.point(g.ft.triangles[j]), plc.point(g.ft.triangles[j + 1]),
+                                    plc.point(g.ft.triangles[j + 2]));
+  }
+  auto plane_dist = [&](const FacetGeom& g, const double* p) {
+    return std::fabs((p[0] - g.cen[0]) * g.nu[0] + (p[1] - g.cen[1]) * g.nu[1] +
+                     (p[2] - g.cen[2]) * g.nu[2]);
+  };
+  for (std::uint32_t f = 0; f < nf; ++f)
+    if (geo[f].ok)
+      for (const std::uint32_t v : geo[f].ft.triangles)
+        geo[f].dev = std::max(geo[f].dev, plane_dist(geo[f], plc.point(v)));
+
+  // Patches: facets joined across a loop edge that exactly two facets use, when they are
+  // exactly coplanar and carry the same marker. The surface may triangulate such facets
+  // together (its triangles then straddle them), so coverage is checked per patch.
+  std::vector<std::uint32_t> parent(nf);
+  for (std::uint32_t f = 0; f < nf; ++f) parent[f] = f;
+  auto root = [&](std::uint32_t f) {
+    while (parent[f] != f) f = parent[f] = parent[parent[f]];
+    return f;
+  };
+  {
+    std::vector<std::array<std::uint32_t, 3>> edges;
+    for (std::uint32_t f = 0; f < nf; ++f) {
+      if (!geo[f].ok) continue;
+      for (std::uint32_t q = plc.facet_polygon_offsets[f]; q < plc.facet_polygon_offsets[f + 1]; ++q) {
+        const auto loop = plc.polygon(q);
+        if (loop.size() < 3) continue;
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+          const std::uint32_t a = canon[loop[i]], b = canon[loop[(i + 1) % loop.size()]];
+          if (a != b) edges.push_back({std::min(a, b), std::max(a, b), f});
+        }
+      }
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    auto coplanar = [&](std::uint32_t f, std::uint32_t g) {
+      const auto& t = geo[f].ft.triangles;
+      for (const std::uint32_t v : geo[g].ft.triangles)
+        if (geom::orient3d(plc.point(t[0]), plc.point(t[1]), plc.point(t[2]), plc.point(v)) !=
+            Sign::Zero)
+          return false;
+      return true;
+    };
+    for (std::size_t i = 0; i < edges.size();) {
+      std::size_t j = i;
+      while (j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1]) ++j;
+      if (j - i == 2) {
+        const std::uint32_t f = edges[i][2], g = edges[i + 1][2];
+        if (plc.facet_markers[f] == plc.facet_markers[g] && root(f) != root(g) && coplanar(f, g))
+          parent[root(f)] = root(g);
+      }
+      i = j;
+    }
+  }
+  std::vector<std::vector<std::uint32_t>> patches(nf);
+  for (std::uint32_t f = 0; f < nf; ++f)
+    if (geo[f].ok) patches[root(f)].push_back(f);
 
   double origin[3] = {0, 0, 0};
-  if (plc.num_points() > 0) {
+  if (np > 0) {
     double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) lo[k] = hi[k] = plc.points[k];
-    for (std::size_t p = 0; p < plc.num_points(); ++p)
+    for (std::size_t p = 0; p < np; ++p)
       for (int k = 0; k < 3; ++k) {
         lo[k] = std::min(lo[k], plc.points[3 * p + k]);
         hi[k] = std::max(hi[k], plc.points[3 * p + k]);
@@ -235,133 +365,112 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
   std::map<std::int64_t, double> facet_volume, facet_abs;
   double total_enclosed = 0, total_abs = 0;
   constexpr double kEps = 2.220446049250313e-16;
+  auto dot3 = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
 
-  for (std::uint32_t f = 0; f < plc.num_facets(); ++f) {
-    if (repeat_of[f] != kNone) {
-      if (!facet_tris[f].empty())
-        err.add("facet coverage: facet " + std::to_string(f) + " repeats facet " +
-                std::to_string(repeat_of[f]) + " but has surface triangles of its own");
-      continue;
-    }
-    // A facet bounding no region has no surface triangles; a boundary facet lost by mistake
+  for (const auto& patch : patches) {
+    if (patch.empty()) continue;
+    std::vector<std::uint32_t> stris;
+    for (const std::uint32_t f : patch)
+      stris.insert(stris.end(), facet_tris[f].begin(), facet_tris[f].end());
+    // A patch bounding no region has no surface triangles; a boundary facet lost by mistake
     // shows as a region volume mismatch below.
-    if (facet_tris[f].empty()) continue;
-    const std::uint32_t p0 = plc.facet_polygon_offsets[f], p1 = plc.facet_polygon_offsets[f + 1];
-    const std::uint32_t h0 = plc.facet_hole_offsets[f], h1 = plc.facet_hole_offsets[f + 1];
-    surface::FacetTriangulation ft;
-    try {
-      ft = surface::triangulate_facet(
-          plc.points, plc.polygon_vertices,
-          std::span<const std::uint32_t>(plc.polygon_offsets.data() + p0, p1 - p0 + 1),
-          std::span<const double>(plc.facet_holes.data() + 3 * std::size_t(h0), 3 * std::size_t(h1 - h0)));
-    } catch (const surface::FacetError& e) {
-      err.add("facet coverage: facet " + std::to_string(f) + " cannot be triangulated: " +
-              e.what());
-      continue;
+    if (stris.empty()) continue;
+    const FacetGeom& g0 = geo[patch[0]];
+    double area = 0, tol = 0;
+    for (const std::uint32_t f : patch) {
+      area += geo[f].area;
+      tol = std::max(tol, 2 * geo[f].dev + 1e-9 * geo[f].diam);
     }
-    const std::size_t nft = ft.triangles.size() / 3;
-    const double nlen = std::sqrt(ft.normal[0] * ft.normal[0] + ft.normal[1] * ft.normal[1] +
-                                  ft.normal[2] * ft.normal[2]);
-    double area = 0;
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    double cen[3] = {0, 0, 0};
-    for (std::size_t j = 0; j < ft.triangles.size(); ++j) {
-      const double* p = plc.point(ft.triangles[j]);
-      for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], p[k]);
-        hi[k] = std::max(hi[k], p[k]);
-        cen[k] += p[k] / double(ft.triangles.size());
-      }
-    }
-    for (std::size_t j = 0; j < nft; ++j)
-      area += geom::triangle_area(plc.point(ft.triangles[3 * j]), plc.point(ft.triangles[3 * j + 1]),
-                                  plc.point(ft.triangles[3 * j + 2]));
-    const double diam = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                  (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
-    const double nu[3] = {ft.normal[0] / nlen, ft.normal[1] / nlen, ft.normal[2] / nlen};
-    auto plane_dist = [&](const double* p) {
-      return std::fabs((p[0] - cen[0]) * nu[0] + (p[1] - cen[1]) * nu[1] + (p[2] - cen[2]) * nu[2]);
-    };
-    double dev = 0;
-    for (const std::uint32_t v : ft.triangles) dev = std::max(dev, plane_dist(plc.point(v)));
-    const double tol = 2 * dev + 1e-9 * diam;
-    const int ax = ft.dropped_axis, u = (ax + 1) % 3, w = (ax + 2) % 3;
-    const Sign ccw = ft.normal[ax] > 0 ? Sign::Positive : Sign::Negative;
-
-    std::vector<std::array<std::int64_t, 2>> tri_sides(nft, {kNoRegion, kNoRegion});
-    std::vector<std::uint8_t> tri_has(nft, 0);
-    std::array<std::int64_t, 2> facet_sides{kNoRegion, kNoRegion};
+    int ax = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::fabs(g0.nu[k]) > std::fabs(g0.nu[ax])) ax = k;
+    const int u = (ax + 1) % 3, w = (ax + 2) % 3;
+    // The patch's input triangles: (facet, first index into its triangles).
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> itris;
+    for (const std::uint32_t f : patch)
+      for (std::uint32_t j = 0; j < geo[f].ft.triangles.size(); j += 3) itris.emplace_back(f, j);
+    std::vector<std::array<std::int64_t, 2>> tri_sides(itris.size(), {kNoRegion, kNoRegion});
+    std::vector<std::uint8_t> tri_has(itris.size(), 0);
+    std::array<std::int64_t, 2> first_sides{kNoRegion, kNoRegion};
+    const double* first_normal = nullptr;
     double sarea = 0;
-    bool first = true;
-    for (const std::uint32_t i : facet_tris[f]) {
+    for (const std::uint32_t i : stris) {
       const std::uint32_t* t = &result.surface_triangles[3 * i];
+      const FacetGeom& gf = geo[result.surface_facet[i]];
       const double* a = m.point(t[0]);
       const double* b = m.point(t[1]);
       const double* c = m.point(t[2]);
       sarea += geom::triangle_area(a, b, c);
       for (const double* p : {a, b, c})
-        if (plane_dist(p) > tol) {
+        if (plane_dist(g0, p) > tol) {
           err.add("facet coverage: vertex of surface triangle " + std::to_string(i) + " " +
-                  tri_text(t) + " lies " + num(plane_dist(p)) + " off the plane of facet " +
-                  std::to_string(f));
+                  tri_text(t) + " lies " + num(plane_dist(g0, p)) + " off the plane of facet " +
+                  std::to_string(result.surface_facet[i]));
           break;
         }
       const auto av = geom::triangle_area_vector(a, b, c);
-      if (av[0] * nu[0] + av[1] * nu[1] + av[2] * nu[2] <= 0)
+      if (dot3(av.data(), gf.nu) <= 0)
         err.add("facet coverage: surface triangle " + std::to_string(i) + " " + tri_text(t) +
-                " is not oriented like facet " + std::to_string(f));
-      const double g[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3,
-                           (a[2] + b[2] + c[2]) / 3};
-      const double q[2] = {g[u], g[w]};
-      std::size_t hit = nft;
-      for (std::size_t j = 0; j < nft && hit == nft; ++j) {
-        const double* x = plc.point(ft.triangles[3 * j]);
-        const double* y = plc.point(ft.triangles[3 * j + 1]);
-        const double* z = plc.point(ft.triangles[3 * j + 2]);
+                " is not oriented like facet " + std::to_string(result.surface_facet[i]));
+      const double q[2] = {(a[u] + b[u] + c[u]) / 3, (a[w] + b[w] + c[w]) / 3};
+      std::size_t hit = itris.size();
+      for (std::size_t j = 0; j < itris.size() && hit == itris.size(); ++j) {
+        const auto& ft = geo[itris[j].first].ft.triangles;
+        const double* x = plc.point(ft[itris[j].second]);
+        const double* y = plc.point(ft[itris[j].second + 1]);
+        const double* z = plc.point(ft[itris[j].second + 2]);
         if (q[0] < std::min({x[u], y[u], z[u]}) || q[0] > std::max({x[u], y[u], z[u]}) ||
             q[1] < std::min({x[w], y[w], z[w]}) || q[1] > std::max({x[w], y[w], z[w]}))
           continue;
         const double x2[2] = {x[u], x[w]}, y2[2] = {y[u], y[w]}, z2[2] = {z[u], z[w]};
-        const Sign bad = ccw == Sign::Positive ? Sign::Negative : Sign::Positive;
+        const Sign s = geom::orient2d(x2, y2, z2);
+        if (s == Sign::Zero) continue;
+        const Sign bad = s == Sign::Positive ? Sign::Negative : Sign::Positive;
         if (geom::orient2d(x2, y2, q) == bad || geom::orient2d(y2, z2, q) == bad ||
             geom::orient2d(z2, x2, q) == bad)
           continue;
         hit = j;
       }
-      const auto sides = sides_of(i);
-      if (first) {
-        facet_sides = sides;
-        first = false;
+      auto sides = sides_of(i);
+      if (!first_normal) {
+        first_sides = sides;
+        first_normal = gf.nu;
       }
-      if (hit == nft) {
+      if (hit == itris.size()) {
         err.add("facet coverage: surface triangle " + std::to_string(i) + " " + tri_text(t) +
-                " has its centroid outside facet " + std::to_string(f));
+                " of facet " + std::to_string(result.surface_facet[i]) +
+                " has its centroid outside its facets");
         continue;
       }
+      // Sides relative to the orientation of the input triangle hit.
+      if (dot3(gf.nu, geo[itris[hit].first].nu) < 0) std::swap(sides[0], sides[1]);
       if (!tri_has[hit]) {
         tri_has[hit] = 1;
         tri_sides[hit] = sides;
       } else if (tri_sides[hit] != sides) {
-        err.add("region volume: surface triangles of facet " + std::to_string(f) +
+        err.add("region volume: surface triangles of facet " +
+                std::to_string(itris[hit].first) +
                 " inside one input triangle have different regions on their sides");
       }
     }
     if (std::fabs(sarea - area) > 1e-9 * area)
-      err.add("facet coverage: facet " + std::to_string(f) + " has area " + num(area) +
-              ", its surface triangles " + num(sarea));
+      err.add("facet coverage: facets " + std::to_string(patch[0]) +
+              (patch.size() > 1 ? " (and " + std::to_string(patch.size() - 1) + " coplanar)" : "") +
+              " have area " + num(area) + ", their surface triangles " + num(sarea));
 
     // Divergence theorem: each input triangle (a,b,c) adds det(a-o, b-o, c-o)/6 to the region
     // behind it (its normal points out of that region) and subtracts it from the one in front.
-    for (std::size_t j = 0; j < nft; ++j) {
+    for (std::size_t j = 0; j < itris.size(); ++j) {
+      const FacetGeom& gf = geo[itris[j].first];
       double a[3], b[3], c[3];
       for (int k = 0; k < 3; ++k) {
-        a[k] = plc.point(ft.triangles[3 * j])[k] - origin[k];
-        b[k] = plc.point(ft.triangles[3 * j + 1])[k] - origin[k];
-        c[k] = plc.point(ft.triangles[3 * j + 2])[k] - origin[k];
+        a[k] = plc.point(gf.ft.triangles[itris[j].second])[k] - origin[k];
+        b[k] = plc.point(gf.ft.triangles[itris[j].second + 1])[k] - origin[k];
+        c[k] = plc.point(gf.ft.triangles[itris[j].second + 2])[k] - origin[k];
       }
       const double v = det3(a, b, c) / 6;
-      const auto& s = tri_has[j] ? tri_sides[j] : facet_sides;
+      auto s = tri_has[j] ? tri_sides[j] : first_sides;
+      if (!tri_has[j] && dot3(first_normal, gf.nu) < 0) std::swap(s[0], s[1]);
       if (s[0] != kNoRegion) {
         facet_volume[s[0]] += v;
         facet_abs[s[0]] += std::fabs(v);
@@ -376,7 +485,6 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
       }
     }
   }
-
   // "region volume:" tet volumes per region against the enclosed volumes.
   std::map<std::int64_t, double> mesh_volume;
   std::map<std::int64_t, std::size_t> mesh_tets;
