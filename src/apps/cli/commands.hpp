@@ -37,6 +37,7 @@ struct DemoCommand {
   bool json = false;
   bool check = true;
   bool quiet = false;
+  std::string poly;  ///< also write the transistor's PLC as a TetGen .poly file here
 };
 int run_demo(const DemoCommand& command);
 

@@ -1,9 +1,10 @@
-/// `delmesh demo [-o DIR] [--fill insert|front] [--json] [--no-check] [--quiet]`: the meshing
-/// pipeline on the built-in MOS transistor (mosfet.hpp), checked, reported per region, and
-/// written to DIR/mosfet.vtu and DIR/mosfet.msh.
+/// `delmesh demo [-o DIR] [--fill insert|front] [--json] [--no-check] [--quiet] [--poly FILE]`:
+/// the meshing pipeline on the built-in MOS transistor (mosfet.hpp), checked, reported per
+/// region, and written to DIR/mosfet.vtu and DIR/mosfet.msh.
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <system_error>
@@ -15,6 +16,53 @@
 
 namespace delmesh::cli {
 
+namespace {
+
+/// `plc` as a TetGen .poly file (1-based; every part: nodes, facets with their polygons and hole
+/// points, volume holes, regions), so other meshers (`tetgen -p`) can read the same input.
+void write_poly(const Plc& plc, const std::string& path) {
+  std::string text = "# the MOS transistor of `delmesh demo`\n";
+  char buf[160];
+  auto add = [&text, &buf](int n) { text.append(buf, static_cast<std::size_t>(n)); };
+  add(std::snprintf(buf, sizeof buf, "%zu 3 0 0\n", plc.num_points()));
+  for (std::size_t i = 0; i < plc.num_points(); ++i) {
+    const double* p = plc.point(i);
+    add(std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %.17g\n", i + 1, p[0], p[1], p[2]));
+  }
+  add(std::snprintf(buf, sizeof buf, "%zu 1\n", plc.num_facets()));
+  for (std::size_t f = 0; f < plc.num_facets(); ++f) {
+    add(std::snprintf(buf, sizeof buf, "%zu %zu %d\n", plc.facet_num_polygons(f),
+                      plc.facet_num_holes(f), plc.facet_markers[f]));
+    for (std::size_t q = plc.facet_first_polygon(f);
+         q < plc.facet_first_polygon(f) + plc.facet_num_polygons(f); ++q) {
+      text += std::to_string(plc.polygon(q).size());
+      for (std::uint32_t v : plc.polygon(q)) text.append(" ").append(std::to_string(v + 1));
+      text += '\n';
+    }
+    for (std::size_t k = 0; k < plc.facet_num_holes(f); ++k) {
+      const double* h = plc.facet_hole(f, k);
+      add(std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %.17g\n", k + 1, h[0], h[1], h[2]));
+    }
+  }
+  add(std::snprintf(buf, sizeof buf, "%zu\n", plc.num_holes()));
+  for (std::size_t i = 0; i < plc.num_holes(); ++i) {
+    const double* h = plc.holes.data() + 3 * i;
+    add(std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %.17g\n", i + 1, h[0], h[1], h[2]));
+  }
+  add(std::snprintf(buf, sizeof buf, "%zu\n", plc.regions.size()));
+  for (std::size_t i = 0; i < plc.regions.size(); ++i) {
+    const PlcRegion& r = plc.regions[i];
+    add(std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %.17g %.17g %.17g\n", i + 1, r.point[0],
+                      r.point[1], r.point[2], r.attribute, r.max_volume));
+  }
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw Failure{kExitWriteError, path + ": cannot write"};
+}
+
+}  // namespace
+
 int run_demo(const DemoCommand& command) {
   StageLog log(command.quiet);
   MeshRun run;
@@ -22,6 +70,7 @@ int run_demo(const DemoCommand& command) {
   Stopwatch generate_watch;
   const Plc plc = mosfet_plc();
   run.phases.add("generate", generate_watch.seconds());
+  if (!command.poly.empty()) write_poly(plc, command.poly);
 
   MeshOptions options;
   options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;

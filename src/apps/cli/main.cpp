@@ -102,6 +102,8 @@ int main(int argc, char** argv) {
   demo_cmd->add_flag("--json", demo.json, "print one JSON object instead of text");
   demo_cmd->add_flag("--no-check", demo_no_check, "skip the conformity check");
   demo_cmd->add_flag("-q,--quiet", demo.quiet, "no progress lines on standard error");
+  demo_cmd->add_option("--poly", demo.poly,
+                       "also write the transistor as a TetGen .poly file (input for other meshers)");
 
   QualityCommand quality;
   CLI::App* quality_cmd =

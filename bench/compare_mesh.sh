@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Boundary-conforming meshing of real inputs: `delmesh mesh` (insert fill and front fill)
+# against `tetgen -p` (constrained Delaunay tetrahedralization of the PLC, no quality bound).
+#
+# Usage: bench/compare_mesh.sh [INPUT...]
+#   Default inputs: tetgen-tests/testingdrafts/stanfordbunny.smesh, tetgen-tests/meshlab/casting.off,
+#   tetgen-tests/cgal/u_arch.off, tetgen-tests/tetgen/example.poly (from ../shared/data) and the MOS
+#   transistor of `delmesh demo`, exported with `delmesh demo --poly`.
+# Environment: DELMESH=path/to/delmesh (default build/delmesh), TETGEN (default tetgen),
+#              DATA (default ../shared/data), TIMEOUT seconds per run (default 300),
+#              WORKDIR (default a fresh temporary directory, removed at the end).
+#
+# Each input is copied into the work directory (tetgen writes its results next to its input).
+# delmesh runs with --json -q and writes nothing; tetgen runs with -pNEF (no output files) and
+# its "Mesh tetrahedra" line gives the count. Times are wall seconds of the whole process
+# (reading included), measured around each run. The tet counts differ by design: delmesh's
+# mesh is conforming Delaunay (Steiner points on the surface until every surface triangle is a
+# Delaunay face), TetGen's is constrained Delaunay (no Steiner points unless needed).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+delmesh=${DELMESH:-build/delmesh}
+tetgen=${TETGEN:-tetgen}
+data=${DATA:-../shared/data}
+limit=${TIMEOUT:-300}
+
+[ -x "$delmesh" ] || { echo "compare_mesh: $delmesh not found (build first, or set DELMESH)" >&2; exit 1; }
+command -v "$tetgen" >/dev/null || { echo "compare_mesh: tetgen not found (apt-get install tetgen)" >&2; exit 1; }
+
+if [ -n "${WORKDIR:-}" ]; then
+  work=$WORKDIR
+  mkdir -p "$work"
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
+
+inputs=("$@")
+if [ ${#inputs[@]} -eq 0 ]; then
+  for f in tetgen-tests/testingdrafts/stanfordbunny.smesh tetgen-tests/meshlab/casting.off \
+           tetgen-tests/cgal/u_arch.off tetgen-tests/tetgen/example.poly; do
+    if [ -f "$data/$f" ]; then inputs+=("$data/$f"); else echo "compare_mesh: $data/$f missing, skipped" >&2; fi
+  done
+  "$delmesh" demo -q -o "" --poly "$work/mosfet.poly" >/dev/null
+  inputs+=("$work/mosfet.poly")
+fi
+
+now() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a ~ /^[0-9.]+$/ && b ~ /^[0-9.]+$/ && b > 0) printf "%.2f", a / b; else print "-" }'; }
+
+# Runs delmesh mesh on $1 with fill $2; prints "tets seconds" (or "failed(N) -", "timeout -").
+run_delmesh() {
+  local in=$1 fill=$2 t0 t1 rc=0
+  t0=$(now)
+  timeout "$limit" "$delmesh" mesh "$in" --fill "$fill" --json -q >"$work/out.json" 2>"$work/err.txt" || rc=$?
+  t1=$(now)
+  if [ $rc -eq 124 ]; then echo "timeout -"; return; fi
+  if [ $rc -ne 0 ]; then echo "failed($rc) -"; sed 's/^/    /' "$work/err.txt" | head -3 >&2; return; fi
+  echo "$(grep -o '"tets":[0-9]*' "$work/out.json" | head -1 | cut -d: -f2) $(elapsed "$t0" "$t1")"
+}
+
+run_tetgen() {
+  local in=$1 t0 t1 rc=0
+  t0=$(now)
+  (cd "$work" && timeout "$limit" "$tetgen" -pNEF "$in" >"$work/tetgen.txt" 2>&1) || rc=$?
+  t1=$(now)
+  if [ $rc -eq 124 ]; then echo "timeout -"; return; fi
+  if [ $rc -ne 0 ]; then echo "failed($rc) -"; return; fi
+  echo "$(awk '/Mesh tetrahedra:/ { print $3 }' "$work/tetgen.txt") $(elapsed "$t0" "$t1")"
+}
+
+rows=()
+for src in "${inputs[@]}"; do
+  name=$(basename "$src")
+  copy=$work/$name
+  [ "$src" -ef "$copy" ] || cp "$src" "$copy"
+  echo "meshing $name..." >&2
+  read -r i_tets i_s < <(run_delmesh "$copy" insert)
+  read -r f_tets f_s < <(run_delmesh "$copy" front)
+  read -r t_tets t_s < <(run_tetgen "$name")
+  rows+=("$(printf '%-22s %10s %8s %10s %8s %10s %8s %9s %9s' "$name" "$i_tets" "$i_s" "$f_tets" \
+    "$f_s" "$t_tets" "$t_s" "$(ratio "$i_s" "$t_s")" "$(ratio "$f_s" "$t_s")")")
+done
+
+echo
+echo "delmesh mesh vs tetgen -p ($(nproc) cores, $(uname -m)); seconds are wall time per run"
+printf '%-22s %19s %19s %19s %19s\n' "" "delmesh insert" "delmesh front" "tetgen -p" "ratio to tetgen"
+printf '%-22s %10s %8s %10s %8s %10s %8s %9s %9s\n' "input" "tets" "s" "tets" "s" "tets" "s" "insert" "front"
+for r in "${rows[@]}"; do echo "$r"; done
