@@ -11,7 +11,7 @@
 #              WORKDIR (default a fresh temporary directory, removed at the end).
 #
 # Each input is copied into the work directory (tetgen writes its results next to its input).
-# delmesh runs with --json -q and writes nothing; tetgen runs with -pNEF (no output files) and
+# delmesh runs with --json --quiet and writes nothing; tetgen runs with -pNEF (no output files) and
 # its "Mesh tetrahedra" line gives the count. Times are wall seconds of the whole process
 # (reading included), measured around each run. The tet counts differ by design: delmesh's
 # mesh is conforming Delaunay (Steiner points on the surface until every surface triangle is a
@@ -41,7 +41,7 @@ if [ ${#inputs[@]} -eq 0 ]; then
            tetgen-tests/cgal/u_arch.off tetgen-tests/tetgen/example.poly; do
     if [ -f "$data/$f" ]; then inputs+=("$data/$f"); else echo "compare_mesh: $data/$f missing, skipped" >&2; fi
   done
-  "$delmesh" demo -q -o "" --poly "$work/mosfet.poly" >/dev/null
+  "$delmesh" demo --quiet -o "" --poly "$work/mosfet.poly" >/dev/null
   inputs+=("$work/mosfet.poly")
 fi
 
@@ -53,7 +53,7 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a ~ /^[0-9.]+$/ && b ~ /^[0-9.]+$
 run_delmesh() {
   local in=$1 fill=$2 t0 t1 rc=0
   t0=$(now)
-  timeout "$limit" "$delmesh" mesh "$in" --fill "$fill" --json -q >"$work/out.json" 2>"$work/err.txt" || rc=$?
+  timeout "$limit" "$delmesh" mesh "$in" --fill "$fill" --json --quiet >"$work/out.json" 2>"$work/err.txt" || rc=$?
   t1=$(now)
   if [ $rc -eq 124 ]; then echo "timeout -"; return; fi
   if [ $rc -ne 0 ]; then echo "failed($rc) -"; sed 's/^/    /' "$work/err.txt" | head -3 >&2; return; fi

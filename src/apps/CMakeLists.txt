@@ -27,3 +27,8 @@ if(TARGET delmesh_volume)
   target_link_libraries(delmesh PRIVATE delmesh::volume)
   target_compile_definitions(delmesh PRIVATE DELMESH_HAVE_VOLUME=1)
 endif()
+# Delaunay refinement (`--radius-edge`, `--max-volume`) when the refine layer is built.
+if(TARGET delmesh_refine)
+  target_link_libraries(delmesh PRIVATE delmesh::refine)
+  target_compile_definitions(delmesh PRIVATE DELMESH_HAVE_REFINE=1)
+endif()

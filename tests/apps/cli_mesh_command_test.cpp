@@ -249,7 +249,7 @@ TEST(MeshCommand, TextReportAndProgress) {
     EXPECT_NE(p, std::string::npos) << stage << "\n" << r.err;
     if (p != std::string::npos) at = p;
   }
-  Outcome quiet = delmesh(dir, {"mesh", "-q", poly});
+  Outcome quiet = delmesh(dir, {"mesh", "--quiet", poly});
   EXPECT_EQ(quiet.code, 0);
   EXPECT_EQ(quiet.err, "");
 }
@@ -261,8 +261,8 @@ TEST(MeshCommand, FrontFillGivesTheSameTets) {
   const std::string example = std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/tetgen/example.poly";
   if (std::filesystem::exists(example)) inputs.push_back(example);
   for (const std::string& in : inputs) {
-    Outcome insert = delmesh(dir, {"mesh", in, "--json", "-q", "--check"});
-    Outcome front = delmesh(dir, {"mesh", in, "--json", "-q", "--check", "--fill", "front"});
+    Outcome insert = delmesh(dir, {"mesh", in, "--json", "--quiet", "--check"});
+    Outcome front = delmesh(dir, {"mesh", in, "--json", "--quiet", "--check", "--fill", "front"});
     ASSERT_EQ(insert.code, 0) << in << insert.err;
     ASSERT_EQ(front.code, 0) << in << front.err;
     EXPECT_EQ(json_value(dir, front.out, "d['fill']"), "front");
@@ -274,14 +274,43 @@ TEST(MeshCommand, FrontFillGivesTheSameTets) {
   }
 }
 
+/// Delaunay refinement when the refine layer is built; a clear refusal when it is not.
+TEST(MeshCommand, Refinement) {
+  TempDir dir;
+  REQUIRE_VOLUME(dir);
+  const std::string poly = dir.write("cubes.poly", two_cubes_poly());
+  Outcome r = delmesh(dir, {"mesh", poly, "--radius-edge", "2", "--json", "--quiet", "--check"});
+  if (r.err.find("refine layer is not part of this build") != std::string::npos) {
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.err,
+              "delmesh: error: --radius-edge / --max-volume: the refine layer is not part of this "
+              "build\n");
+    return;
+  }
+  ASSERT_EQ(r.code, 0) << r.err;
+  Outcome plain = delmesh(dir, {"mesh", poly, "--json", "--quiet"});
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(json_value(dir, r.out, "d['valid']"), "True");
+  EXPECT_EQ(json_value(dir, r.out,
+                       "d['quality']['max_radius_edge'] <= 2 + 1e-9 or d['refine']['remaining_bad'] > 0"),
+            "True");
+  EXPECT_EQ(json_value(dir, r.out, "abs(sum(g['volume'] for g in d['regions']) - 2) < 1e-9"),
+            "True");
+  EXPECT_GE(std::stoul(json_value(dir, r.out, "d['tets']")),
+            std::stoul(json_value(dir, plain.out, "d['tets']")));
+  Outcome v = delmesh(dir, {"mesh", poly, "--max-volume", "0.01", "--json", "--quiet", "--check"});
+  ASSERT_EQ(v.code, 0) << v.err;
+  EXPECT_EQ(json_value(dir, v.out, "d['valid'] and d['tets'] >= 200"), "True");
+}
+
 TEST(MeshCommand, ExtraPoints) {
   TempDir dir;
   REQUIRE_VOLUME(dir);
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
   const std::string node = dir.write(
       "cubes.a.node", "4 3 0 0\n1 0.3 0.3 0.3\n2 0.7 0.4 0.6\n3 1.5 0.5 0.2\n4 5 5 5\n");
-  Outcome plain = delmesh(dir, {"mesh", poly, "--json", "-q"});
-  Outcome extra = delmesh(dir, {"mesh", poly, "--extra", node, "--json", "-q", "--check"});
+  Outcome plain = delmesh(dir, {"mesh", poly, "--json", "--quiet"});
+  Outcome extra = delmesh(dir, {"mesh", poly, "--extra", node, "--json", "--quiet", "--check"});
   ASSERT_EQ(plain.code, 0) << plain.err;
   ASSERT_EQ(extra.code, 0) << extra.err;
   EXPECT_EQ(json_value(dir, extra.out, "(d['extra_points'], d['extra_points_used'])"), "(4, 3)");
@@ -297,7 +326,7 @@ TEST(MeshCommand, SeveralInputFiles) {
   const std::string base = std::string(DELMESH_SHARED_DATA) + "/multi-region-gmsh/sp2tmp01_";
   if (!std::filesystem::exists(base + "1.stl")) GTEST_SKIP() << "shared data not available";
   Outcome r = delmesh(dir, {"mesh", base + "1.stl", base + "2.stl", base + "3.stl", "--check",
-                            "--json", "-q", "-o", "sp.face"});
+                            "--json", "--quiet", "-o", "sp.face"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(json_value(dir, r.out, "len(d['inputs'])"), "3");
   EXPECT_EQ(json_value(dir, r.out, "len(d['regions'])"), "2");
@@ -327,13 +356,13 @@ TEST(MeshCommand, UsageAndFileErrors) {
   EXPECT_EQ(r.code, 105) << r.err;
   REQUIRE_VOLUME(dir);
   const std::string missing = dir.file("none.stl");
-  r = delmesh(dir, {"mesh", "-q", missing});
+  r = delmesh(dir, {"mesh", "--quiet", missing});
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err.rfind("delmesh: error: " + missing + ": cannot open", 0), 0u) << r.err;
   r = delmesh(dir, {"mesh", poly, "-o", "m.xyz"});
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("m.xyz: unknown mesh format"), std::string::npos) << r.err;
-  r = delmesh(dir, {"mesh", "-q", poly, "-o", dir.file("no/such/dir/m.vtu")});
+  r = delmesh(dir, {"mesh", "--quiet", poly, "-o", dir.file("no/such/dir/m.vtu")});
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("no/such/dir/m.vtu"), std::string::npos) << r.err;
   EXPECT_EQ(dir.entries(), (std::set<std::string>{"cubes.poly"}));
@@ -355,7 +384,7 @@ TEST(MeshCommand, OpenSurfaceNamesTheEdge) {
   REQUIRE_VOLUME(dir);
   const std::string stl = first_stl("thingi10k-small/holes");
   if (stl.empty()) GTEST_SKIP() << "shared data not available";
-  Outcome r = delmesh(dir, {"mesh", "-q", stl, "-o", "x.vtu"});
+  Outcome r = delmesh(dir, {"mesh", "--quiet", stl, "-o", "x.vtu"});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.rfind("delmesh: error: " + stl + ": ", 0), 0u) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(open edge \d+ \(.*\) - \d+ \(.*\) is used only by facet \d+)")))
@@ -368,7 +397,7 @@ TEST(MeshCommand, SelfIntersectionNamesTwoFacets) {
   REQUIRE_VOLUME(dir);
   const std::string stl = first_stl("thingi10k-small/self_intersecting");
   if (stl.empty()) GTEST_SKIP() << "shared data not available";
-  Outcome r = delmesh(dir, {"mesh", "-q", stl});
+  Outcome r = delmesh(dir, {"mesh", "--quiet", stl});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.rfind("delmesh: error: " + stl + ": ", 0), 0u) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(facets \d+ and \d+ intersect)"))) << r.err;
@@ -378,7 +407,7 @@ TEST(MeshCommand, SelfIntersectionNamesTwoFacets) {
 TEST(Demo, WritesTheTransistor) {
   TempDir dir;
   REQUIRE_VOLUME(dir);
-  Outcome r = delmesh(dir, {"demo", "-q"});  // default directory: out
+  Outcome r = delmesh(dir, {"demo", "--quiet"});  // default directory: out
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_EQ(r.err, "");
   const std::string out = dir.file("out");
@@ -430,8 +459,8 @@ TEST(Demo, WritesTheTransistor) {
 TEST(Demo, JsonAndFrontFill) {
   TempDir dir;
   REQUIRE_VOLUME(dir);
-  Outcome insert = delmesh(dir, {"demo", "-q", "--json", "-o", ""});
-  Outcome front = delmesh(dir, {"demo", "-q", "--json", "-o", "", "--fill", "front"});
+  Outcome insert = delmesh(dir, {"demo", "--quiet", "--json", "-o", ""});
+  Outcome front = delmesh(dir, {"demo", "--quiet", "--json", "-o", "", "--fill", "front"});
   ASSERT_EQ(insert.code, 0) << insert.err;
   ASSERT_EQ(front.code, 0) << front.err;
   EXPECT_EQ(dir.entries(), std::set<std::string>{});  // -o "": nothing written

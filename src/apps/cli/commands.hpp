@@ -28,6 +28,8 @@ struct MeshCommand {
   bool check = false;                ///< run check_mesh_conformity on the result
   bool quiet = false;                ///< no progress lines on stderr
   bool check_input_intersections = true;  ///< PlcCheckOptions::check_intersections
+  double radius_edge = 0;            ///< refinement bound (RefineOptions); 0: no refinement
+  double max_volume = -1;            ///< refinement volume bound; negative: none
 };
 int run_mesh(const MeshCommand& command);
 
@@ -38,6 +40,8 @@ struct DemoCommand {
   bool check = true;
   bool quiet = false;
   std::string poly;  ///< also write the transistor's PLC as a TetGen .poly file here
+  double radius_edge = 0;  ///< refinement bound; 0: no refinement
+  double max_volume = -1;  ///< refinement volume bound; negative: none
 };
 int run_demo(const DemoCommand& command);
 
@@ -57,5 +61,7 @@ int run_convert(const ConvertCommand& command);
 bool have_front();
 /// Whether `mesh` and `demo` are available in this build (the volume layer is built).
 bool have_volume();
+/// Whether `--radius-edge` / `--max-volume` are available (the refine layer is built).
+bool have_refine();
 
 }  // namespace delmesh::cli

@@ -74,7 +74,8 @@ int run_demo(const DemoCommand& command) {
 
   MeshOptions options;
   options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;
-  run_pipeline(plc, options, command.check, "demo", {}, log, run);
+  const RefineRequest refinement{command.radius_edge, command.max_volume};
+  run_pipeline(plc, options, refinement, command.check, "demo", {}, log, run);
 
   if (!command.output_dir.empty()) {
     log.stage("write");

@@ -84,7 +84,14 @@ int main(int argc, char** argv) {
   mesh_cmd->add_flag("--check", mesh.check,
                      "run the conformity checker (Delaunay, surface, interfaces, facet coverage, "
                      "region volumes)");
-  mesh_cmd->add_flag("-q,--quiet", mesh.quiet, "no progress lines on standard error");
+  mesh_cmd->add_flag("--quiet", mesh.quiet, "no progress lines on standard error");
+  mesh_cmd
+      ->add_option("--radius-edge", mesh.radius_edge,
+                   "Delaunay refinement until every tet's radius-edge ratio is at most R (TetGen "
+                   "-q; R >= 1.1; default: no refinement)")
+      ->check(CLI::NonNegativeNumber);
+  mesh_cmd->add_option("--max-volume", mesh.max_volume,
+                       "Delaunay refinement until no tet is larger than V (TetGen -a)");
   mesh_cmd->add_flag("--no-check-input", mesh_no_check_input,
                      "skip the facet intersection test of the input check (faster; an input "
                      "whose facets cross then fails later, in the surface stage)");
@@ -101,7 +108,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"insert", "front"}));
   demo_cmd->add_flag("--json", demo.json, "print one JSON object instead of text");
   demo_cmd->add_flag("--no-check", demo_no_check, "skip the conformity check");
-  demo_cmd->add_flag("-q,--quiet", demo.quiet, "no progress lines on standard error");
+  demo_cmd->add_flag("--quiet", demo.quiet, "no progress lines on standard error");
+  demo_cmd
+      ->add_option("--radius-edge", demo.radius_edge,
+                   "refine until every tet's radius-edge ratio is at most R (default: none)")
+      ->check(CLI::NonNegativeNumber);
+  demo_cmd->add_option("--max-volume", demo.max_volume, "refine until no tet is larger than V");
   demo_cmd->add_option("--poly", demo.poly,
                        "also write the transistor as a TetGen .poly file (input for other meshers)");
 

@@ -1,5 +1,5 @@
 /// `delmesh mesh IN... [-o OUT]... [--fill insert|front] [--feature-angle DEG] [--extra NODE]
-/// [--json] [--check] [--quiet] [--no-check-input]`: the meshing pipeline (volume/mesh.hpp) on
+/// [--radius-edge R] [--max-volume V] [--json] [--check] [--quiet] [--no-check-input]`: the meshing pipeline (volume/mesh.hpp) on
 /// boundary descriptions read with io::read_plc.
 
 #include <algorithm>
@@ -73,7 +73,8 @@ int run_mesh(const MeshCommand& command) {
   options.feature_angle_degrees = command.feature_angle;
   options.plc_check.check_intersections = command.check_input_intersections;
   const std::string source = join(command.inputs, " + ");
-  run_pipeline(plc, options, command.check, source, ranges, log, run);
+  const RefineRequest refinement{command.radius_edge, command.max_volume};
+  run_pipeline(plc, options, refinement, command.check, source, ranges, log, run);
 
   if (!command.outputs.empty()) {
     log.stage("write");
@@ -90,7 +91,9 @@ int run_mesh(const MeshCommand& command) {
         .add_raw("inputs", json_array(command.inputs))
         .add_raw("extra", json_array(command.extra))
         .add("fill", command.fill)
-        .add("feature_angle", command.feature_angle);
+        .add("feature_angle", command.feature_angle)
+        .add("radius_edge", command.radius_edge)
+        .add("max_volume", command.max_volume);
     add_mesh_json(json, plc, run);
     std::printf("%s\n", json.str().c_str());
   } else {

@@ -56,9 +56,21 @@ std::function<void(const char*, std::size_t, std::size_t)> StageLog::callback() 
   return [this](const char* stage_name, std::size_t, std::size_t) { stage(stage_name); };
 }
 
-void run_pipeline(const Plc& plc, const MeshOptions& options, bool check,
-                  const std::string& source, const std::vector<InputRange>& ranges,
+bool have_refine() {
+#ifdef DELMESH_HAVE_REFINE
+  return true;
+#else
+  return false;
+#endif
+}
+
+void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineRequest& refine_request,
+                  bool check, const std::string& source, const std::vector<InputRange>& ranges,
                   StageLog& log, MeshRun& run) {
+  if (refine_request.any() && !have_refine()) {
+    throw Failure{kExitBadInput,
+                  "--radius-edge / --max-volume: the refine layer is not part of this build"};
+  }
   MeshOptions opts = options;
   if (!opts.progress) opts.progress = log.callback();
   try {
@@ -88,6 +100,23 @@ void run_pipeline(const Plc& plc, const MeshOptions& options, bool check,
   run.phases.add("surface", st.surface_seconds);
   run.phases.add("classify", st.classify_seconds);
   run.phases.add("fill", st.fill_seconds);
+
+#ifdef DELMESH_HAVE_REFINE
+  if (refine_request.any()) {
+    log.stage("refine");
+    RefineOptions ro;
+    ro.radius_edge_bound = refine_request.radius_edge;
+    ro.max_volume = refine_request.max_volume;
+    Stopwatch refine_watch;
+    try {
+      run.refine_stats = refine(run.result, ro);
+    } catch (const std::invalid_argument& e) {
+      throw Failure{kExitBadInput, source + ": refinement: " + e.what()};
+    }
+    run.refined = true;
+    run.phases.add("refine", refine_watch.seconds());
+  }
+#endif
 
   log.stage("quality");
   Stopwatch quality_watch;
@@ -153,6 +182,14 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run,
                                   count_of(st.facet_steiner, "in facets"));
   table.row("surface", count_of(st.surface_triangles, "triangles, ") +
                            count_of(st.delaunay_rounds, "rounds"));
+  if (run.refined) {
+    const RefineStats& rs = run.refine_stats;
+    table.row("refinement", count_of(rs.volume_points, "circumcentres, ") +
+                                count_of(rs.facet_points, "facet and ") +
+                                count_of(rs.segment_points, "segment splits"));
+    table.row("", count_of(rs.remaining_bad, "tets left above the bound") +
+                      (rs.steiner_limit_reached ? " (Steiner point limit reached)" : ""));
+  }
   table.row("vertices", std::to_string(st.vertices));
   table.row("tetrahedra", std::to_string(st.tets));
   for (const RegionSummary& reg : r.regions) {
@@ -203,6 +240,18 @@ void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run,
       .add("max_surface_deviation", st.max_surface_deviation)
       .add("vertices", std::uint64_t{st.vertices})
       .add("tets", std::uint64_t{st.tets});
+  if (run.refined) {
+    const RefineStats& rs = run.refine_stats;
+    JsonObject o;
+    o.add("volume_points", std::uint64_t{rs.volume_points})
+        .add("facet_points", std::uint64_t{rs.facet_points})
+        .add("segment_points", std::uint64_t{rs.segment_points})
+        .add("rejected", std::uint64_t{rs.rejected})
+        .add("tets_before", std::uint64_t{rs.tets_before})
+        .add("remaining_bad", std::uint64_t{rs.remaining_bad})
+        .add_bool("steiner_limit_reached", rs.steiner_limit_reached);
+    json.add_raw("refine", o.str());
+  }
   std::string regions = "[";
   for (const RegionSummary& reg : r.regions) {
     JsonObject o;

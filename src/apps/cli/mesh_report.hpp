@@ -12,6 +12,7 @@
 #include "apps/cli/report.hpp"
 #include "apps/cli/triangulate.hpp"
 #include "delmesh/mesh/quality.hpp"
+#include "delmesh/refine/refine.hpp"
 #include "delmesh/surface/plc.hpp"
 #include "delmesh/volume/mesh.hpp"
 
@@ -37,6 +38,8 @@ struct MeshRun {
   MeshResult result;
   QualityReport quality;
   Phases phases;            ///< read (when given), check, surface, classify, fill, quality, ...
+  bool refined = false;     ///< refinement ran (refine_stats is filled)
+  RefineStats refine_stats;
   bool checked = false;     ///< the conformity check ran
   std::string problems;     ///< its errors, "" when valid
   std::vector<std::string> written;
@@ -48,13 +51,22 @@ struct InputRange {
   std::size_t first_facet = 0;
 };
 
-/// mesh(plc, options), then the quality report, then (with `check`) check_mesh_conformity.
+/// What to refine after meshing: no refinement unless a bound is set.
+struct RefineRequest {
+  double radius_edge = 0;  ///< 0: no ratio bound
+  double max_volume = -1;  ///< negative: no volume bound
+  bool any() const { return radius_edge > 0 || max_volume > 0; }
+};
+
+/// mesh(plc, options), then (when `refine.any()`) refine(), then the quality report, then
+/// (with `check`) check_mesh_conformity. Refinement in a build without the refine layer, or
+/// with a bound refine() rejects, is a Failure with exit code 2.
 /// MeshError becomes a Failure whose message starts with `source` (exit code 2 for an invalid
 /// or empty input or a failed surface, 5 for a failed fill) and, for invalid input, lists the
 /// PlcCheckReport summary and which file each facet range came from (`ranges`, when more than
 /// one).
-void run_pipeline(const Plc& plc, const MeshOptions& options, bool check,
-                  const std::string& source, const std::vector<InputRange>& ranges,
+void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineRequest& refine,
+                  bool check, const std::string& source, const std::vector<InputRange>& ranges,
                   StageLog& log, MeshRun& run);
 
 /// Throws Failure (exit code 3) unless `path`'s extension is a mesh format delmesh writes.
