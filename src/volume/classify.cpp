@@ -66,6 +66,61 @@ FaceId find_face(TetMesh& dt, VertexId a, VertexId b, VertexId c, std::vector<Te
 
 namespace {
 
+/// Open-addressing hash map from a sorted vertex triple to a triangle index (linear probing,
+/// no deletion), sized to at most half full.
+class TriangleTable {
+ public:
+  explicit TriangleTable(std::size_t n) {
+    std::size_t cap = 16;
+    while (cap < 2 * n + 16) cap *= 2;
+    mask_ = cap - 1;
+    keys_.assign(3 * cap, kNone);
+    values_.assign(cap, kNone);
+  }
+  /// Inserts; returns the index already stored for the triple, or kNone when it was new.
+  std::uint32_t insert(VertexId a, VertexId b, VertexId c, std::uint32_t value) {
+    sort3(a, b, c);
+    for (std::size_t s = slot(a, b, c);; s = (s + 1) & mask_) {
+      if (values_[s] == kNone) {
+        keys_[3 * s] = a;
+        keys_[3 * s + 1] = b;
+        keys_[3 * s + 2] = c;
+        values_[s] = value;
+        return kNone;
+      }
+      if (keys_[3 * s] == a && keys_[3 * s + 1] == b && keys_[3 * s + 2] == c) return values_[s];
+    }
+  }
+  std::uint32_t find(VertexId a, VertexId b, VertexId c) const {
+    sort3(a, b, c);
+    for (std::size_t s = slot(a, b, c);; s = (s + 1) & mask_) {
+      if (values_[s] == kNone) return kNone;
+      if (keys_[3 * s] == a && keys_[3 * s + 1] == b && keys_[3 * s + 2] == c) return values_[s];
+    }
+  }
+
+ private:
+  static void sort3(VertexId& a, VertexId& b, VertexId& c) {
+    if (a > b) std::swap(a, b);
+    if (b > c) std::swap(b, c);
+    if (a > b) std::swap(a, b);
+  }
+  std::size_t slot(VertexId a, VertexId b, VertexId c) const {
+    // The triple folded, then the finalizer of MurmurHash3 (every input bit reaches the low
+    // bits used for the slot).
+    std::uint64_t h = (std::uint64_t(a) << 32 | b) ^ (std::uint64_t(c) * 0x9E3779B97F4A7C15ull);
+    h ^= h >> 33;
+    h *= 0xFF51AFD7ED558CCDull;
+    h ^= h >> 33;
+    h *= 0xC4CEB9FE1A85EC53ull;
+    h ^= h >> 33;
+    return static_cast<std::size_t>(h) & mask_;
+  }
+  std::size_t mask_ = 0;
+  std::vector<VertexId> keys_;
+  std::vector<std::uint32_t> values_;
+};
+
 /// The tets whose closure holds q: walk to one (visibility walk, exact orient3d), then collect
 /// its neighbours across the faces whose plane holds q. A ghost stands for "beyond the hull".
 std::vector<TetId> locate(const TetMesh& dt, const double* q, TetId start) {
@@ -153,26 +208,43 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
   c.face_triangle.assign(4 * slots, kNone);
   c.tet_cell.assign(slots, kNone);
 
-  // Surface triangles onto the faces of the tetrahedralization (both sides).
-  std::vector<TetId> stack, seen;
-  std::vector<FaceId> tri_face(ntri);
-  for (std::size_t i = 0; i < ntri; ++i) {
-    const VertexId a = triangles[3 * i], b = triangles[3 * i + 1], cc = triangles[3 * i + 2];
-    const FaceId F = find_face(dt, a, b, cc, stack, seen);
-    if (F == kNone)
-      throw MeshError(MeshError::Kind::Surface,
-                      "surface triangle " + std::to_string(i) + " (" + std::to_string(a) + ", " +
-                          std::to_string(b) + ", " + std::to_string(cc) +
-                          ") is not a face of the Delaunay tetrahedralization");
-    if (c.face_triangle[F] != kNone)
-      throw MeshError(MeshError::Kind::Surface,
-                      "surface triangles " + std::to_string(c.face_triangle[F]) + " and " +
-                          std::to_string(i) + " are the same face");
-    tri_face[i] = F;
-    c.face_triangle[F] = static_cast<std::uint32_t>(i);
-    const FaceId G = dt.tet_adjacent[F];
-    if (G != kNone) c.face_triangle[G] = static_cast<std::uint32_t>(i);
+  // Surface triangles onto the faces of the tetrahedralization (both sides): the triangles are
+  // hashed by their sorted vertex triple and every face of a real tet is looked up once.
+  std::vector<TetId> stack;
+  std::vector<FaceId> tri_face(ntri, kNone);
+  {
+    TriangleTable table(ntri);
+    for (std::size_t i = 0; i < ntri; ++i) {
+      const std::uint32_t j = table.insert(triangles[3 * i], triangles[3 * i + 1],
+                                           triangles[3 * i + 2], static_cast<std::uint32_t>(i));
+      if (j != kNone)
+        throw MeshError(MeshError::Kind::Surface, "surface triangles " + std::to_string(j) +
+                                                      " and " + std::to_string(i) +
+                                                      " are the same triangle");
+    }
+    for (TetId t = 0; t < slots; ++t) {
+      if (dt.is_deleted(t) || dt.is_ghost(t)) continue;
+      const VertexId* v = &dt.tet_vertices[4 * std::size_t(t)];
+      for (int f = 0; f < 4; ++f) {
+        const auto& fv = kFaceVertex[f];
+        const std::uint32_t i = table.find(v[fv[0]], v[fv[1]], v[fv[2]]);
+        if (i == kNone) continue;
+        const FaceId F = 4 * t + static_cast<FaceId>(f);
+        c.face_triangle[F] = i;
+        tri_face[i] = F;
+        const FaceId G = dt.tet_adjacent[F];
+        if (G != kNone) c.face_triangle[G] = i;
+      }
+    }
   }
+  for (std::size_t i = 0; i < ntri; ++i)
+    if (tri_face[i] == kNone)
+      throw MeshError(MeshError::Kind::Surface,
+                      "surface triangle " + std::to_string(i) + " (" +
+                          std::to_string(triangles[3 * i]) + ", " +
+                          std::to_string(triangles[3 * i + 1]) + ", " +
+                          std::to_string(triangles[3 * i + 2]) +
+                          ") is not a face of the Delaunay tetrahedralization");
 
   // Flood fill.
   std::uint32_t ncells = 0;
