@@ -1,0 +1,1117 @@
+// Delaunay refinement of a boundary-conforming mesh (refine.hpp, DESIGN.md §9, docs/refine.md).
+//
+// Shewchuk 1998 ("Tetrahedral mesh generation by Delaunay refinement"), Si 2015 (TetGen):
+// queues of encroached subsegments, encroached subfacets and bad tets, served in that order.
+// Every insertion is a Bowyer–Watson cavity dug with the exact SoS insphere (vertex ids as
+// indices, like the kernel and the checker), so the mesh stays Delaunay: the cavity crosses a
+// surface face only when the new point is inserted on that face's facet, and a point whose
+// cavity would have to cross any other surface face is not inserted (that face is split first).
+// Every cavity is validated before the mesh is touched (new tets positively oriented, no
+// subsegment or vertex swallowed), so a rejected point leaves the mesh as it was.
+
+#include "delmesh/refine/refine.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+#include <utility>
+
+#include "delmesh/geom/constructions.hpp"
+#include "delmesh/geom/measures.hpp"
+#include "delmesh/geom/predicates.hpp"
+
+namespace delmesh {
+namespace {
+
+using geom::Vec3;
+using Key3 = std::array<VertexId, 3>;
+
+std::uint64_t edge_key(VertexId a, VertexId b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(a) << 32) | b;
+}
+VertexId key_lo(std::uint64_t k) { return static_cast<VertexId>(k >> 32); }
+VertexId key_hi(std::uint64_t k) { return static_cast<VertexId>(k & 0xFFFFFFFFu); }
+
+Key3 tri_key(VertexId a, VertexId b, VertexId c) {
+  Key3 k{a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+struct Key3Hash {
+  std::size_t operator()(const Key3& k) const {
+    std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
+    h ^= (k[1] + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2));
+    h ^= (k[2] + 0x94D049BB133111EBull + (h << 6) + (h >> 2));
+    return static_cast<std::size_t>(h);
+  }
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Fraction of the local size floor (see Refiner::floor_) below which no point is inserted.
+constexpr double kFloorFraction = 0.125;
+/// A point closer than this fraction of its expected insertion radius to a vertex is rejected
+/// (a numerical accident: SoS ties, a circumcentre rounded onto a vertex).
+constexpr double kTooClose = 1e-3;
+/// Input angles (degrees) below which a vertex counts as a small-angle apex in reports.
+constexpr double kSmallAngle = 60.0;
+/// Remaining bad tets listed with their reasons.
+constexpr std::size_t kMaxListed = 200;
+
+/// What a point is inserted as.
+enum class Kind { Volume, Facet, Segment };
+
+/// The cavity of a candidate point and what stopped it.
+struct Cavity {
+  std::vector<TetId> tets;
+  std::vector<FaceId> boundary;  ///< cavity tet faces whose other side stays
+  std::vector<FaceId> crossed;   ///< surface faces removed (the point lies on their facet)
+  FaceId blocked = kNone;        ///< a surface face the cavity may not cross but would have to
+  std::uint64_t encroached_segment = 0;  ///< a subsegment p encroaches (or would swallow)
+  bool has_encroached_segment = false;
+  FaceId encroached_face = kNone;        ///< a boundary surface face p encroaches
+  const char* failure = nullptr;
+  double nearest = 0;            ///< distance from p to the nearest cavity vertex
+};
+
+struct QueueItem {
+  double priority;
+  TetId tet;
+  std::array<VertexId, 4> v;
+  bool operator<(const QueueItem& o) const { return priority < o.priority; }
+};
+
+class Refiner {
+ public:
+  Refiner(MeshResult& r, const RefineOptions& opt, RefineStats& st)
+      : r_(r), m_(r.mesh), opt_(opt), st_(st) {}
+
+  void run();
+
+ private:
+  // --- setup -------------------------------------------------------------------------------
+  void build_maps();
+  void compute_floors();
+  void compute_input_angles();
+
+  // --- geometry helpers ----------------------------------------------------------------------
+  const double* pt(VertexId v) const { return m_.point(v); }
+  bool is_surface(FaceId f) const { return r_.face_marker[f] != kNoFaceMarker; }
+  Key3 face_key(FaceId f) const {
+    const TetId t = f >> 2;
+    const auto& fv = kFaceVertex[f & 3];
+    return tri_key(m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2]));
+  }
+  std::uint32_t face_triangle(FaceId f) const {
+    auto it = tri_index_.find(face_key(f));
+    return it == tri_index_.end() ? kNone : it->second;
+  }
+  std::uint32_t face_facet(FaceId f) const {
+    const std::uint32_t ti = face_triangle(f);
+    return ti == kNone ? kNone : r_.surface_facet[ti];
+  }
+  bool conflict(TetId t, const double* p, VertexId pid) const {
+    const VertexId a = m_.vertex(t, 0), b = m_.vertex(t, 1), c = m_.vertex(t, 2),
+                   d = m_.vertex(t, 3);
+    return geom::insphere_sos(pt(a), pt(b), pt(c), pt(d), p, a, b, c, d, pid) == Sign::Positive;
+  }
+  double max_volume_of(TetId t) const;
+  /// Badness of live tet t: > 1 means bad.
+  double badness(TetId t, double* ratio_out = nullptr) const;
+  double tet_floor(TetId t) const;
+  double point_floor(std::initializer_list<VertexId> vs, std::int32_t region) const;
+  /// p lies strictly inside the diametral sphere of subsegment s (on it too when `closed`:
+  /// a split point on the sphere, e.g. on the subsegment itself, splits the subsegment).
+  bool seg_encroached_by(std::uint64_t s, const double* p, bool closed = false) const {
+    const double* a = pt(key_lo(s));
+    const double* b = pt(key_hi(s));
+    const Vec3 pa = geom::sub(a, p), pb = geom::sub(b, p);
+    const double d = geom::dot(pa, pb);
+    return closed ? d <= 0 : d < 0;
+  }
+  bool tri_encroached_by(std::uint32_t ti, const double* p) const {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    const geom::Sphere s = geom::diametral_sphere(pt(v[0]), pt(v[1]), pt(v[2]));
+    const Vec3 d = geom::sub(p, s.center.data());
+    return geom::norm2(d) < s.radius * s.radius * (1 - 1e-12);
+  }
+
+  // --- operations ----------------------------------------------------------------------------
+  TetId find_edge_tet(VertexId a, VertexId b) const;
+  /// Walk from tet t towards p without crossing surface faces except those of `allowed`.
+  /// Returns the tet reached, or kNone with *hit = the surface face that stopped it.
+  TetId walk(TetId t, const double* p, const std::vector<std::uint32_t>& allowed,
+             FaceId* hit) const;
+  void dig(const double* p, VertexId pid, TetId start, Kind kind,
+           const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg, Cavity& cav);
+  VertexId commit(const double* p, Kind kind, const Cavity& cav, std::uint64_t split_seg,
+                  double floor_h);
+  void after_insert(VertexId p);
+
+  /// Results of split attempts: a point was inserted, or not (with a reason).
+  bool split_tet(TetId t, std::string* why);
+  bool split_facet(std::uint32_t ti, double floor, int depth, std::string* why);
+  bool split_segment(std::uint64_t s, double floor, int depth, std::string* why);
+
+  void push_tet(TetId t);
+  void push_encroachments_of_new_tets();
+  std::string angle_note(const double* p) const;
+  void finish();
+
+  MeshResult& r_;
+  TetMesh& m_;
+  const RefineOptions& opt_;
+  RefineStats& st_;
+
+  std::unordered_map<Key3, std::uint32_t, Key3Hash> tri_index_;
+  std::vector<std::uint8_t> tri_dead_;
+  std::unordered_map<std::uint64_t, std::uint32_t> seg_index_;
+  std::vector<std::uint8_t> seg_dead_;
+  std::vector<int> facet_marker_;        ///< marker per facet index
+  std::vector<double> h_;                ///< per vertex: inherited initial local spacing
+  std::vector<double> input_angle_;      ///< per vertex: smallest input angle (initial vertices)
+  std::unordered_map<std::int32_t, double> region_max_volume_;
+  std::size_t initial_vertices_ = 0;
+
+  std::priority_queue<QueueItem> tets_;
+  std::vector<std::pair<std::uint64_t, VertexId>> seg_queue_;
+  std::vector<std::uint32_t> tri_queue_;
+  std::vector<TetId> new_tets_;
+  std::map<std::array<VertexId, 4>, std::string> reasons_;
+  std::size_t inserted_ = 0;
+  std::uint64_t walk_seed_ = 0x2545F4914F6CDD1Dull;
+};
+
+// --- setup ---------------------------------------------------------------------------------
+
+void Refiner::build_maps() {
+  const std::size_t nt = r_.surface_facet.size();
+  tri_dead_.assign(nt, 0);
+  tri_index_.reserve(2 * nt);
+  std::uint32_t max_facet = 0;
+  for (std::uint32_t i = 0; i < nt; ++i) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
+    tri_index_.emplace(tri_key(v[0], v[1], v[2]), i);
+    max_facet = std::max(max_facet, r_.surface_facet[i] + 1);
+  }
+  facet_marker_.assign(max_facet, kNoFaceMarker);
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    if (m_.is_deleted(t)) continue;
+    for (int f = 0; f < 4; ++f) {
+      const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      if (!is_surface(fid)) continue;
+      const std::uint32_t facet = face_facet(fid);
+      if (facet != kNone) facet_marker_[facet] = r_.face_marker[fid];
+    }
+  }
+  // Feature edges implied by the surface: an edge of other than two surface triangles, or of
+  // two triangles of different facets, is a polygon edge of the input and must stay an edge.
+  // (MeshResult::segments lists the conforming surface's feature edges; this adds any it does
+  // not list, so refinement never flips an input edge away.)
+  {
+    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, int>> count;
+    count.reserve(3 * nt);
+    for (std::uint32_t i = 0; i < nt; ++i) {
+      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
+      for (int k = 0; k < 3; ++k) {
+        auto [it, fresh] = count.try_emplace(edge_key(v[k], v[(k + 1) % 3]),
+                                             std::make_pair(r_.surface_facet[i], 0));
+        ++it->second.second;
+        if (!fresh && it->second.first != r_.surface_facet[i]) it->second.second = 99;
+      }
+    }
+    std::unordered_set<std::uint64_t> listed;
+    for (std::size_t i = 0; i + 1 < r_.segments.size(); i += 2)
+      listed.insert(edge_key(r_.segments[i], r_.segments[i + 1]));
+    std::vector<std::uint64_t> extra;
+    for (const auto& [k, c] : count)
+      if (c.second != 2 && !listed.count(k)) extra.push_back(k);
+    std::sort(extra.begin(), extra.end());
+    for (std::uint64_t k : extra) r_.segments.insert(r_.segments.end(), {key_lo(k), key_hi(k)});
+  }
+  const std::size_t ns = r_.segments.size() / 2;
+  seg_dead_.assign(ns, 0);
+  for (std::uint32_t i = 0; i < ns; ++i)
+    seg_index_.emplace(edge_key(r_.segments[2 * i], r_.segments[2 * i + 1]), i);
+  if (opt_.region_max_volume)
+    for (const RegionSummary& g : r_.regions)
+      if (g.max_volume > 0) region_max_volume_[g.id] = g.max_volume;
+}
+
+void Refiner::compute_floors() {
+  const std::size_t n = m_.num_vertices();
+  h_.assign(n, std::numeric_limits<double>::infinity());
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    if (m_.is_deleted(t)) continue;
+    for (const auto& e : geom::kTetEdges) {
+      const VertexId a = m_.vertex(t, e[0]), b = m_.vertex(t, e[1]);
+      const double d = geom::distance(pt(a), pt(b));
+      h_[a] = std::min(h_[a], d);
+      h_[b] = std::min(h_[b], d);
+    }
+  }
+  for (double& h : h_)
+    if (!std::isfinite(h)) h = 0;
+}
+
+/// Smallest angle between input features at each initial vertex: between two subsegments
+/// incident to it, and between two surface triangles of different facets sharing an edge at it
+/// (the angle between their half-planes). For the reports only.
+void Refiner::compute_input_angles() {
+  const std::size_t n = m_.num_vertices();
+  input_angle_.assign(n, 180.0);
+  std::vector<std::vector<VertexId>> seg_nb(n);
+  for (std::size_t i = 0; i + 1 < r_.segments.size(); i += 2) {
+    seg_nb[r_.segments[i]].push_back(r_.segments[i + 1]);
+    seg_nb[r_.segments[i + 1]].push_back(r_.segments[i]);
+  }
+  for (VertexId v = 0; v < n; ++v) {
+    const auto& nb = seg_nb[v];
+    for (std::size_t i = 0; i < nb.size(); ++i)
+      for (std::size_t j = i + 1; j < nb.size(); ++j) {
+        const Vec3 a = geom::sub(pt(nb[i]), pt(v)), b = geom::sub(pt(nb[j]), pt(v));
+        const double c = geom::dot(a, b) / (geom::norm(a) * geom::norm(b));
+        const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+        input_angle_[v] = std::min(input_angle_[v], ang);
+      }
+  }
+  // Facet pairs along surface edges: edge -> (triangle, apex) list.
+  std::unordered_map<std::uint64_t, std::vector<std::pair<std::uint32_t, VertexId>>> edges;
+  for (std::uint32_t i = 0; i < r_.surface_facet.size(); ++i) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
+    for (int k = 0; k < 3; ++k) edges[edge_key(v[k], v[(k + 1) % 3])].push_back({i, v[(k + 2) % 3]});
+  }
+  for (const auto& [key, list] : edges) {
+    for (std::size_t i = 0; i < list.size(); ++i)
+      for (std::size_t j = i + 1; j < list.size(); ++j) {
+        if (r_.surface_facet[list[i].first] == r_.surface_facet[list[j].first]) continue;
+        const VertexId a = key_lo(key), b = key_hi(key);
+        const Vec3 e = geom::sub(pt(b), pt(a));
+        const double ee = geom::dot(e, e);
+        Vec3 u = geom::sub(pt(list[i].second), pt(a)), w = geom::sub(pt(list[j].second), pt(a));
+        u = geom::sub(u, geom::scale(e, geom::dot(u, e) / ee));
+        w = geom::sub(w, geom::scale(e, geom::dot(w, e) / ee));
+        const double c = geom::dot(u, w) / (geom::norm(u) * geom::norm(w));
+        const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+        input_angle_[a] = std::min(input_angle_[a], ang);
+        input_angle_[b] = std::min(input_angle_[b], ang);
+      }
+  }
+}
+
+double Refiner::max_volume_of(TetId t) const {
+  double mv = opt_.max_volume > 0 ? opt_.max_volume : -1;
+  if (!region_max_volume_.empty() && !m_.tet_region.empty()) {
+    auto it = region_max_volume_.find(m_.tet_region[t]);
+    if (it != region_max_volume_.end() && (mv < 0 || it->second < mv)) mv = it->second;
+  }
+  return mv;
+}
+
+double Refiner::badness(TetId t, double* ratio_out) const {
+  const double *a = pt(m_.vertex(t, 0)), *b = pt(m_.vertex(t, 1)), *c = pt(m_.vertex(t, 2)),
+               *d = pt(m_.vertex(t, 3));
+  double bad = 0;
+  const double ratio = geom::tet_radius_edge_ratio(a, b, c, d);
+  if (ratio_out) *ratio_out = ratio;
+  if (opt_.radius_edge_bound > 0) bad = ratio / opt_.radius_edge_bound;
+  const double mv = max_volume_of(t);
+  if (mv > 0) bad = std::max(bad, geom::tet_signed_volume(a, b, c, d) / mv);
+  return bad;
+}
+
+/// The size floor near a set of vertices: a fraction of their largest inherited spacing, and
+/// of the edge of a regular tet of the region's volume bound. A fixed positive function of the
+/// initial mesh and the options, so the packing argument bounds the number of points.
+double Refiner::point_floor(std::initializer_list<VertexId> vs, std::int32_t region) const {
+  double h = 0;
+  for (VertexId v : vs) h = std::max(h, h_[v]);
+  double mv = opt_.max_volume > 0 ? opt_.max_volume : -1;
+  auto it = region_max_volume_.find(region);
+  if (it != region_max_volume_.end() && (mv < 0 || it->second < mv)) mv = it->second;
+  if (mv > 0) h = std::min(h, std::cbrt(6.0 * std::sqrt(2.0) * mv));
+  return kFloorFraction * h;
+}
+
+double Refiner::tet_floor(TetId t) const {
+  const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[t];
+  return point_floor({m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)},
+                     region);
+}
+
+// --- location ----------------------------------------------------------------------------------
+
+TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
+  TetId start = m_.vertex_tet[a];
+  if (start == kNone || m_.is_deleted(start)) return kNone;
+  std::vector<TetId> stack{start}, seen{start};
+  while (!stack.empty()) {
+    const TetId t = stack.back();
+    stack.pop_back();
+    int ia = -1;
+    for (int i = 0; i < 4; ++i) {
+      if (m_.vertex(t, i) == b) return t;
+      if (m_.vertex(t, i) == a) ia = i;
+    }
+    if (ia < 0) continue;
+    for (int f = 0; f < 4; ++f) {
+      if (f == ia) continue;
+      const FaceId adj = m_.adjacent(t, f);
+      if (adj == kNone) continue;
+      const TetId n = adj >> 2;
+      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      seen.push_back(n);
+      stack.push_back(n);
+    }
+  }
+  return kNone;
+}
+
+TetId Refiner::walk(TetId t, const double* p, const std::vector<std::uint32_t>& allowed,
+                    FaceId* hit) const {
+  *hit = kNone;
+  std::uint64_t seed = 0x9E3779B97F4A7C15ull ^ t;
+  for (std::size_t steps = 0; steps < 100000; ++steps) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    const int first = static_cast<int>(seed >> 62);
+    int next = -1;
+    for (int j = 0; j < 4 && next < 0; ++j) {
+      const int f = (first + j) & 3;
+      const auto& fv = kFaceVertex[f];
+      if (geom::orient3d(pt(m_.vertex(t, fv[0])), pt(m_.vertex(t, fv[1])),
+                         pt(m_.vertex(t, fv[2])), p) == Sign::Positive)
+        next = f;
+    }
+    if (next < 0) return t;
+    const FaceId fid = 4 * t + static_cast<FaceId>(next);
+    const FaceId adj = m_.adjacent(t, next);
+    if (adj == kNone || is_surface(fid)) {
+      const std::uint32_t facet = adj == kNone && !is_surface(fid) ? kNone : face_facet(fid);
+      if (adj == kNone || facet == kNone ||
+          std::find(allowed.begin(), allowed.end(), facet) == allowed.end()) {
+        *hit = fid;
+        return kNone;
+      }
+    }
+    t = adj >> 2;
+  }
+  return kNone;
+}
+
+// --- cavity ------------------------------------------------------------------------------------
+
+void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
+                  const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg,
+                  Cavity& cav) {
+  cav = Cavity{};
+  if (!conflict(start, p, pid)) {
+    cav.failure = "the point is not in conflict with its own tet";
+    return;
+  }
+  auto is_allowed = [&](std::uint32_t facet) {
+    return facet != kNone && std::find(allowed.begin(), allowed.end(), facet) != allowed.end();
+  };
+  cav.tets.push_back(start);
+  m_.tet_flags[start] |= kTetMarked;
+  for (std::size_t i = 0; i < cav.tets.size(); ++i) {
+    const TetId t = cav.tets[i];
+    for (int f = 0; f < 4; ++f) {
+      const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      const FaceId adj = m_.adjacent(t, f);
+      if (adj == kNone) continue;
+      const TetId n = adj >> 2;
+      if (m_.tet_flags[n] & kTetMarked) continue;
+      if (!conflict(n, p, pid)) continue;
+      if (is_surface(fid) && !is_allowed(face_facet(fid))) {
+        if (cav.blocked == kNone) cav.blocked = fid;
+        continue;
+      }
+      m_.tet_flags[n] |= kTetMarked;
+      cav.tets.push_back(n);
+    }
+  }
+  // Classify the faces of the cavity tets: boundary, crossed (a surface face of an allowed
+  // facet with the cavity on both sides, or on the outer boundary), interior.
+  for (TetId t : cav.tets) {
+    for (int f = 0; f < 4; ++f) {
+      const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      const FaceId adj = m_.adjacent(t, f);
+      const bool surf = is_surface(fid);
+      if (adj == kNone) {
+        if (surf && is_allowed(face_facet(fid)))
+          cav.crossed.push_back(fid);
+        else
+          cav.boundary.push_back(fid);
+        continue;
+      }
+      const TetId n = adj >> 2;
+      if (!(m_.tet_flags[n] & kTetMarked)) {
+        cav.boundary.push_back(fid);
+        continue;
+      }
+      if (!surf) continue;
+      if (!is_allowed(face_facet(fid))) {
+        if (cav.blocked == kNone) cav.blocked = fid;
+      } else if (t < n) {
+        cav.crossed.push_back(fid);
+      }
+    }
+  }
+  for (TetId t : cav.tets) m_.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
+  if (cav.blocked != kNone) {
+    cav.failure = "the cavity would cross a surface face";
+    return;
+  }
+
+  // Edges and vertices on the cavity boundary.
+  std::unordered_set<std::uint64_t> bedges;
+  std::unordered_set<VertexId> bverts;
+  for (FaceId b : cav.boundary) {
+    const TetId t = b >> 2;
+    const auto& fv = kFaceVertex[b & 3];
+    const VertexId u = m_.vertex(t, fv[0]), v = m_.vertex(t, fv[1]), w = m_.vertex(t, fv[2]);
+    bedges.insert(edge_key(u, v));
+    bedges.insert(edge_key(v, w));
+    bedges.insert(edge_key(w, u));
+    bverts.insert(u);
+    bverts.insert(v);
+    bverts.insert(w);
+  }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (TetId t : cav.tets) {
+    for (int i = 0; i < 4; ++i) {
+      const VertexId v = m_.vertex(t, i);
+      nearest = std::min(nearest, geom::distance(pt(v), p));
+      if (!bverts.count(v)) {
+        cav.failure = "the cavity would swallow a vertex";
+        return;
+      }
+    }
+    for (const auto& e : geom::kTetEdges) {
+      const std::uint64_t k = edge_key(m_.vertex(t, e[0]), m_.vertex(t, e[1]));
+      if (k == split_seg || !seg_index_.count(k)) continue;
+      const bool kept = bedges.count(k) != 0;
+      if (kind != Kind::Segment && (!kept || seg_encroached_by(k, p, true))) {
+        cav.encroached_segment = k;
+        cav.has_encroached_segment = true;
+        cav.failure = "the point encroaches a subsegment";
+        return;
+      }
+      if (!kept) {
+        cav.failure = "the cavity would swallow a subsegment";
+        return;
+      }
+    }
+  }
+  cav.nearest = nearest;
+  if (kind == Kind::Volume) {
+    for (FaceId b : cav.boundary) {
+      if (!is_surface(b)) continue;
+      const std::uint32_t ti = face_triangle(b);
+      if (ti != kNone && tri_encroached_by(ti, p)) {
+        cav.encroached_face = b;
+        cav.failure = "the point encroaches a subfacet";
+        return;
+      }
+    }
+  }
+  // Visibility: every new tet (a boundary face with p) positively oriented.
+  for (FaceId b : cav.boundary) {
+    const TetId t = b >> 2;
+    const double* q[4];
+    for (int i = 0; i < 4; ++i) q[i] = i == int(b & 3) ? p : pt(m_.vertex(t, i));
+    if (geom::orient3d(q[0], q[1], q[2], q[3]) != Sign::Positive) {
+      cav.failure = "a cavity face is not visible from the point";
+      return;
+    }
+  }
+}
+
+VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav, std::uint64_t split_seg,
+                         double floor_h) {
+  const VertexId pid = m_.add_vertex(p);
+  h_.push_back(floor_h);
+  input_angle_.push_back(180.0);
+
+  // The fans of the crossed surface triangles: their boundary edges (directed as in the
+  // triangle, so the new triangles keep the facet's orientation), less the split subsegment.
+  struct DirEdge {
+    std::uint32_t facet;
+    VertexId u, v;
+  };
+  std::vector<DirEdge> dedges;
+  for (FaceId x : cav.crossed) {
+    const std::uint32_t ti = face_triangle(x);
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    for (int k = 0; k < 3; ++k) dedges.push_back({r_.surface_facet[ti], v[k], v[(k + 1) % 3]});
+    tri_dead_[ti] = 1;
+    tri_index_.erase(tri_key(v[0], v[1], v[2]));
+  }
+  std::vector<std::uint32_t> new_tris;
+  for (const DirEdge& e : dedges) {
+    if (edge_key(e.u, e.v) == split_seg) continue;
+    bool inner = false;
+    for (const DirEdge& o : dedges)
+      if (o.facet == e.facet && o.u == e.v && o.v == e.u) inner = true;
+    if (inner) continue;
+    const auto ti = static_cast<std::uint32_t>(r_.surface_facet.size());
+    r_.surface_triangles.insert(r_.surface_triangles.end(), {e.u, e.v, pid});
+    r_.surface_facet.push_back(e.facet);
+    tri_dead_.push_back(0);
+    tri_index_.emplace(tri_key(e.u, e.v, pid), ti);
+    new_tris.push_back(ti);
+  }
+  if (kind == Kind::Segment) {
+    seg_dead_[seg_index_.at(split_seg)] = 1;
+    seg_index_.erase(split_seg);
+    for (VertexId end : {key_lo(split_seg), key_hi(split_seg)}) {
+      const auto si = static_cast<std::uint32_t>(r_.segments.size() / 2);
+      r_.segments.push_back(std::min(end, pid));
+      r_.segments.push_back(std::max(end, pid));
+      seg_dead_.push_back(0);
+      seg_index_.emplace(edge_key(end, pid), si);
+    }
+  }
+
+  // New tets: each boundary face with p in place of the cavity tet's vertex across it.
+  struct Saved {
+    std::array<VertexId, 4> v;
+    int f;
+    FaceId outside;
+    int marker;
+    std::int32_t region;
+  };
+  std::vector<Saved> saved;
+  saved.reserve(cav.boundary.size());
+  for (FaceId b : cav.boundary) {
+    const TetId t = b >> 2;
+    Saved s;
+    for (int i = 0; i < 4; ++i) s.v[i] = m_.vertex(t, i);
+    s.f = static_cast<int>(b & 3);
+    s.v[s.f] = pid;
+    s.outside = m_.adjacent(t, s.f);
+    s.marker = r_.face_marker[b];
+    s.region = m_.tet_region.empty() ? 0 : m_.tet_region[t];
+    saved.push_back(s);
+  }
+  for (TetId t : cav.tets) m_.delete_tet(t);
+  new_tets_.clear();
+  std::vector<std::pair<std::uint64_t, FaceId>> pfaces;
+  for (const Saved& s : saved) {
+    const TetId nt = m_.new_tet(s.v[0], s.v[1], s.v[2], s.v[3]);
+    if (r_.face_marker.size() < 4 * m_.num_tet_slots())
+      r_.face_marker.resize(4 * m_.num_tet_slots(), kNoFaceMarker);
+    if (!m_.tet_region.empty()) m_.tet_region[nt] = s.region;
+    if (s.outside != kNone) m_.link(nt, s.f, s.outside >> 2, static_cast<int>(s.outside & 3));
+    for (int g = 0; g < 4; ++g) {
+      const FaceId fid = 4 * nt + static_cast<FaceId>(g);
+      if (g == s.f) {
+        r_.face_marker[fid] = s.marker;
+        continue;
+      }
+      r_.face_marker[fid] = kNoFaceMarker;
+      VertexId uv[2];
+      int k = 0;
+      for (int j : kFaceVertex[g])
+        if (s.v[j] != pid) uv[k++] = s.v[j];
+      pfaces.push_back({edge_key(uv[0], uv[1]), fid});
+      const auto it = tri_index_.find(tri_key(uv[0], uv[1], pid));
+      if (it != tri_index_.end()) r_.face_marker[fid] = facet_marker_[r_.surface_facet[it->second]];
+    }
+    for (int i = 0; i < 4; ++i) m_.vertex_tet[s.v[i]] = nt;
+    new_tets_.push_back(nt);
+  }
+  std::sort(pfaces.begin(), pfaces.end());
+  for (std::size_t i = 0; i < pfaces.size();) {
+    if (i + 1 < pfaces.size() && pfaces[i].first == pfaces[i + 1].first) {
+      const FaceId a = pfaces[i].second, b = pfaces[i + 1].second;
+      m_.link(a >> 2, static_cast<int>(a & 3), b >> 2, static_cast<int>(b & 3));
+      i += 2;
+    } else {
+      ++i;  // a new boundary face (a fan triangle on the outer surface): no neighbour
+    }
+  }
+  ++inserted_;
+  switch (kind) {
+    case Kind::Volume: ++st_.volume_points; break;
+    case Kind::Facet: ++st_.facet_points; break;
+    case Kind::Segment: ++st_.segment_points; break;
+  }
+  return pid;
+}
+
+void Refiner::push_tet(TetId t) {
+  const double b = badness(t);
+  if (b > 1)
+    tets_.push({b, t, {m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}});
+}
+
+/// Queue the new tets that are bad, and the subsegments and subfacets of the new tets that a
+/// vertex of those tets encroaches.
+void Refiner::push_encroachments_of_new_tets() {
+  for (TetId t : new_tets_) {
+    push_tet(t);
+    for (int e = 0; e < 6; ++e) {
+      const auto& ed = geom::kTetEdges[e];
+      const std::uint64_t k = edge_key(m_.vertex(t, ed[0]), m_.vertex(t, ed[1]));
+      if (!seg_index_.count(k)) continue;
+      for (int i = 0; i < 4; ++i) {
+        if (i == ed[0] || i == ed[1]) continue;
+        if (seg_encroached_by(k, pt(m_.vertex(t, i)))) {
+          seg_queue_.push_back({k, m_.vertex(t, i)});
+          break;
+        }
+      }
+    }
+    for (int f = 0; f < 4; ++f) {
+      const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      if (!is_surface(fid)) continue;
+      const std::uint32_t ti = face_triangle(fid);
+      if (ti == kNone) continue;
+      if (tri_encroached_by(ti, pt(m_.vertex(t, f)))) tri_queue_.push_back(ti);
+    }
+  }
+}
+
+// --- splits ------------------------------------------------------------------------------------
+
+bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::string* why) {
+  const VertexId a = key_lo(s), b = key_hi(s);
+  const double len = geom::distance(pt(a), pt(b));
+  // Concentric shells (Ruppert 1995, Shewchuk 1998): next to an input vertex where features
+  // meet at a small angle, split at a power of two from it, so that splits on the segments
+  // around it meet at the same radii instead of cascading.
+  Vec3 m = geom::midpoint(pt(a), pt(b));
+  const bool acute_a = a < initial_vertices_ && input_angle_[a] < 80.0;
+  const bool acute_b = b < initial_vertices_ && input_angle_[b] < 80.0;
+  if (acute_a != acute_b) {
+    const VertexId apex = acute_a ? a : b, other = acute_a ? b : a;
+    const double d = std::exp2(std::round(std::log2(0.5 * len)));
+    const double t = d / len;
+    if (t > 0.25 && t < 0.75) {
+      const Vec3 dir = geom::sub(pt(other), pt(apex));
+      m = geom::add(Vec3{pt(apex)[0], pt(apex)[1], pt(apex)[2]}, geom::scale(dir, t));
+    }
+  }
+  const double r_new = std::min(geom::distance(m.data(), pt(a)), geom::distance(m.data(), pt(b)));
+  if (r_new < floor) {
+    if (why) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "subsegment (%u,%u) of length %.3g is at the size floor %.3g",
+                    a, b, len, floor);
+      *why = buf;
+    }
+    return false;
+  }
+  const TetId start = find_edge_tet(a, b);
+  if (start == kNone) {
+    if (why) *why = "subsegment not found in the mesh";
+    return false;
+  }
+  // The facets around the subsegment: every surface face with both ends.
+  std::vector<std::uint32_t> allowed;
+  {
+    std::vector<TetId> stack{start}, seen{start};
+    while (!stack.empty()) {
+      const TetId t = stack.back();
+      stack.pop_back();
+      for (int f = 0; f < 4; ++f) {
+        const VertexId opp = m_.vertex(t, f);
+        if (opp == a || opp == b) {
+          // face f contains the edge only if the opposite vertex is neither end
+          continue;
+        }
+        const FaceId fid = 4 * t + static_cast<FaceId>(f);
+        if (is_surface(fid)) {
+          const std::uint32_t facet = face_facet(fid);
+          if (facet != kNone && std::find(allowed.begin(), allowed.end(), facet) == allowed.end())
+            allowed.push_back(facet);
+        }
+        const FaceId adj = m_.adjacent(t, f);
+        if (adj == kNone) continue;
+        const TetId n = adj >> 2;
+        if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+        seen.push_back(n);
+        stack.push_back(n);
+      }
+    }
+  }
+  const VertexId pid = static_cast<VertexId>(m_.num_vertices());
+  Cavity cav;
+  dig(m.data(), pid, start, Kind::Segment, allowed, s, cav);
+  if (cav.failure) {
+    if (cav.blocked != kNone && depth < 2) {
+      const std::uint32_t ti = face_triangle(cav.blocked);
+      if (ti != kNone && split_facet(ti, floor, depth + 1, why)) return true;
+    }
+    if (why && why->empty()) *why = std::string("subsegment split rejected: ") + cav.failure;
+    return false;
+  }
+  if (cav.nearest < std::max(floor, kTooClose * r_new)) {
+    ++st_.rejected;
+    if (why) *why = "subsegment split point too close to a vertex";
+    return false;
+  }
+  const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[start];
+  const VertexId v = commit(m.data(), Kind::Segment, cav, s, point_floor({a, b}, region) / kFloorFraction);
+  (void)v;
+  push_encroachments_of_new_tets();
+  return true;
+}
+
+bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string* why) {
+  if (tri_dead_[ti]) return false;
+  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+  const VertexId a = v[0], b = v[1], c = v[2];
+  const std::uint32_t facet = r_.surface_facet[ti];
+  const Vec3 cc = geom::triangle_circumcenter(pt(a), pt(b), pt(c));
+  const double rad = geom::triangle_circumradius(pt(a), pt(b), pt(c));
+  if (!std::isfinite(rad)) {
+    if (why) *why = "degenerate subfacet";
+    return false;
+  }
+  // A subsegment of the triangle that the centre encroaches is split instead.
+  for (int k = 0; k < 3; ++k) {
+    const std::uint64_t e = edge_key(v[k], v[(k + 1) % 3]);
+    if (seg_index_.count(e) && seg_encroached_by(e, cc.data(), true))
+      return depth < 3 && split_segment(e, floor, depth + 1, why);
+  }
+  if (rad < floor) {
+    if (why) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "subfacet (%u,%u,%u) of circumradius %.3g is at the size floor %.3g",
+                    a, b, c, rad, floor);
+      *why = buf;
+    }
+    return false;
+  }
+  // A tet with this face, then walk to the centre within the facet's faces.
+  TetId start = kNone;
+  {
+    const TetId t0 = find_edge_tet(a, b);
+    if (t0 != kNone) {
+      // search the tets around edge ab for one with c
+      std::vector<TetId> stack{t0}, seen{t0};
+      while (!stack.empty() && start == kNone) {
+        const TetId t = stack.back();
+        stack.pop_back();
+        bool ha = false, hb = false, hc = false;
+        for (int i = 0; i < 4; ++i) {
+          ha |= m_.vertex(t, i) == a;
+          hb |= m_.vertex(t, i) == b;
+          hc |= m_.vertex(t, i) == c;
+        }
+        if (ha && hb && hc) {
+          start = t;
+          break;
+        }
+        for (int f = 0; f < 4; ++f) {
+          const VertexId opp = m_.vertex(t, f);
+          if (opp == a || opp == b) continue;
+          const FaceId adj = m_.adjacent(t, f);
+          if (adj == kNone) continue;
+          const TetId n = adj >> 2;
+          if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+          seen.push_back(n);
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  if (start == kNone) {
+    if (why) *why = "subfacet not found in the mesh";
+    return false;
+  }
+  const std::vector<std::uint32_t> allowed{facet};
+  FaceId hit = kNone;
+  const TetId loc = walk(start, cc.data(), allowed, &hit);
+  if (loc == kNone) {
+    // The centre lies beyond another facet: a subsegment of the face that stopped the walk
+    // (or of the triangle) is encroached.
+    if (hit != kNone) {
+      const TetId t = hit >> 2;
+      const auto& fv = kFaceVertex[hit & 3];
+      for (int k = 0; k < 3; ++k) {
+        const std::uint64_t e = edge_key(m_.vertex(t, fv[k]), m_.vertex(t, fv[(k + 1) % 3]));
+        if (seg_index_.count(e) && seg_encroached_by(e, cc.data(), true))
+          return depth < 3 && split_segment(e, floor, depth + 1, why);
+      }
+    }
+    if (why) *why = "subfacet circumcentre lies outside its facet";
+    return false;
+  }
+  const VertexId pid = static_cast<VertexId>(m_.num_vertices());
+  Cavity cav;
+  dig(cc.data(), pid, loc, Kind::Facet, allowed, ~std::uint64_t{0}, cav);
+  if (cav.has_encroached_segment)
+    return depth < 3 && split_segment(cav.encroached_segment, floor, depth + 1, why);
+  if (cav.failure) {
+    if (cav.blocked != kNone && depth < 2) {
+      const std::uint32_t tj = face_triangle(cav.blocked);
+      if (tj != kNone && tj != ti && split_facet(tj, floor, depth + 1, why)) return true;
+    }
+    if (why && why->empty()) *why = std::string("subfacet split rejected: ") + cav.failure;
+    return false;
+  }
+  if (cav.crossed.empty()) {
+    if (why) *why = "subfacet split rejected: the centre is off its facet";
+    return false;
+  }
+  if (cav.nearest < std::max(floor, kTooClose * rad)) {
+    ++st_.rejected;
+    if (why) *why = "subfacet split point too close to a vertex";
+    return false;
+  }
+  const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[loc];
+  commit(cc.data(), Kind::Facet, cav, ~std::uint64_t{0},
+         point_floor({a, b, c}, region) / kFloorFraction);
+  push_encroachments_of_new_tets();
+  return true;
+}
+
+bool Refiner::split_tet(TetId t, std::string* why) {
+  const VertexId a = m_.vertex(t, 0), b = m_.vertex(t, 1), c = m_.vertex(t, 2),
+                 d = m_.vertex(t, 3);
+  const geom::Sphere s = geom::tet_circumsphere(pt(a), pt(b), pt(c), pt(d));
+  const double floor = tet_floor(t);
+  if (!std::isfinite(s.radius)) {
+    *why = "flat tet";
+    return false;
+  }
+  const std::vector<std::uint32_t> none;
+  FaceId hit = kNone;
+  const TetId loc = walk(t, s.center.data(), none, &hit);
+  if (loc == kNone) {
+    ++st_.rejected;
+    const std::uint32_t ti = hit == kNone ? kNone : face_triangle(hit);
+    if (ti == kNone) {
+      *why = "circumcentre walk failed";
+      return false;
+    }
+    return split_facet(ti, floor, 0, why);
+  }
+  const VertexId pid = static_cast<VertexId>(m_.num_vertices());
+  Cavity cav;
+  dig(s.center.data(), pid, loc, Kind::Volume, none, ~std::uint64_t{0}, cav);
+  if (cav.has_encroached_segment) {
+    ++st_.rejected;
+    return split_segment(cav.encroached_segment, floor, 0, why);
+  }
+  if (cav.encroached_face != kNone) {
+    ++st_.rejected;
+    return split_facet(face_triangle(cav.encroached_face), floor, 0, why);
+  }
+  if (cav.blocked != kNone) {
+    ++st_.rejected;
+    const std::uint32_t ti = face_triangle(cav.blocked);
+    if (ti != kNone) return split_facet(ti, floor, 0, why);
+  }
+  if (cav.failure) {
+    *why = std::string("circumcentre rejected: ") + cav.failure;
+    return false;
+  }
+  if (cav.nearest < std::max(floor, kTooClose * s.radius)) {
+    ++st_.rejected;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "circumcentre within %.3g of a vertex (size floor %.3g)",
+                  cav.nearest, floor);
+    *why = buf;
+    return false;
+  }
+  const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[t];
+  commit(s.center.data(), Kind::Volume, cav, ~std::uint64_t{0},
+         point_floor({a, b, c, d}, region) / kFloorFraction);
+  push_encroachments_of_new_tets();
+  return true;
+}
+
+// --- driver ------------------------------------------------------------------------------------
+
+std::string Refiner::angle_note(const double* p) const {
+  VertexId best = kNone;
+  double bd = std::numeric_limits<double>::infinity();
+  for (VertexId v = 0; v < initial_vertices_; ++v) {
+    if (input_angle_[v] >= kSmallAngle) continue;
+    const double d = geom::distance(pt(v), p);
+    if (d < bd) {
+      bd = d;
+      best = v;
+    }
+  }
+  if (best == kNone) return " (no small input angle)";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " (small input angle at vertex %u (%.1f degrees), distance %.3g)",
+                best, input_angle_[best], bd);
+  return buf;
+}
+
+void Refiner::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (opt_.radius_edge_bound != 0 && !(opt_.radius_edge_bound >= 1.1))
+    throw std::invalid_argument("refine: radius_edge_bound must be 0 or at least 1.1 (got " +
+                                std::to_string(opt_.radius_edge_bound) + ")");
+  if (r_.face_marker.size() != 4 * m_.num_tet_slots())
+    throw std::invalid_argument("refine: face_marker must have 4 entries per tet slot");
+  if (m_.tet_region.empty()) m_.tet_region.assign(m_.num_tet_slots(), 0);
+  st_.tets_before = m_.num_live_tets();
+  initial_vertices_ = m_.num_vertices();
+  build_maps();
+  compute_floors();
+  compute_input_angles();
+  if (m_.vertex_tet.size() < m_.num_vertices()) m_.vertex_tet.resize(m_.num_vertices(), kNone);
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t)
+    if (!m_.is_deleted(t))
+      for (int i = 0; i < 4; ++i) m_.vertex_tet[m_.vertex(t, i)] = t;
+
+  // Initial queues: encroached subsegments and subfacets, then bad tets.
+  new_tets_.clear();
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t)
+    if (!m_.is_deleted(t)) new_tets_.push_back(t);
+  push_encroachments_of_new_tets();
+  new_tets_.clear();
+
+  std::size_t last_report = 0;
+  while (true) {
+    if (inserted_ >= opt_.max_steiner_points) {
+      st_.steiner_limit_reached = true;
+      break;
+    }
+    if (opt_.progress && inserted_ >= last_report + 1000) {
+      last_report = inserted_;
+      opt_.progress(inserted_, tets_.size());
+    }
+    if (!seg_queue_.empty()) {
+      const auto [s, v] = seg_queue_.back();
+      seg_queue_.pop_back();
+      if (!seg_index_.count(s)) continue;
+      split_segment(s, point_floor({key_lo(s), key_hi(s), v}, 0), 0, nullptr);
+      continue;
+    }
+    if (!tri_queue_.empty()) {
+      const std::uint32_t ti = tri_queue_.back();
+      tri_queue_.pop_back();
+      if (tri_dead_[ti]) continue;
+      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+      split_facet(ti, point_floor({v[0], v[1], v[2]}, 0), 0, nullptr);
+      continue;
+    }
+    if (tets_.empty()) break;
+    const QueueItem item = tets_.top();
+    tets_.pop();
+    const TetId t = item.tet;
+    if (t >= m_.num_tet_slots() || m_.is_deleted(t)) continue;
+    bool same = true;
+    for (int i = 0; i < 4; ++i) same &= m_.vertex(t, i) == item.v[i];
+    if (!same) continue;
+    std::string why;
+    if (split_tet(t, &why)) {
+      if (!m_.is_deleted(t)) {
+        bool still = true;
+        for (int i = 0; i < 4; ++i) still &= m_.vertex(t, i) == item.v[i];
+        if (still) push_tet(t);
+      }
+    } else {
+      std::array<VertexId, 4> q = item.v;
+      std::sort(q.begin(), q.end());
+      reasons_[q] = why;
+    }
+  }
+  finish();
+  st_.seconds = seconds_since(t0);
+}
+
+void Refiner::finish() {
+  // Remaining bad tets, with reasons.
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    if (m_.is_deleted(t)) continue;
+    double ratio = 0;
+    if (badness(t, &ratio) <= 1) continue;
+    ++st_.remaining_bad;
+    if (st_.remaining.size() >= kMaxListed) continue;
+    RemainingBadTet rb;
+    for (int i = 0; i < 4; ++i) rb.vertices[i] = m_.vertex(t, i);
+    rb.radius_edge = ratio;
+    std::array<VertexId, 4> q = rb.vertices;
+    std::sort(q.begin(), q.end());
+    auto it = reasons_.find(q);
+    std::string why = it != reasons_.end()      ? it->second
+                      : st_.steiner_limit_reached ? std::string("Steiner point limit reached")
+                                                  : std::string("left after its split");
+    const Vec3 cen = geom::scale(
+        geom::add(geom::add(Vec3{pt(q[0])[0], pt(q[0])[1], pt(q[0])[2]},
+                            Vec3{pt(q[1])[0], pt(q[1])[1], pt(q[1])[2]}),
+                  geom::add(Vec3{pt(q[2])[0], pt(q[2])[1], pt(q[2])[2]},
+                            Vec3{pt(q[3])[0], pt(q[3])[1], pt(q[3])[2]})),
+        0.25);
+    rb.reason = why + angle_note(cen.data());
+    st_.remaining.push_back(std::move(rb));
+  }
+
+  // Compact: tets (face markers follow), surface triangles, subsegments.
+  {
+    std::vector<int> fm;
+    fm.reserve(4 * m_.num_live_tets());
+    for (TetId t = 0; t < m_.num_tet_slots(); ++t)
+      if (!m_.is_deleted(t))
+        for (int f = 0; f < 4; ++f) fm.push_back(r_.face_marker[4 * std::size_t(t) + f]);
+    m_.compact();
+    r_.face_marker.swap(fm);
+  }
+  {
+    std::vector<std::uint32_t> tris, facets;
+    for (std::size_t i = 0; i < r_.surface_facet.size(); ++i) {
+      if (tri_dead_[i]) continue;
+      tris.insert(tris.end(), r_.surface_triangles.begin() + 3 * i,
+                  r_.surface_triangles.begin() + 3 * i + 3);
+      facets.push_back(r_.surface_facet[i]);
+    }
+    r_.surface_triangles.swap(tris);
+    r_.surface_facet.swap(facets);
+  }
+  {
+    std::vector<std::uint32_t> segs;
+    for (std::size_t i = 0; i < seg_dead_.size(); ++i)
+      if (!seg_dead_[i]) segs.insert(segs.end(), {r_.segments[2 * i], r_.segments[2 * i + 1]});
+    r_.segments.swap(segs);
+  }
+  // Regions' counts and volumes; the result's stats.
+  for (RegionSummary& g : r_.regions) {
+    g.tets = 0;
+    g.volume = 0;
+  }
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    const auto it = std::lower_bound(
+        r_.regions.begin(), r_.regions.end(), m_.tet_region[t],
+        [](const RegionSummary& g, std::int32_t id) { return g.id < id; });
+    if (it == r_.regions.end() || it->id != m_.tet_region[t]) continue;
+    ++it->tets;
+    it->volume += geom::tet_signed_volume(pt(m_.vertex(t, 0)), pt(m_.vertex(t, 1)),
+                                          pt(m_.vertex(t, 2)), pt(m_.vertex(t, 3)));
+  }
+  st_.tets_after = m_.num_live_tets();
+  r_.stats.vertices = m_.num_vertices();
+  r_.stats.tets = m_.num_live_tets();
+  r_.stats.surface_triangles = r_.surface_facet.size();
+}
+
+}  // namespace
+
+RefineStats refine(MeshResult& result, const RefineOptions& options) {
+  RefineStats stats;
+  Refiner refiner(result, options, stats);
+  refiner.run();
+  return stats;
+}
+
+}  // namespace delmesh

@@ -1,0 +1,210 @@
+// refine() end to end: PLCs meshed by mesh(), refined, then checked by the conformity checker
+// and by an independent recount of the bounds (every tet meets them except the reported ones).
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "delmesh/geom/measures.hpp"
+#include "delmesh/io/read_plc.hpp"
+#include "delmesh/mesh/check.hpp"
+#include "delmesh/refine/refine.hpp"
+#include "delmesh/volume/check_mesh.hpp"
+#include "delmesh/volume/mesh.hpp"
+
+namespace delmesh {
+namespace {
+
+void add_box(Plc& plc, const double lo[3], const double hi[3], int m0) {
+  const auto base = static_cast<std::uint32_t>(plc.num_points());
+  for (int i = 0; i < 8; ++i)
+    plc.points.insert(plc.points.end(),
+                      {i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
+  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (int f = 0; f < 6; ++f)
+    plc.add_facet({base + quads[f][0], base + quads[f][1], base + quads[f][2], base + quads[f][3]},
+                  m0 + f);
+}
+
+Plc box(double x, double y, double z) {
+  Plc plc;
+  const double lo[3] = {0, 0, 0}, hi[3] = {x, y, z};
+  add_box(plc, lo, hi, 1);
+  return plc;
+}
+
+/// Two unit boxes sharing the wall x = 1 (the wall is one facet of both), two regions.
+Plc two_boxes() {
+  Plc plc;
+  for (int i = 0; i < 12; ++i)
+    plc.add_point(static_cast<double>(i % 3), static_cast<double>((i / 3) % 2),
+                  static_cast<double>(i / 6));
+  // point (x,y,z) = index x + 3y + 6z
+  auto id = [](int x, int y, int z) { return static_cast<std::uint32_t>(x + 3 * y + 6 * z); };
+  plc.add_facet({id(0, 0, 0), id(0, 1, 0), id(1, 1, 0), id(1, 0, 0)}, 1);
+  plc.add_facet({id(1, 0, 0), id(1, 1, 0), id(2, 1, 0), id(2, 0, 0)}, 1);
+  plc.add_facet({id(0, 0, 1), id(1, 0, 1), id(1, 1, 1), id(0, 1, 1)}, 2);
+  plc.add_facet({id(1, 0, 1), id(2, 0, 1), id(2, 1, 1), id(1, 1, 1)}, 2);
+  plc.add_facet({id(0, 0, 0), id(1, 0, 0), id(1, 0, 1), id(0, 0, 1)}, 3);
+  plc.add_facet({id(1, 0, 0), id(2, 0, 0), id(2, 0, 1), id(1, 0, 1)}, 3);
+  plc.add_facet({id(0, 1, 0), id(0, 1, 1), id(1, 1, 1), id(1, 1, 0)}, 4);
+  plc.add_facet({id(1, 1, 0), id(1, 1, 1), id(2, 1, 1), id(2, 1, 0)}, 4);
+  plc.add_facet({id(0, 0, 0), id(0, 0, 1), id(0, 1, 1), id(0, 1, 0)}, 5);
+  plc.add_facet({id(2, 0, 0), id(2, 1, 0), id(2, 1, 1), id(2, 0, 1)}, 6);
+  plc.add_facet({id(1, 0, 0), id(1, 1, 0), id(1, 1, 1), id(1, 0, 1)}, 7);  // the wall
+  PlcRegion a, b;
+  a.point[0] = 0.5, a.point[1] = 0.5, a.point[2] = 0.5, a.attribute = 1, a.id = 1;
+  b.point[0] = 1.5, b.point[1] = 0.5, b.point[2] = 0.5, b.attribute = 2, b.id = 2;
+  plc.regions = {a, b};
+  return plc;
+}
+
+struct Outcome {
+  MeshResult mesh;
+  RefineStats stats;
+  std::size_t recount = 0;  ///< tets above a bound, counted here
+};
+
+double max_volume_for(const MeshResult& r, const RefineOptions& o, std::int32_t region) {
+  double mv = o.max_volume;
+  for (const auto& g : r.regions)
+    if (g.id == region && g.max_volume > 0 && (mv < 0 || g.max_volume < mv)) mv = g.max_volume;
+  return mv;
+}
+
+/// Mesh, refine, check; the recount of bad tets must equal the reported number.
+Outcome run(const Plc& plc, const RefineOptions& o, const std::string& what) {
+  Outcome out;
+  out.mesh = mesh(plc);
+  const std::size_t before = out.mesh.mesh.num_live_tets();
+  std::vector<double> region_volume;
+  for (const auto& g : out.mesh.regions) region_volume.push_back(g.volume);
+  const auto t0 = std::chrono::steady_clock::now();
+  out.stats = refine(out.mesh, o);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const CheckResult c = check_mesh_conformity(out.mesh, plc);
+  EXPECT_TRUE(c.ok()) << what << ":\n" << c.message();
+  const CheckResult c2 = check(out.mesh.mesh);
+  EXPECT_TRUE(c2.ok()) << what << ":\n" << c2.message();
+  const TetMesh& m = out.mesh.mesh;
+  EXPECT_EQ(m.free_tets.size(), 0u);
+  EXPECT_EQ(out.mesh.face_marker.size(), 4 * m.num_tet_slots());
+  for (TetId t = 0; t < m.num_tet_slots(); ++t) {
+    const double *a = m.point(m.vertex(t, 0)), *b = m.point(m.vertex(t, 1)),
+                 *cc = m.point(m.vertex(t, 2)), *d = m.point(m.vertex(t, 3));
+    bool bad = o.radius_edge_bound > 0 &&
+               geom::tet_radius_edge_ratio(a, b, cc, d) > o.radius_edge_bound;
+    const double mv = max_volume_for(out.mesh, o, m.tet_region[t]);
+    if (mv > 0 && geom::tet_signed_volume(a, b, cc, d) > mv) bad = true;
+    if (bad) ++out.recount;
+  }
+  EXPECT_EQ(out.recount, out.stats.remaining_bad) << what;
+  EXPECT_EQ(out.stats.tets_before, before);
+  EXPECT_EQ(out.stats.tets_after, m.num_live_tets());
+  EXPECT_EQ(out.mesh.regions.size(), region_volume.size());
+  for (std::size_t i = 0; i < region_volume.size(); ++i)
+    EXPECT_NEAR(out.mesh.regions[i].volume, region_volume[i], 1e-9 * (1 + region_volume[i]))
+        << what << " region " << out.mesh.regions[i].id;
+  std::printf("[refine] %-28s q=%.3f V=%g: tets %zu -> %zu, points vol %zu facet %zu seg %zu, "
+              "rejected %zu, remaining %zu, %.3f s\n",
+              what.c_str(), o.radius_edge_bound, o.max_volume, before, out.stats.tets_after,
+              out.stats.volume_points, out.stats.facet_points, out.stats.segment_points,
+              out.stats.rejected, out.stats.remaining_bad, secs);
+  for (std::size_t i = 0; i < out.stats.remaining.size() && i < 3; ++i)
+    std::printf("[refine]   remaining: ratio %.2f: %s\n", out.stats.remaining[i].radius_edge,
+                out.stats.remaining[i].reason.c_str());
+  return out;
+}
+
+RefineOptions bound(double q, double v = -1) {
+  RefineOptions o;
+  o.radius_edge_bound = q;
+  o.max_volume = v;
+  return o;
+}
+
+TEST(Refine, UnitCube) {
+  const Plc plc = box(1, 1, 1);
+  for (double q : {2.0, 1.414}) {
+    Outcome r = run(plc, bound(q), "unit cube");
+    EXPECT_EQ(r.stats.remaining_bad, 0u);
+  }
+  Outcome r = run(plc, bound(2.0, 0.001), "unit cube");
+  EXPECT_EQ(r.stats.remaining_bad, 0u);
+  EXPECT_GE(r.stats.tets_after, 1000u);  // volume 1 in tets of at most 0.001
+  EXPECT_GT(r.stats.volume_points, 0u);
+  EXPECT_GT(r.stats.segment_points + r.stats.facet_points, 0u);
+}
+
+TEST(Refine, ThinLayer) {
+  const Plc plc = box(1, 1, 0.02);
+  for (double q : {2.0, 1.414}) {
+    Outcome r = run(plc, bound(q), "thin box 1x1x0.02");
+    EXPECT_EQ(r.stats.remaining_bad, 0u);
+  }
+}
+
+TEST(Refine, TwoBoxesKeepRegions) {
+  const Plc plc = two_boxes();
+  for (double q : {2.0, 1.414}) {
+    Outcome r = run(plc, bound(q, 0.01), "two boxes");
+    EXPECT_EQ(r.stats.remaining_bad, 0u);
+    ASSERT_EQ(r.mesh.regions.size(), 2u);
+    for (const auto& g : r.mesh.regions) EXPECT_NEAR(g.volume, 1.0, 1e-9);
+  }
+}
+
+TEST(Refine, ProgressAndSteinerLimit) {
+  const Plc plc = box(1, 1, 1);
+  RefineOptions o = bound(1.414, 0.0001);
+  o.max_steiner_points = 50;
+  std::size_t calls = 0;
+  o.progress = [&](std::size_t, std::size_t) { ++calls; };
+  Outcome r = run(plc, o, "cube, limit 50");
+  EXPECT_TRUE(r.stats.steiner_limit_reached);
+  EXPECT_EQ(r.stats.volume_points + r.stats.facet_points + r.stats.segment_points, 50u);
+  EXPECT_GT(r.stats.remaining_bad, 0u);
+  RefineOptions bad;
+  bad.radius_edge_bound = 0.9;
+  MeshResult m = mesh(plc);
+  EXPECT_THROW(refine(m, bad), std::invalid_argument);
+}
+
+std::string shared(const std::string& rel) {
+  return std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/" + rel;
+}
+
+TEST(Refine, TetgenExample) {
+  const std::string path = shared("tetgen/example.poly");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+  const Plc plc = io::read_plc(path);
+  for (double q : {2.0, 1.414}) {
+    Outcome r = run(plc, bound(q), "example.poly");
+    for (const auto& rb : r.stats.remaining)
+      EXPECT_NE(rb.reason.find("small input angle at vertex"), std::string::npos) << rb.reason;
+  }
+}
+
+TEST(Refine, SmallAnglesTerminate) {
+  for (const char* name : {"wedge-5.smesh", "slit-5.smesh", "spike-5-7.smesh"}) {
+    const std::string path = shared(std::string("testingdrafts/") + name);
+    if (!std::filesystem::exists(path)) continue;
+    const Plc plc = io::read_plc(path);
+    for (double q : {2.0, 1.414}) {
+      Outcome r = run(plc, bound(q), name);
+      EXPECT_FALSE(r.stats.steiner_limit_reached) << name;
+      for (const auto& rb : r.stats.remaining)
+        EXPECT_NE(rb.reason.find("small input angle at vertex"), std::string::npos)
+            << name << ": " << rb.reason;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace delmesh
