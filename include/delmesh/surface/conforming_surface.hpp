@@ -83,7 +83,12 @@ struct ConformingSurface {
   std::vector<double> points;
   std::vector<SurfacePointKind> point_kind;  ///< one per point
   std::size_t num_input_points = 0;
+  /// Extra points kept: an extra point equal to an input point or to an earlier extra point is
+  /// not repeated in `points` (the kernel would drop it as a duplicate).
   std::size_t num_extra_points = 0;
+  /// One per Plc::extra_points entry: its index in `points` (for a dropped duplicate, the index
+  /// of the point it repeats).
+  std::vector<std::uint32_t> extra_vertex;
   /// Surface triangles, 3 point indices each, oriented like their facet: (b-a)x(c-a) points
   /// along the facet's reference normal (facet_triangulation.hpp). Every triangle is a face of
   /// `delaunay.mesh`; no triangle appears twice.

@@ -1,0 +1,1326 @@
+/// \file
+/// Conforming Delaunay surface: patches, their 2D triangulations, a local floating-point
+/// encroachment pass, then exact rounds against the Delaunay tetrahedralization of all points.
+/// See include/delmesh/surface/conforming_surface.hpp and docs/surface.md.
+
+#include "delmesh/surface/conforming_surface.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <string>
+#include <utility>
+
+#include "delmesh/geom/constructions.hpp"
+#include "delmesh/geom/predicates.hpp"
+#include "delmesh/surface/facet_triangulation.hpp"
+#include "surface/conforming_surface_impl.hpp"
+
+namespace delmesh {
+namespace conforming {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::uint64_t edge_key(u32 a, u32 b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(a) << 32) | b;
+}
+
+std::string point_text(const double* p) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g)", p[0], p[1], p[2]);
+  return buf;
+}
+
+/// Newell's vector area (twice the area vector) of a loop, relative to its first vertex.
+std::array<double, 3> newell(const std::vector<double>& xyz, std::span<const u32> loop) {
+  std::array<double, 3> n{0, 0, 0};
+  if (loop.size() < 3) return n;
+  const double* o = &xyz[3 * std::size_t(loop[0])];
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const double* p = &xyz[3 * std::size_t(loop[i])];
+    const double* q = &xyz[3 * std::size_t(loop[(i + 1) % loop.size()])];
+    const double px = p[0] - o[0], py = p[1] - o[1], pz = p[2] - o[2];
+    const double qx = q[0] - o[0], qy = q[1] - o[1], qz = q[2] - o[2];
+    n[0] += py * qz - pz * qy;
+    n[1] += pz * qx - px * qz;
+    n[2] += px * qy - py * qx;
+  }
+  return n;
+}
+
+struct UnionFind {
+  std::vector<u32> parent;
+  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  u32 find(u32 x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(u32 a, u32 b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+/// One use of an edge by a facet's loop.
+struct EdgeUse {
+  std::uint64_t key;
+  u32 facet;
+  bool forward;  ///< the loop runs from the smaller index to the larger one
+};
+
+}  // namespace
+
+// --- PointGrid --------------------------------------------------------------------------------
+
+void PointGrid::build(const std::vector<double>& xyz, const double lo[3], const double hi[3]) {
+  n_ = xyz.size() / 3;
+  double ext[3];
+  double max_ext = 0;
+  for (int k = 0; k < 3; ++k) {
+    lo_[k] = lo[k];
+    ext[k] = hi[k] - lo[k];
+    max_ext = std::max(max_ext, ext[k]);
+  }
+  if (!(max_ext > 0)) max_ext = 1;
+  const double target = 2.0 * double(std::max<std::size_t>(n_, 1)) + 64;
+  const double vol = std::max(ext[0], 1e-9 * max_ext) * std::max(ext[1], 1e-9 * max_ext) *
+                     std::max(ext[2], 1e-9 * max_ext);
+  double h = std::cbrt(vol / target);
+  for (;;) {
+    double cells = 1;
+    for (int k = 0; k < 3; ++k) cells *= std::floor(ext[k] / h) + 1;
+    if (cells <= target) break;
+    h *= 1.25;
+  }
+  inv_h_ = 1 / h;
+  for (int k = 0; k < 3; ++k) dims_[k] = int(std::floor(ext[k] / h)) + 1;
+  const std::size_t cells = std::size_t(dims_[0]) * dims_[1] * dims_[2];
+  start_.assign(cells + 1, 0);
+  std::vector<u32> cell_of(n_);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const double* p = &xyz[3 * i];
+    const std::size_t c =
+        (std::size_t(cell_coord(p[2], 2)) * dims_[1] + cell_coord(p[1], 1)) * dims_[0] +
+        cell_coord(p[0], 0);
+    cell_of[i] = u32(c);
+    ++start_[c + 1];
+  }
+  for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  ids_.resize(n_);
+  std::vector<u32> fill(start_.begin(), start_.end() - 1);
+  for (std::size_t i = 0; i < n_; ++i) ids_[fill[cell_of[i]]++] = u32(i);
+}
+
+namespace {
+
+/// The algorithm's state; one instance per conforming_surface() call.
+class Conformer {
+ public:
+  Conformer(const Plc& plc, const ConformingOptions& options, ConformingSurface& out)
+      : plc_(plc), opt_(options), out_(out), xyz_(out.points) {}
+
+  void run();
+
+ private:
+  // setup
+  void init_points();
+  void build_patches();
+  bool facet_triple(u32 f, std::array<u32, 3>& t) const;
+  bool exactly_coplanar(u32 f, u32 g) const;
+  void make_patch_projection(Patch& p);
+  void make_input_triangles(Patch& p);
+  // triangulation
+  void triangulate(u32 pid);
+  void triangulate_dirty();
+  void assign_facets(Patch& p, std::size_t first_tri);
+  u32 locate_facet(const Patch& p, const double* xy) const;
+  // points and splits
+  u32 add_point(const double* p, SurfacePointKind kind);
+  void split_subseg(u32 s);
+  void apply_splits(std::vector<u32>& subsegs);
+  void check_limit();
+  void xy_of(const Patch& p, u32 v, double* xy) const { p.proj.apply(&xyz_[3 * std::size_t(v)], xy); }
+  // local pass
+  void rebuild_grids();
+  bool subseg_encroached(u32 s) const;
+  bool triangle_safe(u32 a, u32 b, u32 c) const;
+  void insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
+                           std::vector<u32>& splits);
+  u32 walk(const Patch& p, u32 t, const double* target, u32& crossed) const;
+  void local_pass();
+  // exact rounds
+  void build_vertex_tets(const TetMesh& m);
+  bool is_edge(u32 a, u32 b) const;
+  bool is_face(u32 a, u32 b, u32 c) const;
+  bool try_flip(u32 pid, u32 t, u32 e);
+  void exact_rounds();
+  void write_output();
+  std::string concentration() const;
+
+  const Plc& plc_;
+  const ConformingOptions& opt_;
+  ConformingSurface& out_;
+  std::vector<double>& xyz_;
+
+  std::vector<Patch> patches_;
+  std::vector<u32> facet_patch_;
+  std::vector<Subseg> subs_;
+  // feature edges: endpoints and the patches using them (CSR, kToggleBit on patch ids)
+  std::vector<u32> edge_ends_;
+  std::vector<u32> edge_patch_start_, edge_patch_;
+  std::vector<u32> edge_splits_;
+  std::vector<std::array<u32, 3>> facet_triples_;
+  std::vector<char> facet_has_triple_;
+
+  // scratch
+  std::vector<u32> stamp_, local_;
+  u32 stamp_now_ = 0;
+
+  // local pass structures
+  double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
+  PointGrid grid_;
+  std::size_t grid_points_ = ~std::size_t(0);
+  // subsegment grid: same cells as a PointGrid over subsegment midpoints, radius bound
+  PointGrid seg_grid_;
+  std::vector<double> seg_mid_;
+  double max_seg_radius_ = 0;
+
+  // exact rounds
+  std::vector<u32> vt_start_, vt_tets_;
+  const TetMesh* dt_ = nullptr;
+
+  std::size_t steiner_ = 0;
+  std::size_t iterations_ = 0;
+};
+
+// --- setup ------------------------------------------------------------------------------------
+
+void Conformer::init_points() {
+  xyz_ = plc_.points;
+  const std::size_t n = plc_.num_points();
+  out_.num_input_points = n;
+  out_.point_kind.assign(n, SurfacePointKind::Input);
+  const std::size_t ne = plc_.num_extra_points();
+  out_.extra_vertex.assign(ne, kNo);
+  if (ne > 0) {
+    std::map<std::array<double, 3>, u32> seen;
+    for (std::size_t i = 0; i < n; ++i) {
+      seen.emplace(std::array<double, 3>{xyz_[3 * i], xyz_[3 * i + 1], xyz_[3 * i + 2]}, u32(i));
+    }
+    for (std::size_t e = 0; e < ne; ++e) {
+      const double* p = &plc_.extra_points[3 * e];
+      for (int k = 0; k < 3; ++k) {
+        if (!geom::coordinate_in_range(p[k])) {
+          throw ConformingError("conforming_surface: extra point " + std::to_string(e) + " " +
+                                point_text(p) +
+                                " is not finite or outside the exact range of the predicates");
+        }
+      }
+      auto [it, inserted] =
+          seen.emplace(std::array<double, 3>{p[0], p[1], p[2]}, u32(xyz_.size() / 3));
+      if (inserted) {
+        xyz_.insert(xyz_.end(), p, p + 3);
+        out_.point_kind.push_back(SurfacePointKind::Extra);
+        ++out_.num_extra_points;
+      }
+      out_.extra_vertex[e] = it->second;
+    }
+  }
+  for (int k = 0; k < 3; ++k) lo_[k] = hi_[k] = xyz_.empty() ? 0 : xyz_[k];
+  for (std::size_t i = 0; i < xyz_.size() / 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      lo_[k] = std::min(lo_[k], xyz_[3 * i + k]);
+      hi_[k] = std::max(hi_[k], xyz_[3 * i + k]);
+    }
+  }
+  stamp_.assign(xyz_.size() / 3, 0);
+  local_.assign(xyz_.size() / 3, 0);
+}
+
+bool Conformer::facet_triple(u32 f, std::array<u32, 3>& t) const {
+  if (plc_.facet_num_polygons(f) == 0) return false;
+  const auto loop = plc_.polygon(plc_.facet_first_polygon(f));
+  if (loop.size() < 3) return false;
+  auto pt = [&](u32 v) { return &xyz_[3 * std::size_t(v)]; };
+  const u32 a = loop[0];
+  u32 b = a;
+  double best = -1;
+  for (u32 v : loop) {
+    const double d = geom::norm2(geom::sub(pt(v), pt(a)));
+    if (d > best) best = d, b = v;
+  }
+  u32 c = a;
+  best = -1;
+  for (u32 v : loop) {
+    const double d = geom::norm2(geom::cross(geom::sub(pt(b), pt(a)), geom::sub(pt(v), pt(a))));
+    if (d > best) best = d, c = v;
+  }
+  // Exactly non-collinear: some coordinate projection of abc has non-zero area.
+  for (int k = 0; k < 3; ++k) {
+    const double pa[2] = {pt(a)[(k + 1) % 3], pt(a)[(k + 2) % 3]};
+    const double pb[2] = {pt(b)[(k + 1) % 3], pt(b)[(k + 2) % 3]};
+    const double pc[2] = {pt(c)[(k + 1) % 3], pt(c)[(k + 2) % 3]};
+    if (geom::orient2d(pa, pb, pc) != Sign::Zero) {
+      t = {a, b, c};
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Conformer::exactly_coplanar(u32 f, u32 g) const {
+  auto pt = [&](u32 v) { return &xyz_[3 * std::size_t(v)]; };
+  for (int pass = 0; pass < 2; ++pass) {
+    const u32 a = pass == 0 ? f : g, b = pass == 0 ? g : f;
+    const auto& t = facet_triples_[a];
+    for (u32 v : plc_.polygon(plc_.facet_first_polygon(b))) {
+      if (geom::orient3d(pt(t[0]), pt(t[1]), pt(t[2]), pt(v)) != Sign::Zero) return false;
+    }
+  }
+  return true;
+}
+
+void Conformer::make_patch_projection(Patch& p) {
+  std::array<double, 3> n{0, 0, 0};
+  if (p.holes_mode) {
+    // The loop of largest Newell area is the reference (facet_triangulation.hpp's rule).
+    const u32 f = p.facets[0];
+    double best = -1;
+    for (std::size_t q = plc_.facet_first_polygon(f);
+         q < plc_.facet_first_polygon(f) + plc_.facet_num_polygons(f); ++q) {
+      const auto m = newell(xyz_, plc_.polygon(q));
+      const double l = geom::norm2(m);
+      if (l > best) best = l, n = m;
+    }
+  } else {
+    for (u32 f : p.facets) {
+      const auto m = newell(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
+      for (int k = 0; k < 3; ++k) n[k] += m[k];
+    }
+  }
+  p.normal = n;
+  if (!p.proj.general) {
+    int k = 0;
+    for (int c = 1; c < 3; ++c) {
+      if (std::abs(n[c]) > std::abs(n[k])) k = c;
+    }
+    p.proj.axis = k;
+    p.proj.flip = n[k] < 0;
+  } else {
+    const double len = geom::norm(n);
+    const geom::Vec3 u = {n[0] / len, n[1] / len, n[2] / len};
+    int k = 0;
+    for (int c = 1; c < 3; ++c) {
+      if (std::abs(u[c]) < std::abs(u[k])) k = c;
+    }
+    geom::Vec3 axis{0, 0, 0};
+    axis[k] = 1;
+    geom::Vec3 e1 = geom::cross(axis, u);
+    e1 = geom::scale(e1, 1 / geom::norm(e1));
+    const geom::Vec3 e2 = geom::cross(u, e1);
+    p.proj.e1 = e1;
+    p.proj.e2 = e2;
+    const u32 v0 = plc_.polygon(plc_.facet_first_polygon(p.facets[0]))[0];
+    p.proj.origin = {xyz_[3 * std::size_t(v0)], xyz_[3 * std::size_t(v0) + 1],
+                     xyz_[3 * std::size_t(v0) + 2]};
+    p.proj.flip = false;
+  }
+}
+
+void Conformer::make_input_triangles(Patch& p) {
+  for (u32 f : p.facets) {
+    const std::size_t q = plc_.facet_first_polygon(f);
+    const auto loop = plc_.polygon(q);
+    if (loop.size() == 3) {
+      p.in_tri.insert(p.in_tri.end(), loop.begin(), loop.end());
+      p.in_tri_facet.push_back(f);
+      continue;
+    }
+    try {
+      const auto ft = surface::triangulate_facet(
+          xyz_, plc_.polygon_vertices,
+          std::span<const u32>(plc_.polygon_offsets.data() + q, 2));
+      p.in_tri.insert(p.in_tri.end(), ft.triangles.begin(), ft.triangles.end());
+      p.in_tri_facet.insert(p.in_tri_facet.end(), ft.triangles.size() / 3, f);
+    } catch (const surface::FacetError& e) {
+      throw ConformingError("conforming_surface: facet " + std::to_string(f) +
+                            " cannot be triangulated: " + e.what());
+    }
+  }
+}
+
+void Conformer::build_patches() {
+  const std::size_t nf = plc_.num_facets();
+  // Every loop edge of every facet.
+  std::vector<EdgeUse> uses;
+  for (std::size_t f = 0; f < nf; ++f) {
+    for (std::size_t q = plc_.facet_first_polygon(f);
+         q < plc_.facet_first_polygon(f) + plc_.facet_num_polygons(f); ++q) {
+      const auto l = plc_.polygon(q);
+      const std::size_t edges = l.size() >= 3 ? l.size() : (l.size() == 2 ? 1 : 0);
+      for (std::size_t i = 0; i < edges; ++i) {
+        const u32 a = l[i], b = l[(i + 1) % l.size()];
+        if (a == b) continue;
+        uses.push_back({edge_key(a, b), u32(f), a < b});
+      }
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return x.key != y.key ? x.key < y.key : x.facet < y.facet;
+  });
+  std::vector<std::uint64_t> seg_keys;
+  for (std::size_t s = 0; s < plc_.num_segments(); ++s) {
+    const u32 a = plc_.segments[2 * s], b = plc_.segments[2 * s + 1];
+    if (a != b) seg_keys.push_back(edge_key(a, b));
+  }
+  std::sort(seg_keys.begin(), seg_keys.end());
+  seg_keys.erase(std::unique(seg_keys.begin(), seg_keys.end()), seg_keys.end());
+  auto is_segment = [&](std::uint64_t k) {
+    return std::binary_search(seg_keys.begin(), seg_keys.end(), k);
+  };
+
+  facet_triples_.assign(nf, {0, 0, 0});
+  facet_has_triple_.assign(nf, 0);
+  std::vector<char> joinable(nf, 0);
+  std::vector<std::array<double, 3>> fnormal(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    facet_has_triple_[f] = facet_triple(u32(f), facet_triples_[f]);
+    joinable[f] = plc_.facet_num_polygons(f) == 1 && plc_.facet_num_holes(f) == 0 &&
+                  facet_has_triple_[f];
+    if (plc_.facet_num_polygons(f) > 0) {
+      fnormal[f] = newell(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
+    }
+  }
+  const double angle = opt_.feature_angle_degrees;
+  const double cos_angle = std::cos(angle * 3.14159265358979323846 / 180);
+
+  // Join edges: exactly two facets, both joinable, equal markers, not an input segment,
+  // consistently oriented, coplanar (exactly, or within the feature angle).
+  UnionFind exact(nf), near(nf);
+  std::vector<char> join(uses.size(), 0);  // per first use of a group
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    if (j - i == 2) {
+      const EdgeUse& x = uses[i];
+      const EdgeUse& y = uses[i + 1];
+      const u32 f = x.facet, g = y.facet;
+      if (f != g && joinable[f] && joinable[g] &&
+          plc_.facet_markers[f] == plc_.facet_markers[g] && !is_segment(x.key) &&
+          x.forward != y.forward) {
+        if (exactly_coplanar(f, g)) {
+          exact.unite(f, g);
+          near.unite(f, g);
+          join[i] = 1;
+        } else if (angle > 0) {
+          const auto& nf_ = fnormal[f];
+          const auto& ng = fnormal[g];
+          const double d = geom::dot(nf_, ng);
+          if (d > 0 && d >= cos_angle * geom::norm(nf_) * geom::norm(ng)) {
+            near.unite(f, g);
+            join[i] = 2;
+          }
+        }
+      }
+    }
+    i = j;
+  }
+
+  // Components of near; a near-flat component that fails the projection test falls back to
+  // its exact components.
+  std::vector<std::vector<u32>> comp(nf);
+  for (std::size_t f = 0; f < nf; ++f) {
+    if (plc_.facet_num_polygons(f) == 0) continue;
+    comp[near.find(u32(f))].push_back(u32(f));
+  }
+  facet_patch_.assign(nf, kNo);
+  auto new_patch = [&](std::vector<u32> facets, bool general) {
+    Patch p;
+    p.facets = std::move(facets);
+    p.holes_mode = p.facets.size() == 1 && !joinable[p.facets[0]];
+    p.proj.general = general;
+    make_patch_projection(p);
+    if (p.facets.size() > 1) make_input_triangles(p);
+    const u32 pid = u32(patches_.size());
+    for (u32 f : p.facets) facet_patch_[f] = pid;
+    patches_.push_back(std::move(p));
+  };
+  for (std::size_t r = 0; r < nf; ++r) {
+    if (comp[r].empty()) continue;
+    bool general = false;
+    if (comp[r].size() > 1) {
+      for (u32 f : comp[r]) {
+        if (exact.find(f) != exact.find(comp[r][0])) general = true;
+      }
+    }
+    if (!general) {
+      new_patch(std::move(comp[r]), false);
+      continue;
+    }
+    // Near-flat: every facet within the angle of the average normal, and every input triangle
+    // keeps its orientation in the projection (so the projection is injective).
+    Patch trial;
+    trial.facets = comp[r];
+    trial.proj.general = true;
+    make_patch_projection(trial);
+    make_input_triangles(trial);
+    bool ok = true;
+    for (u32 f : trial.facets) {
+      const auto& m = fnormal[f];
+      if (geom::dot(m, trial.normal) < cos_angle * geom::norm(m) * geom::norm(trial.normal)) {
+        ok = false;
+      }
+    }
+    for (std::size_t t = 0; ok && 3 * t < trial.in_tri.size(); ++t) {
+      double a[2], b[2], c[2];
+      xy_of(trial, trial.in_tri[3 * t], a);
+      xy_of(trial, trial.in_tri[3 * t + 1], b);
+      xy_of(trial, trial.in_tri[3 * t + 2], c);
+      if (geom::orient2d(a, b, c) != Sign::Positive) ok = false;
+    }
+    if (ok) {
+      new_patch(std::move(comp[r]), true);
+      continue;
+    }
+    std::map<u32, std::vector<u32>> sub;
+    for (u32 f : comp[r]) sub[exact.find(f)].push_back(f);
+    for (auto& [root, facets] : sub) new_patch(std::move(facets), false);
+  }
+
+  // Feature edges: every edge group that is not a join edge inside one patch.
+  edge_patch_start_.push_back(0);
+  auto add_edge = [&](u32 a, u32 b) {
+    edge_ends_.push_back(std::min(a, b));
+    edge_ends_.push_back(std::max(a, b));
+    subs_.push_back({std::min(a, b), std::max(a, b), u32(edge_ends_.size() / 2 - 1)});
+    edge_splits_.push_back(0);
+  };
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i;
+    while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+    const bool joined = join[i] != 0 && facet_patch_[uses[i].facet] == facet_patch_[uses[i + 1].facet];
+    if (!joined) {
+      const u32 a = u32(uses[i].key >> 32), b = u32(uses[i].key & 0xFFFFFFFFu);
+      add_edge(a, b);
+      // patches with the parity of their facets on this edge
+      std::vector<std::pair<u32, u32>> pc;
+      for (std::size_t k = i; k < j; ++k) {
+        const u32 pid = facet_patch_[uses[k].facet];
+        if (pid == kNo) continue;
+        auto it = std::find_if(pc.begin(), pc.end(), [&](auto& e) { return e.first == pid; });
+        if (it == pc.end()) {
+          pc.push_back({pid, 1});
+        } else {
+          ++it->second;
+        }
+      }
+      for (auto& [pid, count] : pc) edge_patch_.push_back(pid | (count % 2 ? kToggleBit : 0));
+      edge_patch_start_.push_back(u32(edge_patch_.size()));
+    }
+    i = j;
+  }
+  // Input segments that are no loop edge: free feature edges, constraints of every patch that
+  // has both their endpoints as vertices.
+  std::vector<std::pair<u32, u32>> vertex_patch;
+  for (u32 pid = 0; pid < patches_.size(); ++pid) {
+    std::vector<u32> vs;
+    for (u32 f : patches_[pid].facets) {
+      for (std::size_t q = plc_.facet_first_polygon(f);
+           q < plc_.facet_first_polygon(f) + plc_.facet_num_polygons(f); ++q) {
+        for (u32 v : plc_.polygon(q)) vs.push_back(v);
+      }
+    }
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    for (u32 v : vs) vertex_patch.push_back({v, pid});
+    patches_[pid].points = std::move(vs);
+  }
+  std::sort(vertex_patch.begin(), vertex_patch.end());
+  for (std::uint64_t k : seg_keys) {
+    auto it = std::lower_bound(uses.begin(), uses.end(), k,
+                               [](const EdgeUse& u, std::uint64_t key) { return u.key < key; });
+    if (it != uses.end() && it->key == k) continue;
+    const u32 a = u32(k >> 32), b = u32(k & 0xFFFFFFFFu);
+    add_edge(a, b);
+    auto range = [&](u32 v) {
+      return std::equal_range(vertex_patch.begin(), vertex_patch.end(), std::pair<u32, u32>{v, 0},
+                              [](const auto& x, const auto& y) { return x.first < y.first; });
+    };
+    auto [a0, a1] = range(a);
+    auto [b0, b1] = range(b);
+    for (auto x = a0; x != a1; ++x) {
+      for (auto y = b0; y != b1; ++y) {
+        if (x->second == y->second) edge_patch_.push_back(x->second);
+      }
+    }
+    edge_patch_start_.push_back(u32(edge_patch_.size()));
+  }
+  for (u32 e = 0; e + 1 < edge_patch_start_.size(); ++e) {
+    for (u32 k = edge_patch_start_[e]; k < edge_patch_start_[e + 1]; ++k) {
+      const u32 pid = edge_patch_[k] & ~kToggleBit;
+      patches_[pid].segs.push_back(e | (edge_patch_[k] & kToggleBit));  // subseg e = edge e
+    }
+  }
+  for (auto& p : patches_) {
+    if (!p.holes_mode) continue;
+    const u32 f = p.facets[0];
+    for (std::size_t h = 0; h < plc_.facet_num_holes(f); ++h) {
+      double xy[2];
+      p.proj.apply(plc_.facet_hole(f, h), xy);
+      p.hole_xy.insert(p.hole_xy.end(), xy, xy + 2);
+    }
+  }
+  out_.stats.patches = patches_.size();
+  out_.stats.feature_edges = edge_ends_.size() / 2;
+}
+
+// --- triangulation ----------------------------------------------------------------------------
+
+void Conformer::triangulate(u32 pid) {
+  Patch& p = patches_[pid];
+  ++stamp_now_;
+  std::vector<u32> g;
+  auto add = [&](u32 v) {
+    if (stamp_[v] != stamp_now_) {
+      stamp_[v] = stamp_now_;
+      local_[v] = u32(g.size());
+      g.push_back(v);
+    }
+  };
+  for (u32 v : p.points) add(v);
+  for (u32 s : p.segs) {
+    add(subs_[s & ~kToggleBit].u);
+    add(subs_[s & ~kToggleBit].v);
+  }
+  // Local order = global order, so the 2D triangulator breaks cocircular ties in the same
+  // index order as the kernel's SoS (most of the time with the same result: fewer flips).
+  std::sort(g.begin(), g.end());
+  for (std::size_t i = 0; i < g.size(); ++i) local_[g[i]] = u32(i);
+  std::vector<double> xy(2 * g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) xy_of(p, g[i], &xy[2 * i]);
+  std::vector<u32> segs(2 * p.segs.size());
+  for (std::size_t i = 0; i < p.segs.size(); ++i) {
+    const Subseg& s = subs_[p.segs[i] & ~kToggleBit];
+    segs[2 * i] = local_[s.u];
+    segs[2 * i + 1] = local_[s.v];
+  }
+  const std::string where = "conforming_surface: facet " + std::to_string(p.facets[0]) +
+                            (p.facets.size() > 1 ? " (patch of " + std::to_string(p.facets.size()) +
+                                                       " coplanar facets)"
+                                                 : std::string());
+  surface::Cdt2dResult cdt;
+  try {
+    cdt = surface::cdt2d(xy, segs, p.holes_mode ? std::span<const double>(p.hole_xy)
+                                               : std::span<const double>());
+  } catch (const surface::Cdt2dError& e) {
+    throw ConformingError(where + ": triangulation failed: " + e.what());
+  }
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const u32 r = cdt.representative[i];
+    if (r != i) {
+      throw ConformingError(where + ": points " + std::to_string(g[r]) + " " +
+                            point_text(&xyz_[3 * std::size_t(g[r])]) + " and " +
+                            std::to_string(g[i]) + " " + point_text(&xyz_[3 * std::size_t(g[i])]) +
+                            " coincide in the facet's plane");
+    }
+  }
+  const std::size_t nt = cdt.triangles.size() / 3;
+  if (cdt.collinear || nt == 0) throw ConformingError(where + ": nothing to triangulate");
+  auto seg_id = [&](u32 s) { return s == kNo ? kNo : (p.segs[s] & ~kToggleBit); };
+  auto toggles = [&](u32 s) { return s != kNo && (p.segs[s] & kToggleBit) != 0; };
+  std::vector<char> keep(nt, 1);
+  if (!p.holes_mode) {
+    std::vector<signed char> state(nt, -1);
+    std::vector<u32> stack;
+    for (std::size_t t = 0; t < nt; ++t) {
+      for (int e = 0; e < 3 && state[t] < 0; ++e) {
+        if (cdt.adjacency[3 * t + e] != kNo) continue;
+        state[t] = toggles(cdt.edge_segment[3 * t + e]) ? 1 : 0;
+        stack.push_back(u32(t));
+        while (!stack.empty()) {
+          const u32 x = stack.back();
+          stack.pop_back();
+          for (int k = 0; k < 3; ++k) {
+            const u32 a = cdt.adjacency[3 * x + k];
+            if (a == kNo || state[a / 3] >= 0) continue;
+            state[a / 3] = static_cast<signed char>(state[x] ^ (toggles(cdt.edge_segment[3 * x + k]) ? 1 : 0));
+            stack.push_back(a / 3);
+          }
+        }
+      }
+    }
+    for (std::size_t t = 0; t < nt; ++t) keep[t] = state[t] == 1;
+  }
+  std::vector<u32> renum(nt, kNo);
+  u32 kept = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (keep[t]) renum[t] = kept++;
+  }
+  if (kept == 0) throw ConformingError(where + ": no part of the facet is left");
+  p.tri.resize(3 * std::size_t(kept));
+  p.adj.resize(3 * std::size_t(kept));
+  p.tseg.resize(3 * std::size_t(kept));
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (!keep[t]) continue;
+    const std::size_t o = 3 * std::size_t(renum[t]);
+    for (int e = 0; e < 3; ++e) {
+      p.tri[o + e] = g[cdt.triangles[3 * t + e]];
+      const u32 a = cdt.adjacency[3 * t + e];
+      p.adj[o + e] = a == kNo || renum[a / 3] == kNo ? kNo : 3 * renum[a / 3] + a % 3;
+      p.tseg[o + e] = seg_id(cdt.edge_segment[3 * t + e]);
+    }
+  }
+  p.tri_facet.assign(kept, p.facets[0]);
+  if (p.facets.size() > 1) assign_facets(p, 0);
+  p.dirty = false;
+}
+
+u32 Conformer::locate_facet(const Patch& p, const double* q) const {
+  // Linear scan over the input triangles with a bounding-box reject; patches with many
+  // facets are rare enough in practice, and this runs once per output triangle.
+  u32 best = p.facets[0];
+  for (std::size_t t = 0; 3 * t < p.in_tri.size(); ++t) {
+    double a[2], b[2], c[2];
+    xy_of(p, p.in_tri[3 * t], a);
+    xy_of(p, p.in_tri[3 * t + 1], b);
+    xy_of(p, p.in_tri[3 * t + 2], c);
+    if (q[0] < std::min({a[0], b[0], c[0]}) || q[0] > std::max({a[0], b[0], c[0]}) ||
+        q[1] < std::min({a[1], b[1], c[1]}) || q[1] > std::max({a[1], b[1], c[1]})) {
+      continue;
+    }
+    const Sign s0 = geom::orient2d(a, b, q), s1 = geom::orient2d(b, c, q),
+               s2 = geom::orient2d(c, a, q);
+    const bool neg = s0 == Sign::Negative || s1 == Sign::Negative || s2 == Sign::Negative;
+    const bool pos = s0 == Sign::Positive || s1 == Sign::Positive || s2 == Sign::Positive;
+    if (!(neg && pos)) return p.in_tri_facet[t];
+    best = p.in_tri_facet[t];
+  }
+  return best;
+}
+
+void Conformer::assign_facets(Patch& p, std::size_t first_tri) {
+  for (std::size_t t = first_tri; 3 * t < p.tri.size(); ++t) {
+    double a[2], b[2], c[2];
+    xy_of(p, p.tri[3 * t], a);
+    xy_of(p, p.tri[3 * t + 1], b);
+    xy_of(p, p.tri[3 * t + 2], c);
+    const double q[2] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3};
+    p.tri_facet[t] = locate_facet(p, q);
+  }
+}
+
+void Conformer::triangulate_dirty() {
+  const auto t0 = Clock::now();
+  std::size_t done = 0;
+  for (u32 pid = 0; pid < patches_.size(); ++pid) {
+    if (!patches_[pid].dirty) continue;
+    triangulate(pid);
+    if (opt_.progress && (++done % 4096) == 0) opt_.progress("triangulate", done, 0);
+  }
+  out_.stats.triangulate_seconds += seconds_since(t0);
+}
+
+// --- points and splits ------------------------------------------------------------------------
+
+u32 Conformer::add_point(const double* p, SurfacePointKind kind) {
+  const u32 id = u32(xyz_.size() / 3);
+  xyz_.insert(xyz_.end(), p, p + 3);
+  out_.point_kind.push_back(kind);
+  stamp_.push_back(0);
+  local_.push_back(0);
+  ++steiner_;
+  return id;
+}
+
+void Conformer::check_limit() {
+  if (steiner_ > opt_.max_steiner_points) {
+    throw ConformingError("conforming_surface: more than " +
+                          std::to_string(opt_.max_steiner_points) + " Steiner points; " +
+                          concentration());
+  }
+}
+
+std::string Conformer::concentration() const {
+  std::string s;
+  std::size_t best = 0;
+  u32 where = kNo;
+  for (u32 pid = 0; pid < patches_.size(); ++pid) {
+    if (patches_[pid].steiner > best) best = patches_[pid].steiner, where = pid;
+  }
+  if (where != kNo) {
+    s += "most facet points (" + std::to_string(best) + ") in facet " +
+         std::to_string(patches_[where].facets[0]) + " near " +
+         point_text(&xyz_[3 * std::size_t(patches_[where].facets.empty()
+                                              ? 0
+                                              : plc_.polygon(plc_.facet_first_polygon(
+                                                    patches_[where].facets[0]))[0])]);
+  }
+  best = 0;
+  where = kNo;
+  for (u32 e = 0; e < edge_splits_.size(); ++e) {
+    if (edge_splits_[e] > best) best = edge_splits_[e], where = e;
+  }
+  if (where != kNo) {
+    if (!s.empty()) s += "; ";
+    s += "most segment splits (" + std::to_string(best) + ") on the edge " +
+         std::to_string(edge_ends_[2 * where]) + "-" + std::to_string(edge_ends_[2 * where + 1]) +
+         " from " + point_text(&xyz_[3 * std::size_t(edge_ends_[2 * where])]) + " to " +
+         point_text(&xyz_[3 * std::size_t(edge_ends_[2 * where + 1])]);
+  }
+  return s;
+}
+
+void Conformer::split_subseg(u32 s) {
+  const u32 u = subs_[s].u, v = subs_[s].v;
+  const double* pu = &xyz_[3 * std::size_t(u)];
+  const double* pv = &xyz_[3 * std::size_t(v)];
+  const bool iu = out_.point_kind[u] == SurfacePointKind::Input;
+  const bool iv = out_.point_kind[v] == SurfacePointKind::Input;
+  geom::Vec3 m;
+  if (iu == iv) {
+    m = geom::midpoint(pu, pv);
+  } else {
+    // Concentric shells (Ruppert 1995; Shewchuk 2002): split at a power-of-two distance from
+    // the input vertex, the one nearest to half the length, so that subsegments near a vertex
+    // where several feature edges meet at a small angle end at equal distances from it.
+    const double* o = iu ? pu : pv;
+    const double* w = iu ? pv : pu;
+    const double len = geom::distance(o, w);
+    const double d = std::ldexp(1.0, int(std::lround(std::log2(0.5 * len))));
+    const double f = d / len;
+    m = {o[0] + (w[0] - o[0]) * f, o[1] + (w[1] - o[1]) * f, o[2] + (w[2] - o[2]) * f};
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(m[k]) < geom::kMinNonzeroCoordinate) m[k] = 0;
+  }
+  if ((m[0] == pu[0] && m[1] == pu[1] && m[2] == pu[2]) ||
+      (m[0] == pv[0] && m[1] == pv[1] && m[2] == pv[2])) {
+    throw ConformingError("conforming_surface: the subsegment " + point_text(pu) + " - " +
+                          point_text(pv) + " is too short to split; " + concentration());
+  }
+  const u32 id = add_point(m.data(), SurfacePointKind::Segment);
+  const u32 e = subs_[s].edge;
+  ++edge_splits_[e];
+  // deviation from the feature edge's line
+  {
+    const double* a = &xyz_[3 * std::size_t(edge_ends_[2 * e])];
+    const double* b = &xyz_[3 * std::size_t(edge_ends_[2 * e + 1])];
+    const geom::Vec3 ab = geom::sub(b, a), am = geom::sub(m.data(), a);
+    const double dev = geom::norm(geom::cross(ab, am)) / geom::norm(ab);
+    out_.stats.max_deviation = std::max(out_.stats.max_deviation, dev);
+  }
+  const u32 s2 = u32(subs_.size());
+  subs_[s].v = id;
+  subs_.push_back({id, v, e});
+  for (u32 k = edge_patch_start_[e]; k < edge_patch_start_[e + 1]; ++k) {
+    Patch& p = patches_[edge_patch_[k] & ~kToggleBit];
+    p.segs.push_back(s2 | (edge_patch_[k] & kToggleBit));
+    p.dirty = true;
+  }
+  ++out_.stats.segment_splits;
+}
+
+void Conformer::apply_splits(std::vector<u32>& subsegs) {
+  std::sort(subsegs.begin(), subsegs.end());
+  subsegs.erase(std::unique(subsegs.begin(), subsegs.end()), subsegs.end());
+  for (u32 s : subsegs) split_subseg(s);
+  subsegs.clear();
+  check_limit();
+}
+
+// --- local pass -------------------------------------------------------------------------------
+
+void Conformer::rebuild_grids() {
+  if (grid_points_ != xyz_.size()) {
+    grid_.build(xyz_, lo_, hi_);
+    grid_points_ = xyz_.size();
+  }
+  seg_mid_.resize(3 * subs_.size());
+  max_seg_radius_ = 0;
+  for (std::size_t s = 0; s < subs_.size(); ++s) {
+    const double* a = &xyz_[3 * std::size_t(subs_[s].u)];
+    const double* b = &xyz_[3 * std::size_t(subs_[s].v)];
+    const geom::Vec3 m = geom::midpoint(a, b);
+    std::copy(m.begin(), m.end(), &seg_mid_[3 * s]);
+    max_seg_radius_ = std::max(max_seg_radius_, 0.5 * geom::distance(a, b));
+  }
+  seg_grid_.build(seg_mid_, lo_, hi_);
+}
+
+bool Conformer::subseg_encroached(u32 s) const {
+  const u32 u = subs_[s].u, v = subs_[s].v;
+  const double* a = &xyz_[3 * std::size_t(u)];
+  const double* b = &xyz_[3 * std::size_t(v)];
+  const geom::Vec3 m = geom::midpoint(a, b);
+  const double l2 = geom::norm2(geom::sub(a, b));
+  const double r = 0.5 * std::sqrt(l2);
+  bool hit = false;
+  grid_.visit(m.data(), r, [&](u32 i) {
+    if (i == u || i == v) return true;
+    const double* p = &xyz_[3 * std::size_t(i)];
+    if (geom::dot(geom::sub(a, p), geom::sub(b, p)) < -1e-12 * l2) {
+      hit = true;
+      return false;
+    }
+    return true;
+  });
+  return hit;
+}
+
+/// Some sphere through a, b, c with centre within R of the circumcentre along the normal is
+/// empty (floating point): the triangle is almost surely a Delaunay face. Centres c + t n;
+/// a point p is outside sphere(t) iff 2 t (n·(p-c)) <= |p-c|^2 - R^2, a half-line in t.
+bool Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
+  const double* pa = &xyz_[3 * std::size_t(a)];
+  const double* pb = &xyz_[3 * std::size_t(b)];
+  const double* pc = &xyz_[3 * std::size_t(c)];
+  const geom::Vec3 cc = geom::triangle_circumcenter(pa, pb, pc);
+  const double r2 = geom::norm2(geom::sub(pa, cc.data()));
+  if (!std::isfinite(r2)) return false;
+  const double r = std::sqrt(r2);
+  geom::Vec3 n = geom::cross(geom::sub(pb, pa), geom::sub(pc, pa));
+  n = geom::scale(n, 1 / geom::norm(n));
+  double tmin = -r, tmax = r;
+  const double tol = 1e-10 * r2;
+  bool empty_ball = true;
+  bool ok = grid_.visit(cc.data(), r, [&](u32 i) {
+    if (i == a || i == b || i == c) return true;
+    const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
+    if (geom::norm2(d) < r2 - tol) {
+      empty_ball = false;
+      return false;
+    }
+    return true;
+  });
+  (void)ok;
+  if (empty_ball) return true;
+  ok = grid_.visit(cc.data(), 2.42 * r, [&](u32 i) {
+    if (i == a || i == b || i == c) return true;
+    const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
+    const double q = geom::norm2(d) - r2;
+    const double h = geom::dot(n, d);
+    if (std::abs(h) <= 1e-12 * r) {
+      return q >= -tol;
+    }
+    const double t = q / (2 * h);
+    if (h > 0) {
+      tmax = std::min(tmax, t);
+    } else {
+      tmin = std::max(tmin, t);
+    }
+    return tmax - tmin > 1e-9 * r;
+  });
+  return ok && tmax - tmin > 1e-9 * r;
+}
+
+/// Walks from triangle t of patch p towards `target` (2D); returns the triangle containing it,
+/// or kNo with `crossed` = the subsegment met on the way (or kNo when the walk gave up).
+u32 Conformer::walk(const Patch& p, u32 t, const double* target, u32& crossed) const {
+  crossed = kNo;
+  double c0[2];
+  {
+    double a[2], b[2], c[2];
+    xy_of(p, p.tri[3 * t], a);
+    xy_of(p, p.tri[3 * t + 1], b);
+    xy_of(p, p.tri[3 * t + 2], c);
+    c0[0] = (a[0] + b[0] + c[0]) / 3;
+    c0[1] = (a[1] + b[1] + c[1]) / 3;
+  }
+  const std::size_t limit = p.tri.size() + 16;
+  for (std::size_t step = 0; step < limit; ++step) {
+    double v[3][2];
+    for (int k = 0; k < 3; ++k) xy_of(p, p.tri[3 * t + k], v[k]);
+    int exit = -1, fallback = -1;
+    for (int e = 0; e < 3; ++e) {
+      const double* a = v[(e + 1) % 3];
+      const double* b = v[(e + 2) % 3];
+      if (geom::orient2d(a, b, target) != Sign::Negative) continue;
+      fallback = e;
+      const Sign sa = geom::orient2d(c0, target, a), sb = geom::orient2d(c0, target, b);
+      if (sa != sb || sa == Sign::Zero) {
+        exit = e;
+        break;
+      }
+    }
+    if (exit < 0) exit = fallback;
+    if (exit < 0) return t;
+    if (p.tseg[3 * t + exit] != kNo || p.adj[3 * t + exit] == kNo) {
+      crossed = p.tseg[3 * t + exit];
+      return kNo;
+    }
+    t = p.adj[3 * t + exit] / 3;
+  }
+  return kNo;
+}
+
+void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
+                                    std::vector<u32>& splits) {
+  std::vector<std::vector<char>> used(patches_.size());
+  std::vector<u32> stack;
+  for (auto [pid, t] : candidates) {
+    Patch& p = patches_[pid];
+    auto& u = used[pid];
+    if (u.empty()) u.assign(p.tri.size() / 3, 0);
+    if (u[t]) continue;
+    const double* a = &xyz_[3 * std::size_t(p.tri[3 * t])];
+    const double* b = &xyz_[3 * std::size_t(p.tri[3 * t + 1])];
+    const double* c = &xyz_[3 * std::size_t(p.tri[3 * t + 2])];
+    geom::Vec3 cc = geom::triangle_circumcenter(a, b, c);
+    if (!std::isfinite(cc[0]) || !std::isfinite(cc[1]) || !std::isfinite(cc[2])) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(cc[k]) < geom::kMinNonzeroCoordinate) cc[k] = 0;
+    }
+    double q[2];
+    p.proj.apply(cc.data(), q);
+    u32 crossed = kNo;
+    const u32 s = walk(p, t, q, crossed);
+    if (s == kNo) {
+      if (crossed != kNo) splits.push_back(crossed);
+      continue;
+    }
+    // On a constraint edge of the containing triangle: that subsegment is encroached.
+    bool on_seg = false;
+    for (int e = 0; e < 3; ++e) {
+      if (p.tseg[3 * s + e] == kNo) continue;
+      double x[2], y[2];
+      xy_of(p, p.tri[3 * s + (e + 1) % 3], x);
+      xy_of(p, p.tri[3 * s + (e + 2) % 3], y);
+      if (geom::orient2d(x, y, q) == Sign::Zero) {
+        splits.push_back(p.tseg[3 * s + e]);
+        on_seg = true;
+      }
+    }
+    if (on_seg) continue;
+    // Encroachment redirect: the point must not lie in the diametral ball of any subsegment.
+    bool enc = false;
+    seg_grid_.visit(cc.data(), max_seg_radius_, [&](u32 k) {
+      const double* x = &xyz_[3 * std::size_t(subs_[k].u)];
+      const double* y = &xyz_[3 * std::size_t(subs_[k].v)];
+      const double l2 = geom::norm2(geom::sub(x, y));
+      if (geom::dot(geom::sub(x, cc.data()), geom::sub(y, cc.data())) < -1e-12 * l2) {
+        splits.push_back(k);
+        enc = true;
+      }
+      return true;
+    });
+    if (enc) continue;
+    bool dup = false;
+    grid_.visit(cc.data(), 0, [&](u32 i) {
+      const double* x = &xyz_[3 * std::size_t(i)];
+      if (x[0] == cc[0] && x[1] == cc[1] && x[2] == cc[2]) dup = true;
+      return !dup;
+    });
+    if (dup) continue;
+    const u32 id = add_point(cc.data(), SurfacePointKind::Facet);
+    p.points.push_back(id);
+    p.dirty = true;
+    ++p.steiner;
+    ++out_.stats.facet_splits;
+    {
+      const u32 f = p.tri_facet[t];
+      const auto& tr = facet_triples_[f];
+      if (facet_has_triple_[f]) {
+        const double* o = &xyz_[3 * std::size_t(tr[0])];
+        const geom::Vec3 n = geom::cross(geom::sub(&xyz_[3 * std::size_t(tr[1])], o),
+                                         geom::sub(&xyz_[3 * std::size_t(tr[2])], o));
+        const double dev = std::abs(geom::dot(n, geom::sub(cc.data(), o))) / geom::norm(n);
+        out_.stats.max_deviation = std::max(out_.stats.max_deviation, dev);
+      }
+    }
+    // Mark the 2D cavity of the new point, so no other point of this batch lands in it.
+    u[t] = 1;
+    u[s] = 1;
+    stack.assign(1, s);
+    while (!stack.empty()) {
+      const u32 x = stack.back();
+      stack.pop_back();
+      for (int e = 0; e < 3; ++e) {
+        const u32 nb = p.adj[3 * x + e];
+        if (nb == kNo || p.tseg[3 * x + e] != kNo || u[nb / 3]) continue;
+        const u32 y = nb / 3;
+        double v0[2], v1[2], v2[2];
+        xy_of(p, p.tri[3 * y], v0);
+        xy_of(p, p.tri[3 * y + 1], v1);
+        xy_of(p, p.tri[3 * y + 2], v2);
+        if (geom::incircle(v0, v1, v2, q) == Sign::Positive) {
+          u[y] = 1;
+          stack.push_back(y);
+        }
+      }
+    }
+  }
+}
+
+void Conformer::local_pass() {
+  std::vector<u32> splits;
+  std::vector<std::pair<u32, u32>> candidates;
+  for (std::size_t iter = 0; iter < 10000; ++iter) {
+    ++iterations_;
+    if (opt_.progress) opt_.progress("conform", iterations_, steiner_);
+    triangulate_dirty();
+    rebuild_grids();
+    // Subsegments on the surface need no test of their own: a triangle that is a Delaunay
+    // face brings its edges. Free segments must be Gabriel edges.
+    for (u32 s = 0; s < subs_.size(); ++s) {
+      const u32 e = subs_[s].edge;
+      if (edge_patch_start_[e] == edge_patch_start_[e + 1] && subseg_encroached(s)) {
+        splits.push_back(s);
+      }
+    }
+    if (!splits.empty()) {
+      apply_splits(splits);
+      continue;
+    }
+    candidates.clear();
+    for (u32 pid = 0; pid < patches_.size(); ++pid) {
+      const Patch& p = patches_[pid];
+      for (u32 t = 0; 3 * t < p.tri.size(); ++t) {
+        if (!triangle_safe(p.tri[3 * t], p.tri[3 * t + 1], p.tri[3 * t + 2])) {
+          candidates.push_back({pid, t});
+        }
+      }
+    }
+    if (candidates.empty()) return;
+    const std::size_t before = steiner_;
+    insert_facet_points(candidates, splits);
+    apply_splits(splits);
+    if (steiner_ == before) return;  // nothing the local pass can do; the exact rounds decide
+  }
+}
+
+// --- exact rounds -----------------------------------------------------------------------------
+
+void Conformer::build_vertex_tets(const TetMesh& m) {
+  dt_ = &m;
+  const std::size_t nv = xyz_.size() / 3;
+  vt_start_.assign(nv + 1, 0);
+  const std::size_t slots = m.num_tet_slots();
+  for (std::size_t t = 0; t < slots; ++t) {
+    if (m.is_deleted(TetId(t)) || m.is_ghost(TetId(t))) continue;
+    for (int i = 0; i < 4; ++i) ++vt_start_[m.tet_vertices[4 * t + i] + 1];
+  }
+  for (std::size_t v = 0; v < nv; ++v) vt_start_[v + 1] += vt_start_[v];
+  vt_tets_.resize(vt_start_[nv]);
+  std::vector<u32> fill(vt_start_.begin(), vt_start_.end() - 1);
+  for (std::size_t t = 0; t < slots; ++t) {
+    if (m.is_deleted(TetId(t)) || m.is_ghost(TetId(t))) continue;
+    for (int i = 0; i < 4; ++i) vt_tets_[fill[m.tet_vertices[4 * t + i]]++] = u32(t);
+  }
+}
+
+bool Conformer::is_edge(u32 a, u32 b) const {
+  if (vt_start_[a + 1] - vt_start_[a] > vt_start_[b + 1] - vt_start_[b]) std::swap(a, b);
+  for (u32 k = vt_start_[a]; k < vt_start_[a + 1]; ++k) {
+    const VertexId* v = &dt_->tet_vertices[4 * std::size_t(vt_tets_[k])];
+    if (v[0] == b || v[1] == b || v[2] == b || v[3] == b) return true;
+  }
+  return false;
+}
+
+bool Conformer::is_face(u32 a, u32 b, u32 c) const {
+  for (u32 k = vt_start_[a]; k < vt_start_[a + 1]; ++k) {
+    const VertexId* v = &dt_->tet_vertices[4 * std::size_t(vt_tets_[k])];
+    const bool hb = v[0] == b || v[1] == b || v[2] == b || v[3] == b;
+    const bool hc = v[0] == c || v[1] == c || v[2] == c || v[3] == c;
+    if (hb && hc) return true;
+  }
+  return false;
+}
+
+bool Conformer::try_flip(u32 pid, u32 t, u32 e) {
+  Patch& p = patches_[pid];
+  const u32 ad = p.adj[3 * t + e];
+  if (ad == kNo || p.tseg[3 * t + e] != kNo) return false;
+  const u32 t2 = ad / 3, e2 = ad % 3;
+  const u32 c = p.tri[3 * t + e], a = p.tri[3 * t + (e + 1) % 3], b = p.tri[3 * t + (e + 2) % 3];
+  const u32 d = p.tri[3 * t2 + e2];
+  double xa[2], xb[2], xc[2], xd[2];
+  xy_of(p, a, xa);
+  xy_of(p, b, xb);
+  xy_of(p, c, xc);
+  xy_of(p, d, xd);
+  if (geom::orient2d(xa, xd, xc) != Sign::Positive ||
+      geom::orient2d(xd, xb, xc) != Sign::Positive) {
+    return false;
+  }
+  if (!is_face(a, d, c) || !is_face(d, b, c)) return false;
+  const u32 n1 = p.adj[3 * t + (e + 1) % 3], s1 = p.tseg[3 * t + (e + 1) % 3];  // (b,c)
+  const u32 n2 = p.adj[3 * t + (e + 2) % 3], s2 = p.tseg[3 * t + (e + 2) % 3];  // (c,a)
+  const u32 n3 = p.adj[3 * t2 + (e2 + 1) % 3], s3 = p.tseg[3 * t2 + (e2 + 1) % 3];  // (a,d)
+  const u32 n4 = p.adj[3 * t2 + (e2 + 2) % 3], s4 = p.tseg[3 * t2 + (e2 + 2) % 3];  // (d,b)
+  auto set = [&](u32 x, int k, u32 v, u32 nb, u32 sg) {
+    p.tri[3 * x + k] = v;
+    p.adj[3 * x + k] = nb;
+    p.tseg[3 * x + k] = sg;
+    if (nb != kNo && nb != 3 * t && nb != 3 * t2 + 1) p.adj[nb] = 3 * x + u32(k);
+  };
+  // t = (a, d, c), t2 = (d, b, c)
+  set(t, 0, a, 3 * t2 + 1, kNo);
+  set(t, 1, d, n2, s2);
+  set(t, 2, c, n3, s3);
+  set(t2, 0, d, n1, s1);
+  set(t2, 1, b, 3 * t + 0, kNo);
+  set(t2, 2, c, n4, s4);
+  if (p.facets.size() > 1) {
+    for (u32 x : {t, t2}) {
+      double q0[2], q1[2], q2[2];
+      xy_of(p, p.tri[3 * x], q0);
+      xy_of(p, p.tri[3 * x + 1], q1);
+      xy_of(p, p.tri[3 * x + 2], q2);
+      const double q[2] = {(q0[0] + q1[0] + q2[0]) / 3, (q0[1] + q1[1] + q2[1]) / 3};
+      p.tri_facet[x] = locate_facet(p, q);
+    }
+  }
+  ++out_.stats.flips;
+  return true;
+}
+
+void Conformer::exact_rounds() {
+  std::vector<u32> splits;
+  std::vector<std::pair<u32, u32>> candidates;
+  const std::size_t max_rounds = 64;
+  for (std::size_t round = 0;; ++round) {
+    if (round >= max_rounds) {
+      throw ConformingError("conforming_surface: no conforming surface after " +
+                            std::to_string(max_rounds) + " Delaunay rounds; " + concentration());
+    }
+    triangulate_dirty();
+    const auto t0 = Clock::now();
+    try {
+      out_.delaunay = delaunay(xyz_);
+    } catch (const std::exception& e) {
+      throw ConformingError(std::string("conforming_surface: Delaunay tetrahedralization failed: ") +
+                            e.what());
+    }
+    out_.stats.delaunay_seconds += seconds_since(t0);
+    const auto t1 = Clock::now();
+    ++out_.stats.rounds;
+    if (opt_.progress) opt_.progress("conform", out_.stats.rounds, 0);
+    build_vertex_tets(out_.delaunay.mesh);
+    for (u32 s = 0; s < subs_.size(); ++s) {
+      if (!is_edge(subs_[s].u, subs_[s].v)) splits.push_back(s);
+    }
+    candidates.clear();
+    for (u32 pid = 0; pid < patches_.size(); ++pid) {
+      Patch& p = patches_[pid];
+      for (u32 t = 0; 3 * t < p.tri.size(); ++t) {
+        const u32* v = &p.tri[3 * t];
+        if (is_face(v[0], v[1], v[2])) continue;
+        bool flipped = false;
+        for (u32 e = 0; e < 3 && !flipped; ++e) flipped = try_flip(pid, t, e);
+        if (!flipped) candidates.push_back({pid, t});
+      }
+    }
+    // Flips may have fixed triangles listed earlier; keep only those still missing.
+    std::erase_if(candidates, [&](const std::pair<u32, u32>& c) {
+      const u32* v = &patches_[c.first].tri[3 * c.second];
+      return is_face(v[0], v[1], v[2]);
+    });
+    if (splits.empty() && candidates.empty()) {
+      out_.stats.conform_seconds += seconds_since(t1);
+      return;
+    }
+    rebuild_grids();
+    const std::size_t before = steiner_;
+    if (splits.empty()) {
+      insert_facet_points(candidates, splits);
+    } else {
+      // Subsegments first; triangles whose subsegments are all present get their point.
+      std::erase_if(candidates, [&](const std::pair<u32, u32>& c) {
+        const Patch& p = patches_[c.first];
+        for (int e = 0; e < 3; ++e) {
+          const u32 s = p.tseg[3 * c.second + e];
+          if (s != kNo && std::binary_search(splits.begin(), splits.end(), s)) return true;
+        }
+        return false;
+      });
+      insert_facet_points(candidates, splits);
+    }
+    apply_splits(splits);
+    if (steiner_ == before) {
+      // Every candidate was rejected (a duplicate circumcentre, a walk that gave up): insert
+      // the centroid of the first missing triangle of each patch instead.
+      std::vector<char> done(patches_.size(), 0);
+      for (auto [pid, t] : candidates) {
+        if (done[pid]) continue;
+        done[pid] = 1;
+        Patch& p = patches_[pid];
+        const double* a = &xyz_[3 * std::size_t(p.tri[3 * t])];
+        const double* b = &xyz_[3 * std::size_t(p.tri[3 * t + 1])];
+        const double* c = &xyz_[3 * std::size_t(p.tri[3 * t + 2])];
+        const double g[3] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3,
+                             (a[2] + b[2] + c[2]) / 3};
+        p.points.push_back(add_point(g, SurfacePointKind::Facet));
+        p.dirty = true;
+        ++p.steiner;
+        ++out_.stats.facet_splits;
+      }
+      if (steiner_ == before) {
+        throw ConformingError("conforming_surface: stuck: missing subsegments cannot be split; " +
+                              concentration());
+      }
+      check_limit();
+    }
+    out_.stats.conform_seconds += seconds_since(t1);
+    const auto t2 = Clock::now();
+    local_pass();
+    out_.stats.conform_seconds += seconds_since(t2);
+  }
+}
+
+void Conformer::write_output() {
+  out_.triangles.clear();
+  out_.triangle_facet.clear();
+  for (const Patch& p : patches_) {
+    for (std::size_t t = 0; 3 * t < p.tri.size(); ++t) {
+      const u32* v = &p.tri[3 * t];
+      if (p.proj.flip) {
+        out_.triangles.insert(out_.triangles.end(), {v[0], v[2], v[1]});
+      } else {
+        out_.triangles.insert(out_.triangles.end(), {v[0], v[1], v[2]});
+      }
+      out_.triangle_facet.push_back(p.tri_facet[t]);
+    }
+  }
+  std::vector<std::uint64_t> keys(subs_.size());
+  for (std::size_t s = 0; s < subs_.size(); ++s) keys[s] = edge_key(subs_[s].u, subs_[s].v);
+  std::sort(keys.begin(), keys.end());
+  out_.segments.resize(2 * keys.size());
+  for (std::size_t s = 0; s < keys.size(); ++s) {
+    out_.segments[2 * s] = u32(keys[s] >> 32);
+    out_.segments[2 * s + 1] = u32(keys[s] & 0xFFFFFFFFu);
+  }
+}
+
+void Conformer::run() {
+  const auto t0 = Clock::now();
+  init_points();
+  build_patches();
+  out_.stats.triangulate_seconds += seconds_since(t0);
+  const auto t1 = Clock::now();
+  local_pass();
+  out_.stats.conform_seconds += seconds_since(t1);
+  exact_rounds();
+  write_output();
+}
+
+}  // namespace
+}  // namespace conforming
+
+ConformingSurface conforming_surface(const Plc& plc, const ConformingOptions& options) {
+  plc.validate_indices();
+  ConformingSurface out;
+  conforming::Conformer(plc, options, out).run();
+  return out;
+}
+
+}  // namespace delmesh

@@ -1,0 +1,125 @@
+#pragma once
+/// \file
+/// Private pieces of the conforming Delaunay surface (conforming_surface*.cpp): the planar
+/// patches, the subsegments of the feature edges, and a uniform grid over points for the local
+/// (floating-point) encroachment pass.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "delmesh/surface/cdt2d.hpp"
+
+namespace delmesh::conforming {
+
+using u32 = std::uint32_t;
+inline constexpr u32 kNo = surface::kNoIndex;
+/// High bit of a patch's subsegment entry: the subsegment toggles inside/outside parity.
+inline constexpr u32 kToggleBit = 0x80000000u;
+
+/// How a patch maps 3D points to its 2D plane.
+struct Projection {
+  /// Exact projection: drop coordinate `axis`, keep ((axis+1)%3, (axis+2)%3).
+  int axis = 2;
+  /// Near-flat patch (feature angle > 0): (p - origin)·e1, (p - origin)·e2, rounded.
+  bool general = false;
+  std::array<double, 3> origin{0, 0, 0}, e1{1, 0, 0}, e2{0, 1, 0};
+  /// True when counterclockwise in 2D is clockwise around the patch's reference normal.
+  bool flip = false;
+
+  void apply(const double* p, double* xy) const {
+    if (!general) {
+      xy[0] = p[(axis + 1) % 3];
+      xy[1] = p[(axis + 2) % 3];
+      return;
+    }
+    const double d[3] = {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
+    xy[0] = d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2];
+    xy[1] = d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2];
+  }
+};
+
+/// A planar patch: facets triangulated together. Triangles use cdt2d's local numbering
+/// (counterclockwise in the projection; edge e opposite vertex e; adjacency 3t'+e').
+struct Patch {
+  std::vector<u32> facets;
+  /// One facet with several polygons or hole points: cdt2d's hole seeds decide the region.
+  /// Otherwise the region is found by parity of patch-boundary crossings.
+  bool holes_mode = false;
+  Projection proj;
+  std::array<double, 3> normal{0, 0, 0};  ///< reference normal (Newell), not normalised
+  std::vector<double> hole_xy;             ///< projected hole seeds (holes mode)
+  std::vector<u32> segs;    ///< subsegment ids, kToggleBit when crossing it flips parity
+  std::vector<u32> points;  ///< vertices of the facets and interior points (input, extra, Steiner)
+  // Current triangulation.
+  std::vector<u32> tri;   ///< 3 per triangle, global point ids
+  std::vector<u32> adj;   ///< 3 per triangle, 3t'+e' or kNo
+  std::vector<u32> tseg;  ///< 3 per triangle, subsegment id on that edge or kNo
+  std::vector<u32> tri_facet;
+  // Input triangles of the facets (for the facet of each output triangle, > 1 facet only).
+  std::vector<u32> in_tri, in_tri_facet;
+  bool dirty = true;
+  std::size_t steiner = 0;  ///< facet Steiner points inserted into this patch
+};
+
+/// A piece of a feature edge between two consecutive points on it.
+struct Subseg {
+  u32 u = kNo, v = kNo;
+  u32 edge = kNo;  ///< feature edge it belongs to
+};
+
+/// Uniform grid over points, rebuilt when points are added (CSR buckets).
+class PointGrid {
+ public:
+  void build(const std::vector<double>& xyz, const double lo[3], const double hi[3]);
+  /// Calls f(point id) for points possibly within `radius` of `c` (a superset), until f
+  /// returns false. Returns false when stopped early.
+  template <class F>
+  bool visit(const double* c, double radius, F&& f) const;
+
+ private:
+  int cell_coord(double x, int axis) const;
+  double lo_[3] = {0, 0, 0};
+  double inv_h_ = 1;
+  int dims_[3] = {1, 1, 1};
+  std::vector<u32> start_, ids_;
+  std::size_t n_ = 0;
+};
+
+inline int PointGrid::cell_coord(double x, int axis) const {
+  const double f = (x - lo_[axis]) * inv_h_;
+  if (!(f > 0)) return 0;
+  if (f >= dims_[axis] - 1) return dims_[axis] - 1;
+  return static_cast<int>(f);
+}
+
+template <class F>
+bool PointGrid::visit(const double* c, double radius, F&& f) const {
+  int a[3], b[3];
+  std::size_t cells = 1;
+  for (int k = 0; k < 3; ++k) {
+    a[k] = cell_coord(c[k] - radius, k);
+    b[k] = cell_coord(c[k] + radius, k);
+    cells *= std::size_t(b[k] - a[k] + 1);
+  }
+  if (cells > n_) {
+    for (u32 i : ids_) {
+      if (!f(i)) return false;
+    }
+    return true;
+  }
+  for (int z = a[2]; z <= b[2]; ++z) {
+    for (int y = a[1]; y <= b[1]; ++y) {
+      const std::size_t row = (std::size_t(z) * dims_[1] + y) * dims_[0];
+      for (std::size_t cell = row + a[0]; cell <= row + b[0]; ++cell) {
+        for (u32 k = start_[cell]; k < start_[cell + 1]; ++k) {
+          if (!f(ids_[k])) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace delmesh::conforming

@@ -1,0 +1,106 @@
+// Conforming Delaunay surface on real inputs of ../shared/data, read through the io layer and
+// prepared like the mesh pipeline does (merge duplicates, drop repeated facets, require a valid
+// PLC; files with PLC errors are skipped). Prints the statistics of each file (rounds, Steiner
+// points, seconds) for docs/surface.md.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "delmesh/io/read_plc.hpp"
+#include "delmesh/surface/conforming_surface.hpp"
+#include "delmesh/surface/plc_check.hpp"
+#include "surface/conforming_surface_verify.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kShared = DELMESH_SHARED_DATA;
+
+std::vector<std::string> inputs() {
+  std::vector<std::string> files;
+  auto add_dir = [&](const std::string& dir, const std::string& ext) {
+    std::vector<std::string> here;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(kShared / dir, ec)) {
+      if (e.path().extension() == ext) here.push_back(dir + "/" + e.path().filename().string());
+    }
+    std::sort(here.begin(), here.end());
+    files.insert(files.end(), here.begin(), here.end());
+  };
+  add_dir("tetgen-tests/testingdrafts", ".smesh");
+  files.push_back("tetgen-tests/tetgen/example.poly");
+  files.push_back("tetgen-tests/meshlab/casting.off");
+  add_dir("tetgen-tests/cgal", ".off");
+  add_dir("thingi10k-small/clean", ".stl");
+  add_dir("multi-region-gmsh", ".stl");
+  return files;
+}
+
+class ConformingData : public testing::TestWithParam<std::string> {};
+
+TEST_P(ConformingData, EveryTriangleIsADelaunayFace) {
+  const fs::path path = kShared / GetParam();
+  if (!fs::exists(path)) GTEST_SKIP() << "absent: " << path;
+  delmesh::Plc plc = delmesh::io::read_plc(path.string());
+  plc = delmesh::merge_duplicate_vertices(plc).plc;
+  plc = delmesh::remove_duplicate_facets(plc);
+  try {
+    delmesh::require_valid_plc(plc);
+  } catch (const delmesh::PlcError& e) {
+    GTEST_SKIP() << "PLC errors: " << e.report().summary();
+  }
+  // Inputs where a conforming surface needs far too many points: the test expects the Steiner
+  // limit, reported with the place where splitting concentrated.
+  //   step.off: vertices 1/5 and 6/9 are 5e-4 apart in a model of size 2000 (local feature
+  //             size / diameter = 2.5e-7).
+  //   casting.off: saddle-shaped vertices whose facets lie on both sides of each other's
+  //             planes (no protecting balls yet: splitting repeats at every scale there).
+  const std::string name = path.filename().string();
+  if (name == "step.off" || name == "casting.off") {
+    delmesh::ConformingOptions opt;
+    opt.max_steiner_points = 20000;
+    try {
+      delmesh::conforming_surface(plc, opt);
+      ADD_FAILURE() << "expected the Steiner limit";
+    } catch (const delmesh::ConformingError& e) {
+      EXPECT_NE(std::string(e.what()).find("near ("), std::string::npos) << e.what();
+    }
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto s = delmesh::conforming_surface(plc);
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  conforming_test::verify(plc, s);
+  const auto& st = s.stats;
+  std::printf(
+      "[stats] %s: points %zu facets %zu -> points %zu (seg %zu, facet %zu), triangles %zu, "
+      "patches %zu, rounds %zu, flips %zu, %.3f s (triangulate %.3f, delaunay %.3f, conform "
+      "%.3f), deviation %.2g\n",
+      GetParam().c_str(), plc.num_points(), plc.num_facets(), s.points.size() / 3,
+      st.segment_splits, st.facet_splits, s.triangles.size() / 3, st.patches, st.rounds,
+      st.flips, secs, st.triangulate_seconds, st.delaunay_seconds, st.conform_seconds,
+      st.max_deviation);
+  // Sane point counts: small-angle inputs need splits, but not an explosion.
+  EXPECT_LT(s.points.size() / 3, 50 * plc.num_points() + 1000);
+  EXPECT_LE(st.rounds, 12u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shared, ConformingData, testing::ValuesIn(inputs()),
+                         [](const testing::TestParamInfo<std::string>& param) {
+                           std::string name = param.param;
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });
+
+}  // namespace
