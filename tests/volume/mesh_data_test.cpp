@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "delmesh/io/read_plc.hpp"
-#include "volume/volume_test_util.hpp"
+#include "volume/volume_data_util.hpp"
 
 namespace fs = std::filesystem;
 
@@ -121,6 +121,16 @@ TEST(VolumeMeshData, MultiRegionStl) {
   const MeshResult r = test::mesh_both(all, "sp2tmp01_{1,2,3}.stl");
   EXPECT_GE(r.regions.size(), 2u);
   for (const RegionSummary& g : r.regions) std::printf("sp2tmp01 region %d: %zu tets volume %.9g\n", g.id, g.tets, g.volume);
+}
+
+// The two defect classes that stop at the input check or mesh quickly; the others are in
+// mesh_longtest.cpp.
+TEST(VolumeMeshData, ThingiHolesAndSelfIntersecting) {
+  const fs::path root = kShared / "thingi10k-small";
+  if (!fs::exists(root)) GTEST_SKIP() << "shared data absent";
+  for (const char* cls : {"holes", "self_intersecting"}) {
+    for (const auto& p : files_in(root / cls, ".stl")) test::mesh_file(p);
+  }
 }
 
 }  // namespace
