@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <string>
@@ -200,6 +201,7 @@ class Conformer {
 
   std::size_t steiner_ = 0;
   std::size_t iterations_ = 0;
+  std::size_t checked_points_ = 0;  ///< points that existed at the last local test
 };
 
 // --- setup ------------------------------------------------------------------------------------
@@ -682,6 +684,7 @@ void Conformer::triangulate(u32 pid) {
   p.tri_facet.assign(kept, p.facets[0]);
   if (p.facets.size() > 1) assign_facets(p, 0);
   p.dirty = false;
+  p.checked = false;
 }
 
 u32 Conformer::locate_facet(const Patch& p, const double* q) const {
@@ -1081,14 +1084,59 @@ void Conformer::local_pass() {
       continue;
     }
     candidates.clear();
-    for (u32 pid = 0; pid < patches_.size(); ++pid) {
-      const Patch& p = patches_[pid];
-      for (u32 t = 0; 3 * t < p.tri.size(); ++t) {
-        if (!triangle_safe(p.tri[3 * t], p.tri[3 * t + 1], p.tri[3 * t + 2])) {
-          candidates.push_back({pid, t});
-        }
+    // Only patches changed, or with a new point within the reach of their tests, are tested
+    // again.
+    const std::size_t np = xyz_.size() / 3;
+    const bool few_new = np - checked_points_ <= 512;
+    double new_lo[3] = {0, 0, 0}, new_hi[3] = {0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      new_lo[k] = std::numeric_limits<double>::infinity();
+      new_hi[k] = -std::numeric_limits<double>::infinity();
+    }
+    for (std::size_t i = checked_points_; i < np; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        new_lo[k] = std::min(new_lo[k], xyz_[3 * i + k]);
+        new_hi[k] = std::max(new_hi[k], xyz_[3 * i + k]);
       }
     }
+    for (u32 pid = 0; pid < patches_.size(); ++pid) {
+      Patch& p = patches_[pid];
+      if (p.checked && few_new) {
+        bool near = false;
+        bool overlap = true;
+        for (int k = 0; k < 3; ++k) {
+          overlap = overlap && new_lo[k] <= p.reach_hi[k] && new_hi[k] >= p.reach_lo[k];
+        }
+        if (!overlap) continue;
+        for (std::size_t i = checked_points_; i < np && !near; ++i) {
+          const double* x = &xyz_[3 * i];
+          near = x[0] >= p.reach_lo[0] && x[0] <= p.reach_hi[0] && x[1] >= p.reach_lo[1] &&
+                 x[1] <= p.reach_hi[1] && x[2] >= p.reach_lo[2] && x[2] <= p.reach_hi[2];
+        }
+        if (!near) continue;
+      }
+      const std::size_t before = candidates.size();
+      for (int k = 0; k < 3; ++k) {
+        p.reach_lo[k] = std::numeric_limits<double>::infinity();
+        p.reach_hi[k] = -std::numeric_limits<double>::infinity();
+      }
+      for (u32 t = 0; 3 * t < p.tri.size(); ++t) {
+        const u32* v = &p.tri[3 * t];
+        if (!triangle_safe(v[0], v[1], v[2])) candidates.push_back({pid, t});
+        const double* a = &xyz_[3 * std::size_t(v[0])];
+        const geom::Vec3 cc = geom::triangle_circumcenter(a, &xyz_[3 * std::size_t(v[1])],
+                                                          &xyz_[3 * std::size_t(v[2])]);
+        const double r = 2.5 * geom::distance(a, cc.data());
+        for (int k = 0; k < 3; ++k) {
+          p.reach_lo[k] = std::min(p.reach_lo[k], cc[k] - r);
+          p.reach_hi[k] = std::max(p.reach_hi[k], cc[k] + r);
+        }
+      }
+      p.checked = candidates.size() == before &&
+                  std::isfinite(p.reach_lo[0] + p.reach_lo[1] + p.reach_lo[2] +
+                                p.reach_hi[0] + p.reach_hi[1] + p.reach_hi[2]);
+    }
+    checked_points_ = np;
     if (candidates.empty()) return;
     const std::size_t before = steiner_;
     insert_facet_points(candidates, splits);

@@ -60,6 +60,10 @@ struct Patch {
   // Input triangles of the facets (for the facet of each output triangle, > 1 facet only).
   std::vector<u32> in_tri, in_tri_facet;
   bool dirty = true;
+  /// Every triangle passed the local test and no point was added near it since: the local
+  /// pass skips the patch. `reach` bounds the balls the test looked into.
+  bool checked = false;
+  std::array<double, 3> reach_lo{0, 0, 0}, reach_hi{0, 0, 0};
   std::size_t steiner = 0;  ///< facet Steiner points inserted into this patch
 };
 
