@@ -60,7 +60,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 /// Fraction of the local size floor (see Refiner::floor_) below which no point is inserted.
-constexpr double kFloorFraction = 0.125;
+constexpr double kFloorFraction = 1.0 / 32;
 /// A point closer than this fraction of its expected insertion radius to a vertex is rejected
 /// (a numerical accident: SoS ties, a circumcentre rounded onto a vertex).
 constexpr double kTooClose = 1e-3;
@@ -149,6 +149,13 @@ class Refiner {
 
   // --- operations ----------------------------------------------------------------------------
   TetId find_edge_tet(VertexId a, VertexId b) const;
+  /// A live tet with the three vertices of surface triangle ti, or kNone.
+  TetId find_triangle_tet(std::uint32_t ti) const;
+  /// The triangle of ti's facet across its edge (u,v), or kNone.
+  std::uint32_t facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) const;
+  /// Walk in ti's facet (projected on its dominant plane) towards p. Returns the triangle
+  /// whose closure holds p, or kNone with *crossed = the subsegment the walk would cross.
+  std::uint32_t facet_walk(std::uint32_t ti, const double* p, std::uint64_t* crossed) const;
   /// Walk from tet t towards p without crossing surface faces except those of `allowed`.
   /// Returns the tet reached, or kNone with *hit = the surface face that stopped it.
   TetId walk(TetId t, const double* p, const std::vector<std::uint32_t>& allowed,
@@ -181,6 +188,13 @@ class Refiner {
   std::vector<int> facet_marker_;        ///< marker per facet index
   std::vector<double> h_;                ///< per vertex: inherited initial local spacing
   std::vector<double> input_angle_;      ///< per vertex: smallest input angle (initial vertices)
+  /// Small input angles (below kSmallAngle), for the reports: between two subsegments at a
+  /// vertex (a == b) or between two facets along an edge (a, b).
+  struct SmallAngle {
+    VertexId a, b;
+    double degrees;
+  };
+  std::vector<SmallAngle> small_angles_;
   std::unordered_map<std::int32_t, double> region_max_volume_;
   std::size_t initial_vertices_ = 0;
 
@@ -284,6 +298,7 @@ void Refiner::compute_input_angles() {
         const double c = geom::dot(a, b) / (geom::norm(a) * geom::norm(b));
         const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
         input_angle_[v] = std::min(input_angle_[v], ang);
+        if (ang < kSmallAngle) small_angles_.push_back({v, v, ang});
       }
   }
   // Facet pairs along surface edges: edge -> (triangle, apex) list.
@@ -306,6 +321,7 @@ void Refiner::compute_input_angles() {
         const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
         input_angle_[a] = std::min(input_angle_[a], ang);
         input_angle_[b] = std::min(input_angle_[b], ang);
+        if (ang < kSmallAngle) small_angles_.push_back({a, b, ang});
       }
   }
 }
@@ -374,6 +390,98 @@ TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
       seen.push_back(n);
       stack.push_back(n);
     }
+  }
+  return kNone;
+}
+
+TetId Refiner::find_triangle_tet(std::uint32_t ti) const {
+  const std::uint32_t* tv = &r_.surface_triangles[3 * std::size_t(ti)];
+  const VertexId a = tv[0], b = tv[1], c = tv[2];
+  const TetId t0 = find_edge_tet(a, b);
+  if (t0 == kNone) return kNone;
+  std::vector<TetId> stack{t0}, seen{t0};
+  while (!stack.empty()) {
+    const TetId t = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < 4; ++i)
+      if (m_.vertex(t, i) == c) return t;
+    for (int f = 0; f < 4; ++f) {
+      const VertexId opp = m_.vertex(t, f);
+      if (opp == a || opp == b) continue;
+      const FaceId adj = m_.adjacent(t, f);
+      if (adj == kNone) continue;
+      const TetId n = adj >> 2;
+      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      seen.push_back(n);
+      stack.push_back(n);
+    }
+  }
+  return kNone;
+}
+
+std::uint32_t Refiner::facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) const {
+  const std::uint32_t facet = r_.surface_facet[ti];
+  const TetId t0 = find_edge_tet(u, v);
+  if (t0 == kNone) return kNone;
+  std::vector<TetId> stack{t0}, seen{t0};
+  while (!stack.empty()) {
+    const TetId t = stack.back();
+    stack.pop_back();
+    for (int f = 0; f < 4; ++f) {
+      const VertexId opp = m_.vertex(t, f);
+      if (opp == u || opp == v) continue;
+      const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      if (is_surface(fid)) {
+        const std::uint32_t tj = face_triangle(fid);
+        if (tj != kNone && tj != ti && r_.surface_facet[tj] == facet) return tj;
+      }
+      const FaceId adj = m_.adjacent(t, f);
+      if (adj == kNone) continue;
+      const TetId n = adj >> 2;
+      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      seen.push_back(n);
+      stack.push_back(n);
+    }
+  }
+  return kNone;
+}
+
+std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p,
+                                  std::uint64_t* crossed) const {
+  *crossed = 0;
+  const std::uint32_t* tv = &r_.surface_triangles[3 * std::size_t(ti)];
+  const Vec3 n = geom::cross(geom::sub(pt(tv[1]), pt(tv[0])), geom::sub(pt(tv[2]), pt(tv[0])));
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::fabs(n[i]) > std::fabs(n[k])) k = i;
+  const int i0 = (k + 1) % 3, i1 = (k + 2) % 3;
+  const int sign = n[k] > 0 ? 1 : -1;
+  auto proj = [&](const double* q, double out[2]) {
+    out[0] = q[i0];
+    out[1] = q[i1];
+  };
+  double pp[2];
+  proj(p, pp);
+  std::uint32_t cur = ti;
+  for (std::size_t steps = 0; steps < 100000; ++steps) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(cur)];
+    int out = -1;
+    for (int e = 0; e < 3 && out < 0; ++e) {
+      double a[2], b[2];
+      proj(pt(v[e]), a);
+      proj(pt(v[(e + 1) % 3]), b);
+      if (sign * static_cast<int>(geom::orient2d(a, b, pp)) < 0) out = e;
+    }
+    if (out < 0) return cur;
+    const VertexId u = v[out], w = v[(out + 1) % 3];
+    const std::uint64_t key = edge_key(u, w);
+    if (seg_index_.count(key)) {
+      *crossed = key;
+      return kNone;
+    }
+    const std::uint32_t nb = facet_neighbor(cur, u, w);
+    if (nb == kNone) return kNone;
+    cur = nb;
   }
   return kNone;
 }
@@ -526,13 +634,72 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
       }
     }
   }
+  // The star must be Delaunay across its own faces too. That holds by itself where both
+  // boundary faces at an edge have a neighbour outside the cavity (not in conflict); at a
+  // surface face with nothing behind it (the domain is not convex there) it must be tested:
+  // the new tets on two boundary faces that share an edge, apex of one against the sphere of
+  // the other (exact, SoS). A failure there means p encroaches that surface face.
+  {
+    std::unordered_map<std::uint64_t, std::array<std::pair<FaceId, VertexId>, 2>> at_edge;
+    std::unordered_map<std::uint64_t, int> count;
+    for (FaceId b : cav.boundary) {
+      const TetId t = b >> 2;
+      const auto& fv = kFaceVertex[b & 3];
+      const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
+      for (int k = 0; k < 3; ++k) {
+        const std::uint64_t key = edge_key(w[k], w[(k + 1) % 3]);
+        const int c = count[key]++;
+        if (c < 2) at_edge[key][c] = {b, w[(k + 2) % 3]};
+      }
+    }
+    for (const auto& [key, c] : count) {
+      if (c > 2) {
+        cav.failure = "the cavity boundary is not a manifold";
+        return;
+      }
+      if (c != 2) continue;
+      const auto& pr = at_edge[key];
+      for (int side = 0; side < 2; ++side) {
+        const FaceId b = pr[side].first;
+        const VertexId x = pr[1 - side].second;
+        const TetId t = b >> 2;
+        const double* q[4];
+        std::uint64_t id[4];
+        for (int i = 0; i < 4; ++i) {
+          const bool is_p = i == int(b & 3);
+          q[i] = is_p ? p : pt(m_.vertex(t, i));
+          id[i] = is_p ? pid : m_.vertex(t, i);
+        }
+        if (geom::insphere_sos(q[0], q[1], q[2], q[3], pt(x), id[0], id[1], id[2], id[3], x) ==
+            Sign::Positive) {
+          const FaceId s0 = pr[0].first, s1 = pr[1].first;
+          const FaceId surf = is_surface(s0) ? s0 : is_surface(s1) ? s1 : kNone;
+          if (surf != kNone) {
+            cav.blocked = surf;
+            cav.failure = "the point encroaches a surface face of its cavity";
+          } else {
+            cav.failure = "the star of the point would not be Delaunay";
+          }
+          return;
+        }
+        break;  // the test is symmetric: one side suffices
+      }
+    }
+  }
   // Visibility: every new tet (a boundary face with p) positively oriented.
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
     const double* q[4];
     for (int i = 0; i < 4; ++i) q[i] = i == int(b & 3) ? p : pt(m_.vertex(t, i));
     if (geom::orient3d(q[0], q[1], q[2], q[3]) != Sign::Positive) {
-      cav.failure = "a cavity face is not visible from the point";
+      if (is_surface(b)) {
+        // p lies behind a surface face of a tet it conflicts with (reached around a reflex
+        // edge of the domain): that subfacet is not Delaunay with p, i.e. encroached.
+        cav.blocked = b;
+        cav.failure = "the point lies behind a surface face of its cavity";
+      } else {
+        cav.failure = "a cavity face is not visible from the point";
+      }
       return;
     }
   }
@@ -796,39 +963,16 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
     }
     return false;
   }
-  // A tet with this face, then walk to the centre within the facet's faces.
-  TetId start = kNone;
-  {
-    const TetId t0 = find_edge_tet(a, b);
-    if (t0 != kNone) {
-      // search the tets around edge ab for one with c
-      std::vector<TetId> stack{t0}, seen{t0};
-      while (!stack.empty() && start == kNone) {
-        const TetId t = stack.back();
-        stack.pop_back();
-        bool ha = false, hb = false, hc = false;
-        for (int i = 0; i < 4; ++i) {
-          ha |= m_.vertex(t, i) == a;
-          hb |= m_.vertex(t, i) == b;
-          hc |= m_.vertex(t, i) == c;
-        }
-        if (ha && hb && hc) {
-          start = t;
-          break;
-        }
-        for (int f = 0; f < 4; ++f) {
-          const VertexId opp = m_.vertex(t, f);
-          if (opp == a || opp == b) continue;
-          const FaceId adj = m_.adjacent(t, f);
-          if (adj == kNone) continue;
-          const TetId n = adj >> 2;
-          if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
-          seen.push_back(n);
-          stack.push_back(n);
-        }
-      }
-    }
+  // Walk in the facet to the triangle that holds the centre; a subsegment on the way is
+  // encroached (the centre lies beyond it) and is split instead (Shewchuk 1998).
+  std::uint64_t crossed = 0;
+  const std::uint32_t home = facet_walk(ti, cc.data(), &crossed);
+  if (home == kNone) {
+    if (crossed != 0) return depth < 3 && split_segment(crossed, floor, depth + 1, why);
+    if (why) *why = "subfacet circumcentre lies outside its facet";
+    return false;
   }
+  const TetId start = find_triangle_tet(home);
   if (start == kNone) {
     if (why) *why = "subfacet not found in the mesh";
     return false;
@@ -837,18 +981,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   FaceId hit = kNone;
   const TetId loc = walk(start, cc.data(), allowed, &hit);
   if (loc == kNone) {
-    // The centre lies beyond another facet: a subsegment of the face that stopped the walk
-    // (or of the triangle) is encroached.
-    if (hit != kNone) {
-      const TetId t = hit >> 2;
-      const auto& fv = kFaceVertex[hit & 3];
-      for (int k = 0; k < 3; ++k) {
-        const std::uint64_t e = edge_key(m_.vertex(t, fv[k]), m_.vertex(t, fv[(k + 1) % 3]));
-        if (seg_index_.count(e) && seg_encroached_by(e, cc.data(), true))
-          return depth < 3 && split_segment(e, floor, depth + 1, why);
-      }
-    }
-    if (why) *why = "subfacet circumcentre lies outside its facet";
+    if (why) *why = "subfacet circumcentre not reached in the mesh";
     return false;
   }
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
@@ -939,20 +1072,31 @@ bool Refiner::split_tet(TetId t, std::string* why) {
 // --- driver ------------------------------------------------------------------------------------
 
 std::string Refiner::angle_note(const double* p) const {
-  VertexId best = kNone;
+  const SmallAngle* best = nullptr;
   double bd = std::numeric_limits<double>::infinity();
-  for (VertexId v = 0; v < initial_vertices_; ++v) {
-    if (input_angle_[v] >= kSmallAngle) continue;
-    const double d = geom::distance(pt(v), p);
+  for (const SmallAngle& sa : small_angles_) {
+    // distance from p to the vertex or to the segment ab
+    const Vec3 ab = geom::sub(pt(sa.b), pt(sa.a)), ap = geom::sub(p, pt(sa.a));
+    const double l2 = geom::norm2(ab);
+    const double t = l2 > 0 ? std::clamp(geom::dot(ap, ab) / l2, 0.0, 1.0) : 0.0;
+    const double d = geom::norm(geom::sub(ap, geom::scale(ab, t)));
     if (d < bd) {
       bd = d;
-      best = v;
+      best = &sa;
     }
   }
-  if (best == kNone) return " (no small input angle)";
-  char buf[160];
-  std::snprintf(buf, sizeof buf, " (small input angle at vertex %u (%.1f degrees), distance %.3g)",
-                best, input_angle_[best], bd);
+  if (!best) return " (no small input angle)";
+  char buf[200];
+  if (best->a == best->b)
+    std::snprintf(buf, sizeof buf,
+                  " (small input angle at vertex %u: %.1f degrees between subsegments; "
+                  "distance %.3g)",
+                  best->a, best->degrees, bd);
+  else
+    std::snprintf(buf, sizeof buf,
+                  " (small input angle at vertex %u: %.1f degrees between facets along edge "
+                  "(%u,%u); distance %.3g)",
+                  best->a, best->degrees, best->a, best->b, bd);
   return buf;
 }
 

@@ -73,6 +73,7 @@ struct Outcome {
 
 double max_volume_for(const MeshResult& r, const RefineOptions& o, std::int32_t region) {
   double mv = o.max_volume;
+  if (!o.region_max_volume) return mv;
   for (const auto& g : r.regions)
     if (g.id == region && g.max_volume > 0 && (mv < 0 || g.max_volume < mv)) mv = g.max_volume;
   return mv;
@@ -116,7 +117,7 @@ Outcome run(const Plc& plc, const RefineOptions& o, const std::string& what) {
               what.c_str(), o.radius_edge_bound, o.max_volume, before, out.stats.tets_after,
               out.stats.volume_points, out.stats.facet_points, out.stats.segment_points,
               out.stats.rejected, out.stats.remaining_bad, secs);
-  for (std::size_t i = 0; i < out.stats.remaining.size() && i < 3; ++i)
+  for (std::size_t i = 0; i < out.stats.remaining.size() && i < 1; ++i)
     std::printf("[refine]   remaining: ratio %.2f: %s\n", out.stats.remaining[i].radius_edge,
                 out.stats.remaining[i].reason.c_str());
   return out;
@@ -185,23 +186,54 @@ TEST(Refine, TetgenExample) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
   const Plc plc = io::read_plc(path);
   for (double q : {2.0, 1.414}) {
+    RefineOptions o = bound(q);
+    o.region_max_volume = false;  // TetGen's -pq (regions' bounds only with -a)
+    Outcome r = run(plc, o, "example.poly, no region bounds");
+    EXPECT_EQ(r.stats.remaining_bad, 0u);
+  }
+  for (double q : {2.0, 1.414}) {
     Outcome r = run(plc, bound(q), "example.poly");
+    EXPECT_EQ(r.stats.remaining_bad, 0u);
     for (const auto& rb : r.stats.remaining)
       EXPECT_NE(rb.reason.find("small input angle at vertex"), std::string::npos) << rb.reason;
   }
 }
 
 TEST(Refine, SmallAnglesTerminate) {
-  for (const char* name : {"wedge-5.smesh", "slit-5.smesh", "spike-5-7.smesh"}) {
+  for (const char* name :
+       {"wedge-1.smesh", "wedge-2.smesh", "wedge-5.smesh", "wedge-7.smesh", "wedge-10.smesh",
+        "slit-1.smesh", "slit-2.smesh", "slit-5.smesh", "slit-7.smesh", "slit-10.smesh",
+        "spike-1-7.smesh", "spike-1-10.smesh", "spike-2-7.smesh", "spike-2-10.smesh",
+        "spike-5-7.smesh", "spike-5-10.smesh", "spike-10-4.smesh", "spike-10-7.smesh",
+        "spike-10-10.smesh"}) {
     const std::string path = shared(std::string("testingdrafts/") + name);
     if (!std::filesystem::exists(path)) continue;
     const Plc plc = io::read_plc(path);
     for (double q : {2.0, 1.414}) {
       Outcome r = run(plc, bound(q), name);
       EXPECT_FALSE(r.stats.steiner_limit_reached) << name;
-      for (const auto& rb : r.stats.remaining)
-        EXPECT_NE(rb.reason.find("small input angle at vertex"), std::string::npos)
-            << name << ": " << rb.reason;
+      const TetMesh& m = r.mesh.mesh;
+      // Every tet left bad is explained by a small input angle: the reason names it, and the
+      // tet is at least as large as the width the angle leaves at the tet's distance from it
+      // (distance * sin(angle)), i.e. the tet sits in the narrow part the angle makes.
+      for (const auto& rb : r.stats.remaining) {
+        const std::size_t at = rb.reason.find("small input angle at vertex");
+        ASSERT_NE(at, std::string::npos) << name << ": " << rb.reason;
+        unsigned vertex = 0;
+        double degrees = 0;
+        ASSERT_EQ(std::sscanf(rb.reason.c_str() + at, "small input angle at vertex %u: %lf",
+                              &vertex, &degrees),
+                  2)
+            << rb.reason;
+        const std::size_t dat = rb.reason.rfind("distance ");
+        ASSERT_NE(dat, std::string::npos) << rb.reason;
+        const double dist = std::stod(rb.reason.substr(dat + 9));
+        const double* p[4];
+        for (int i = 0; i < 4; ++i) p[i] = m.point(rb.vertices[i]);
+        const double longest = geom::tet_longest_edge(p[0], p[1], p[2], p[3]);
+        EXPECT_LT(degrees, 60.0) << rb.reason;
+        EXPECT_GE(longest, dist * std::sin(degrees * M_PI / 180.0)) << name << ": " << rb.reason;
+      }
     }
   }
 }
