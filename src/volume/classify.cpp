@@ -226,6 +226,9 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
       if (dt.is_deleted(t) || dt.is_ghost(t)) continue;
       const VertexId* v = &dt.tet_vertices[4 * std::size_t(t)];
       for (int f = 0; f < 4; ++f) {
+        // Each interior face once, from the tet with the smaller id.
+        const FaceId nb = dt.tet_adjacent[4 * std::size_t(t) + f];
+        if (nb != kNone && (nb >> 2) < t && !dt.is_ghost(nb >> 2)) continue;
         const auto& fv = kFaceVertex[f];
         const std::uint32_t i = table.find(v[fv[0]], v[fv[1]], v[fv[2]]);
         if (i == kNone) continue;

@@ -5,8 +5,9 @@
 /// with its facet marker.
 ///
 /// Stages (each reported through MeshOptions::progress):
-///   1. "check"     merge exact duplicate vertices, drop repeated facets, check_plc (errors
-///                  throw MeshError with the report; warnings are kept in the result);
+///   1. "check"     check_plc on the Plc as given, so the report names the caller's indices
+///                  (errors throw MeshError with the report; warnings are kept in the result),
+///                  then merge exact duplicate vertices and drop repeated facets;
 ///   2. "surface"   the conforming Delaunay surface (surface/conforming_surface.hpp), which also
 ///                  yields the Delaunay tetrahedralization of all points;
 ///   3. "classify"  the cells of space bounded by the surface, found by flood fill over the
@@ -24,7 +25,12 @@
 /// (PlcRegion::id); a seed outside the domain or in a hole is reported as a warning and
 /// ignored; a cell with no seed gets id 0 (TetGen's attribute for unmarked regions). Without
 /// Plc::regions, the cells are numbered 1, 2, ... in the order of the smallest facet index on
-/// their boundary, so shells read from several STL solids or Medit refs keep their input order.
+/// their boundary (two cells sharing that facet: the one behind it, i.e. the side its normal
+/// points away from, first), so shells read from several STL solids or Medit refs keep their
+/// input order. A seed or hole point exactly on the surface goes to the cell of the tet with
+/// the lexicographically smallest sorted vertex quadruple among the tets holding it whose cell
+/// is acceptable (a region for a seed, not the outside for a hole), with a warning for a seed
+/// (docs/volume.md).
 
 #include <cstddef>
 #include <cstdint>
