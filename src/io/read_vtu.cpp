@@ -319,7 +319,8 @@ TetMesh read_vtu(const std::string& path) {
   if (have_region) {
     std::vector<double> region = read_array(ctx, region_tag, nc);
     mesh.tet_region.reserve(tet_cells.size());
-    for (std::uint64_t c : tet_cells) mesh.tet_region.push_back(static_cast<std::int32_t>(region[c]));
+    for (std::uint64_t c : tet_cells)
+      mesh.tet_region.push_back(static_cast<std::int32_t>(region[c]));
   }
   detail::finish_read_mesh(mesh);
   return mesh;

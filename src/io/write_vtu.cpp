@@ -104,7 +104,8 @@ void write_vtu(const TetMesh& mesh, const std::string& path, const BoundaryFaces
        std::to_string(off_types) + "\"/>\n";
   x += "      </Cells>\n";
   if (regions || faces) {
-    x += regions ? "      <CellData Scalars=\"region\">\n" : "      <CellData Scalars=\"marker\">\n";
+    x +=
+        regions ? "      <CellData Scalars=\"region\">\n" : "      <CellData Scalars=\"marker\">\n";
     if (regions) {
       x += "        <DataArray type=\"Int32\" Name=\"region\" format=\"appended\" offset=\"" +
            std::to_string(off_region) + "\"/>\n";

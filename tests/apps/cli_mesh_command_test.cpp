@@ -75,13 +75,15 @@ bool have_volume(const TempDir& dir) {
   return have;
 }
 
-#define REQUIRE_VOLUME(dir)                                                 \
+#define REQUIRE_VOLUME(dir) \
   if (!have_volume(dir)) GTEST_SKIP() << "delmesh built without the volume layer"
 
 bool have_meshio() {
   return std::system("/usr/bin/python3 -c 'import meshio' >/dev/null 2>&1") == 0;
 }
-bool have_gmsh() { return std::system("command -v gmsh >/dev/null 2>&1") == 0; }
+bool have_gmsh() {
+  return std::system("command -v gmsh >/dev/null 2>&1") == 0;
+}
 
 /// Runs a python3 script with `args`; returns its exit code, its output in `output`.
 int python(const TempDir& dir, const std::string& script, const std::vector<std::string>& args,
@@ -141,7 +143,8 @@ std::string json_value(const TempDir& dir, const std::string& json, const std::s
   const int rc = python(dir,
                         "import json, sys\n"
                         "d = json.load(open(sys.argv[1]))\n"
-                        "print(" + expr + ")\n",
+                        "print(" +
+                            expr + ")\n",
                         {file}, &out);
   std::remove(file.c_str());
   if (rc != 0) return "python failed: " + out;
@@ -237,9 +240,9 @@ TEST(MeshCommand, TextReportAndProgress) {
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
   Outcome r = delmesh(dir, {"mesh", poly});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* label : {"input", "merged", "Steiner points", "surface", "vertices",
-                            "tetrahedra", "region 10", "region 20", "dihedral", "radius-edge",
-                            "total", "peak memory"}) {
+  for (const char* label :
+       {"input", "merged", "Steiner points", "surface", "vertices", "tetrahedra", "region 10",
+        "region 20", "dihedral", "radius-edge", "total", "peak memory"}) {
     EXPECT_NE(r.out.find("\n  " + std::string(label) + " "), std::string::npos) << label;
   }
   // One progress line per stage, in order.
@@ -258,7 +261,8 @@ TEST(MeshCommand, FrontFillGivesTheSameTets) {
   TempDir dir;
   REQUIRE_VOLUME(dir);
   std::vector<std::string> inputs = {dir.write("cubes.poly", two_cubes_poly())};
-  const std::string example = std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/tetgen/example.poly";
+  const std::string example =
+      std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/tetgen/example.poly";
   if (std::filesystem::exists(example)) inputs.push_back(example);
   for (const std::string& in : inputs) {
     Outcome insert = delmesh(dir, {"mesh", in, "--json", "--quiet", "--check"});
@@ -291,9 +295,10 @@ TEST(MeshCommand, Refinement) {
   Outcome plain = delmesh(dir, {"mesh", poly, "--json", "--quiet"});
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_EQ(json_value(dir, r.out, "d['valid']"), "True");
-  EXPECT_EQ(json_value(dir, r.out,
-                       "d['quality']['max_radius_edge'] <= 2 + 1e-9 or d['refine']['remaining_bad'] > 0"),
-            "True");
+  EXPECT_EQ(
+      json_value(dir, r.out,
+                 "d['quality']['max_radius_edge'] <= 2 + 1e-9 or d['refine']['remaining_bad'] > 0"),
+      "True");
   EXPECT_EQ(json_value(dir, r.out, "abs(sum(g['volume'] for g in d['regions']) - 2) < 1e-9"),
             "True");
   EXPECT_GE(std::stoul(json_value(dir, r.out, "d['tets']")),
@@ -307,8 +312,8 @@ TEST(MeshCommand, ExtraPoints) {
   TempDir dir;
   REQUIRE_VOLUME(dir);
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
-  const std::string node = dir.write(
-      "cubes.a.node", "4 3 0 0\n1 0.3 0.3 0.3\n2 0.7 0.4 0.6\n3 1.5 0.5 0.2\n4 5 5 5\n");
+  const std::string node =
+      dir.write("cubes.a.node", "4 3 0 0\n1 0.3 0.3 0.3\n2 0.7 0.4 0.6\n3 1.5 0.5 0.2\n4 5 5 5\n");
   Outcome plain = delmesh(dir, {"mesh", poly, "--json", "--quiet"});
   Outcome extra = delmesh(dir, {"mesh", poly, "--extra", node, "--json", "--quiet", "--check"});
   ASSERT_EQ(plain.code, 0) << plain.err;
@@ -387,7 +392,8 @@ TEST(MeshCommand, OpenSurfaceNamesTheEdge) {
   Outcome r = delmesh(dir, {"mesh", "--quiet", stl, "-o", "x.vtu"});
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_EQ(r.err.rfind("delmesh: error: " + stl + ": ", 0), 0u) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(open edge \d+ \(.*\) - \d+ \(.*\) is used only by facet \d+)")))
+  EXPECT_TRUE(std::regex_search(
+      r.err, std::regex(R"(open edge \d+ \(.*\) - \d+ \(.*\) is used only by facet \d+)")))
       << r.err;
   EXPECT_EQ(dir.entries(), std::set<std::string>{});
 }

@@ -1,6 +1,8 @@
 /// The demo's MOS transistor: a valid PLC (no errors from check_plc), the regions and contacts it
 /// declares, and, when the volume layer is built, a mesh whose regions have the boxes' volumes.
 
+#include "apps/cli/mosfet.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <set>
 #include <string>
 
-#include "apps/cli/mosfet.hpp"
 #include "delmesh/mesh/check.hpp"
 #include "delmesh/surface/plc_check.hpp"
 #ifdef DELMESH_HAVE_VOLUME

@@ -55,8 +55,7 @@ void write_tetgen(const TetMesh& mesh, const std::string& base);
 /// two kinds as a "tetra" and a "triangle" cell block with one cell_data array per block;
 /// in ParaView, "Extract Cells By Type" (or Threshold on region >= 1 / marker) separates them.
 /// read_vtu skips the triangles.
-void write_vtu(const TetMesh& mesh, const std::string& path,
-               const BoundaryFaces* faces = nullptr);
+void write_vtu(const TetMesh& mesh, const std::string& path, const BoundaryFaces* faces = nullptr);
 
 /// Read a mesh written in one of the formats above (for `delmesh quality` and round trips): the
 /// vertices and real tets, with regions when the file has them; no adjacency and no ghosts

@@ -10,8 +10,8 @@
 namespace delmesh::cli {
 
 struct DelaunayCommand {
-  std::string input;                 ///< point file (.node .xyz .txt .csv .pts .ply)
-  std::string output;                ///< mesh file (.node/.ele/.face, .vtu, .msh, .mesh); empty: write nothing
+  std::string input;   ///< point file (.node .xyz .txt .csv .pts .ply)
+  std::string output;  ///< mesh file (.node/.ele/.face, .vtu, .msh, .mesh); empty: write nothing
   std::string algorithm = "insert";  ///< "insert" (Bowyer–Watson) or "front"
   bool json = false;                 ///< one JSON object instead of text
   bool check = false;                ///< run the validity checker on the result
@@ -19,17 +19,17 @@ struct DelaunayCommand {
 int run_delaunay(const DelaunayCommand& command);
 
 struct MeshCommand {
-  std::vector<std::string> inputs;   ///< boundary descriptions, appended into one Plc
-  std::vector<std::string> outputs;  ///< mesh files (.vtu, .msh, .mesh, .node/.ele/.face)
-  std::string fill = "insert";       ///< "insert" or "front"
-  double feature_angle = 0;          ///< MeshOptions::feature_angle_degrees
-  std::vector<std::string> extra;    ///< TetGen .node files of extra points (-i)
-  bool json = false;                 ///< one JSON object instead of text
-  bool check = false;                ///< run check_mesh_conformity on the result
-  bool quiet = false;                ///< no progress lines on stderr
+  std::vector<std::string> inputs;        ///< boundary descriptions, appended into one Plc
+  std::vector<std::string> outputs;       ///< mesh files (.vtu, .msh, .mesh, .node/.ele/.face)
+  std::string fill = "insert";            ///< "insert" or "front"
+  double feature_angle = 0;               ///< MeshOptions::feature_angle_degrees
+  std::vector<std::string> extra;         ///< TetGen .node files of extra points (-i)
+  bool json = false;                      ///< one JSON object instead of text
+  bool check = false;                     ///< run check_mesh_conformity on the result
+  bool quiet = false;                     ///< no progress lines on stderr
   bool check_input_intersections = true;  ///< PlcCheckOptions::check_intersections
-  double radius_edge = 0;            ///< refinement bound (RefineOptions); 0: no refinement
-  double max_volume = -1;            ///< refinement volume bound; negative: none
+  double radius_edge = 0;                 ///< refinement bound (RefineOptions); 0: no refinement
+  double max_volume = -1;                 ///< refinement volume bound; negative: none
 };
 int run_mesh(const MeshCommand& command);
 
@@ -39,7 +39,7 @@ struct DemoCommand {
   bool json = false;
   bool check = true;
   bool quiet = false;
-  std::string poly;  ///< also write the transistor's PLC as a TetGen .poly file here
+  std::string poly;        ///< also write the transistor's PLC as a TetGen .poly file here
   double radius_edge = 0;  ///< refinement bound; 0: no refinement
   double max_volume = -1;  ///< refinement volume bound; negative: none
 };

@@ -25,7 +25,9 @@ int fail(int code, const std::string& message) {
 #ifndef DELMESH_HAVE_VOLUME
 // Without the volume layer the meshing commands are refused (exit code 2).
 namespace delmesh::cli {
-bool have_volume() { return false; }
+bool have_volume() {
+  return false;
+}
 int run_mesh(const MeshCommand&) {
   throw Failure{kExitBadInput, "mesh: the volume layer is not part of this build"};
 }
@@ -49,9 +51,10 @@ int main(int argc, char** argv) {
   CLI::App* del_cmd = app.add_subcommand(
       "delaunay", "Delaunay tetrahedralization of a point set (.node .xyz .txt .csv .pts .ply)");
   del_cmd->add_option("POINTS", del.input, "point file")->required();
-  del_cmd->add_option("-o,--output", del.output,
-                      "write the mesh: OUT.vtu, OUT.msh (Gmsh 4.1), OUT.mesh (Medit), OUT.node/OUT.ele "
-                      "(both are written) or OUT.face (node, ele and boundary faces)");
+  del_cmd->add_option(
+      "-o,--output", del.output,
+      "write the mesh: OUT.vtu, OUT.msh (Gmsh 4.1), OUT.mesh (Medit), OUT.node/OUT.ele "
+      "(both are written) or OUT.face (node, ele and boundary faces)");
   del_cmd->add_flag("--json", del.json, "print one JSON object instead of text");
   del_cmd
       ->add_option("--algorithm", del.algorithm,
@@ -68,18 +71,23 @@ int main(int argc, char** argv) {
       "boundary-conforming Delaunay tetrahedral mesh of a boundary description (.poly .smesh .off "
       ".stl .ply .obj .mesh); several files are meshed together");
   mesh_cmd->add_option("IN", mesh.inputs, "boundary description file(s)")->required();
-  mesh_cmd->add_option("-o,--output", mesh.outputs,
-                       "write the mesh (may be repeated): OUT.vtu (with the boundary triangles), "
-                       "OUT.msh (Gmsh 4.1), OUT.mesh (Medit), OUT.node/OUT.ele/OUT.face (all three)");
-  mesh_cmd->add_option("--fill", mesh.fill, "insert (keep the Delaunay tets, default) or front "
-                                            "(advancing front from the surface)")
+  mesh_cmd->add_option(
+      "-o,--output", mesh.outputs,
+      "write the mesh (may be repeated): OUT.vtu (with the boundary triangles), "
+      "OUT.msh (Gmsh 4.1), OUT.mesh (Medit), OUT.node/OUT.ele/OUT.face (all three)");
+  mesh_cmd
+      ->add_option("--fill", mesh.fill,
+                   "insert (keep the Delaunay tets, default) or front "
+                   "(advancing front from the surface)")
       ->check(CLI::IsMember({"insert", "front"}));
-  mesh_cmd->add_option("--feature-angle", mesh.feature_angle,
-                       "facets within DEG degrees of flat are treated as one patch (default 0: "
-                       "only exactly coplanar facets)")
+  mesh_cmd
+      ->add_option("--feature-angle", mesh.feature_angle,
+                   "facets within DEG degrees of flat are treated as one patch (default 0: "
+                   "only exactly coplanar facets)")
       ->check(CLI::Range(0.0, 90.0));
-  mesh_cmd->add_option("--extra", mesh.extra, "TetGen .node file of extra points the mesh must "
-                                              "contain (TetGen -i; may be repeated)");
+  mesh_cmd->add_option("--extra", mesh.extra,
+                       "TetGen .node file of extra points the mesh must "
+                       "contain (TetGen -i; may be repeated)");
   mesh_cmd->add_flag("--json", mesh.json, "print one JSON object instead of text");
   mesh_cmd->add_flag("--check", mesh.check,
                      "run the conformity checker (Delaunay, surface, interfaces, facet coverage, "
@@ -114,8 +122,9 @@ int main(int argc, char** argv) {
                    "refine until every tet's radius-edge ratio is at most R (default: none)")
       ->check(CLI::NonNegativeNumber);
   demo_cmd->add_option("--max-volume", demo.max_volume, "refine until no tet is larger than V");
-  demo_cmd->add_option("--poly", demo.poly,
-                       "also write the transistor as a TetGen .poly file (input for other meshers)");
+  demo_cmd->add_option(
+      "--poly", demo.poly,
+      "also write the transistor as a TetGen .poly file (input for other meshers)");
 
   QualityCommand quality;
   CLI::App* quality_cmd =
@@ -125,7 +134,8 @@ int main(int argc, char** argv) {
 
   ConvertCommand convert;
   CLI::App* convert_cmd = app.add_subcommand(
-      "convert", "rewrite a tetrahedral mesh in another format (.node/.ele, .vtu; output also .face, "
+      "convert",
+      "rewrite a tetrahedral mesh in another format (.node/.ele, .vtu; output also .face, "
       ".msh, .mesh)");
   convert_cmd->add_option("IN", convert.input, "mesh file")->required();
   convert_cmd->add_option("OUT", convert.output, "output file; its extension picks the format")

@@ -1,6 +1,6 @@
 /// `delmesh mesh IN... [-o OUT]... [--fill insert|front] [--feature-angle DEG] [--extra NODE]
-/// [--radius-edge R] [--max-volume V] [--json] [--check] [--quiet] [--no-check-input]`: the meshing pipeline (volume/mesh.hpp) on
-/// boundary descriptions read with io::read_plc.
+/// [--radius-edge R] [--max-volume V] [--json] [--check] [--quiet] [--no-check-input]`: the meshing
+/// pipeline (volume/mesh.hpp) on boundary descriptions read with io::read_plc.
 
 #include <algorithm>
 #include <climits>
@@ -14,7 +14,9 @@
 
 namespace delmesh::cli {
 
-bool have_volume() { return true; }
+bool have_volume() {
+  return true;
+}
 
 namespace {
 

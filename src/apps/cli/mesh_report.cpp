@@ -36,9 +36,8 @@ std::string describe_ranges(const std::vector<InputRange>& ranges, std::size_t n
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     const std::size_t end = i + 1 < ranges.size() ? ranges[i + 1].first_facet : num_facets;
     if (i) s += ", ";
-    s += std::to_string(ranges[i].first_facet) + ".." +
-         std::to_string(end == 0 ? 0 : end - 1) + (i == 0 ? " are from " : " from ") +
-         ranges[i].file;
+    s += std::to_string(ranges[i].first_facet) + ".." + std::to_string(end == 0 ? 0 : end - 1) +
+         (i == 0 ? " are from " : " from ") + ranges[i].file;
   }
   return s;
 }
@@ -84,7 +83,8 @@ void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineReques
           message.append("\n").append(summary);
         }
         while (!message.empty() && message.back() == '\n') message.pop_back();
-        if (ranges.size() > 1) message.append("\n").append(describe_ranges(ranges, plc.num_facets()));
+        if (ranges.size() > 1)
+          message.append("\n").append(describe_ranges(ranges, plc.num_facets()));
         throw Failure{kExitBadInput, message};
       }
       case MeshError::Kind::Empty:
@@ -162,8 +162,7 @@ std::vector<std::string> write_mesh_result(const MeshResult& result, const std::
   return {};
 }
 
-void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run,
-                   const RegionNamer& name) {
+void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run, const RegionNamer& name) {
   const MeshResult& r = run.result;
   const MeshStats& st = r.stats;
   table.row("input", count_of(plc.num_points(), "points, ") +
@@ -180,8 +179,8 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run,
   }
   table.row("Steiner points", count_of(st.segment_steiner, "on segments, ") +
                                   count_of(st.facet_steiner, "in facets"));
-  table.row("surface", count_of(st.surface_triangles, "triangles, ") +
-                           count_of(st.delaunay_rounds, "rounds"));
+  table.row("surface",
+            count_of(st.surface_triangles, "triangles, ") + count_of(st.delaunay_rounds, "rounds"));
   if (run.refined) {
     const RefineStats& rs = run.refine_stats;
     table.row("refinement", count_of(rs.volume_points, "circumcentres, ") +
@@ -202,8 +201,8 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run,
     table.row(std::move(label), std::move(value));
   }
   const QualityReport& q = run.quality;
-  table.row("dihedral", number(q.min_dihedral, "%.2f") + " .. " + number(q.max_dihedral, "%.2f") +
-                            " degrees");
+  table.row("dihedral",
+            number(q.min_dihedral, "%.2f") + " .. " + number(q.max_dihedral, "%.2f") + " degrees");
   table.row("radius-edge", "max " + number(q.max_radius_edge, "%.4g") + ", mean " +
                                number(q.mean_radius_edge, "%.4g"));
   for (const auto& [phase, seconds] : run.phases.list) table.row(phase, format_seconds(seconds));
@@ -211,8 +210,8 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run,
   table.row("peak memory", format_bytes(peak_rss_bytes()));
   for (std::size_t k = 0; k < kNumPlcProblemKinds; ++k) {
     if (const std::size_t n = r.input_report.counts[k]) {
-      table.row("input warning", std::to_string(n) + " " +
-                                     to_string(static_cast<PlcProblemKind>(k)));
+      table.row("input warning",
+                std::to_string(n) + " " + to_string(static_cast<PlcProblemKind>(k)));
     }
   }
   for (const std::string& w : r.warnings) table.row("warning", w);
@@ -220,8 +219,7 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run,
   if (run.checked) table.row("valid", run.problems.empty() ? "yes" : "NO");
 }
 
-void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run,
-                   const RegionNamer& name) {
+void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run, const RegionNamer& name) {
   const MeshResult& r = run.result;
   const MeshStats& st = r.stats;
   json.add("points", std::uint64_t{plc.num_points()})

@@ -37,11 +37,11 @@ class StageLog {
 struct MeshRun {
   MeshResult result;
   QualityReport quality;
-  Phases phases;            ///< read (when given), check, surface, classify, fill, quality, ...
-  bool refined = false;     ///< refinement ran (refine_stats is filled)
+  Phases phases;         ///< read (when given), check, surface, classify, fill, quality, ...
+  bool refined = false;  ///< refinement ran (refine_stats is filled)
   RefineStats refine_stats;
-  bool checked = false;     ///< the conformity check ran
-  std::string problems;     ///< its errors, "" when valid
+  bool checked = false;  ///< the conformity check ran
+  std::string problems;  ///< its errors, "" when valid
   std::vector<std::string> written;
 };
 

@@ -9,13 +9,13 @@ namespace delmesh::cli {
 namespace {
 
 // The dimensions of the file comment's picture, in micrometres.
-constexpr double kLength = 3.0;      // substrate, x
-constexpr double kWidth = 2.0;       // substrate, y
-constexpr double kDepth = 1.0;       // substrate, -z
-constexpr double kMargin = 0.25;     // substrate edge to well, x
-constexpr double kWellLength = 0.75; // each well, x
+constexpr double kLength = 3.0;       // substrate, x
+constexpr double kWidth = 2.0;        // substrate, y
+constexpr double kDepth = 1.0;        // substrate, -z
+constexpr double kMargin = 0.25;      // substrate edge to well, x
+constexpr double kWellLength = 0.75;  // each well, x
 constexpr double kWellDepth = 0.3;
-constexpr double kActiveY0 = 0.5;    // wells, oxide and gate span [kActiveY0, kActiveY1] in y
+constexpr double kActiveY0 = 0.5;  // wells, oxide and gate span [kActiveY0, kActiveY1] in y
 constexpr double kActiveY1 = 1.5;
 constexpr double kGateLength = kLength - 2 * (kMargin + kWellLength);  // the channel, 1.0
 constexpr double kOxideThickness = kGateLength / 50;
@@ -23,11 +23,10 @@ constexpr double kGateThickness = 0.4;
 
 // Coordinates along each axis, each computed once so shared points are exactly equal.
 constexpr double kX0 = 0, kX1 = kMargin, kX2 = kMargin + kWellLength,
-                 kX3 = kMargin + kWellLength + kGateLength, kX4 = kX3 + kWellLength,
-                 kX5 = kLength;
+                 kX3 = kMargin + kWellLength + kGateLength, kX4 = kX3 + kWellLength, kX5 = kLength;
 constexpr double kY0 = 0, kY1 = kActiveY0, kY2 = kActiveY1, kY3 = kWidth;
-constexpr double kZBottom = -kDepth, kZWell = -kWellDepth, kZSurface = 0,
-                 kZOxide = kOxideThickness, kZGate = kOxideThickness + kGateThickness;
+constexpr double kZBottom = -kDepth, kZWell = -kWellDepth, kZSurface = 0, kZOxide = kOxideThickness,
+                 kZGate = kOxideThickness + kGateThickness;
 
 /// Builds the Plc from polygons given by coordinates: equal coordinates give one point.
 class Builder {
@@ -55,8 +54,7 @@ class Builder {
   struct BoxMarkers {
     int bottom, top, xlow, xhigh, ylow, yhigh;
   };
-  void box(double x0, double x1, double y0, double y1, double z0, double z1,
-           const BoxMarkers& m) {
+  void box(double x0, double x1, double y0, double y1, double z0, double z1, const BoxMarkers& m) {
     if (m.bottom) facet(m.bottom, {{x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {x1, y0, z0}});
     if (m.top) facet(m.top, {{x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}});
     if (m.xlow) facet(m.xlow, {{x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}});
@@ -97,19 +95,32 @@ std::vector<MosfetRegionInfo> mosfet_regions() {
 
 const char* mosfet_marker_name(int marker) {
   switch (marker) {
-    case kSourceContact: return "source contact";
-    case kDrainContact: return "drain contact";
-    case kGateContact: return "gate contact";
-    case kBulkContact: return "bulk contact";
-    case kSiliconSurface: return "silicon surface";
-    case kSubstrateSide: return "substrate side";
-    case kOxideSide: return "oxide side";
-    case kGateSide: return "gate side";
-    case kSourceJunction: return "source junction";
-    case kDrainJunction: return "drain junction";
-    case kChannelInterface: return "channel interface";
-    case kGateOxideInterface: return "gate/oxide interface";
-    default: return "";
+    case kSourceContact:
+      return "source contact";
+    case kDrainContact:
+      return "drain contact";
+    case kGateContact:
+      return "gate contact";
+    case kBulkContact:
+      return "bulk contact";
+    case kSiliconSurface:
+      return "silicon surface";
+    case kSubstrateSide:
+      return "substrate side";
+    case kOxideSide:
+      return "oxide side";
+    case kGateSide:
+      return "gate side";
+    case kSourceJunction:
+      return "source junction";
+    case kDrainJunction:
+      return "drain junction";
+    case kChannelInterface:
+      return "channel interface";
+    case kGateOxideInterface:
+      return "gate/oxide interface";
+    default:
+      return "";
   }
 }
 
@@ -122,11 +133,17 @@ Plc mosfet_plc() {
   // the outer rectangle with the active area [kX1, kX4] x [kY1, kY2] cut out. The inner loop
   // runs through every corner on its edges (the wells' and the oxide's), and a hole point marks
   // the part it encloses as not part of this facet.
-  b.facet(kSiliconSurface, {{kX0, kY0, kZSurface}, {kX5, kY0, kZSurface},
-                            {kX5, kY3, kZSurface}, {kX0, kY3, kZSurface}});
-  b.polygon({{kX1, kY1, kZSurface}, {kX2, kY1, kZSurface}, {kX3, kY1, kZSurface},
-             {kX4, kY1, kZSurface}, {kX4, kY2, kZSurface}, {kX3, kY2, kZSurface},
-             {kX2, kY2, kZSurface}, {kX1, kY2, kZSurface}});
+  b.facet(
+      kSiliconSurface,
+      {{kX0, kY0, kZSurface}, {kX5, kY0, kZSurface}, {kX5, kY3, kZSurface}, {kX0, kY3, kZSurface}});
+  b.polygon({{kX1, kY1, kZSurface},
+             {kX2, kY1, kZSurface},
+             {kX3, kY1, kZSurface},
+             {kX4, kY1, kZSurface},
+             {kX4, kY2, kZSurface},
+             {kX3, kY2, kZSurface},
+             {kX2, kY2, kZSurface},
+             {kX1, kY2, kZSurface}});
   b.facet_hole((kX1 + kX4) / 2, (kY1 + kY2) / 2, kZSurface);
   // Wells: the top is the contact, the other five faces the junction with the substrate.
   b.box(kX1, kX2, kY1, kY2, kZWell, kZSurface,
@@ -137,8 +154,7 @@ Plc mosfet_plc() {
          kDrainJunction});
   // Gate oxide on the channel, then the gate on the oxide (its bottom is the oxide's top).
   b.box(kX2, kX3, kY1, kY2, kZSurface, kZOxide,
-        {kChannelInterface, kGateOxideInterface, kOxideSide, kOxideSide, kOxideSide,
-         kOxideSide});
+        {kChannelInterface, kGateOxideInterface, kOxideSide, kOxideSide, kOxideSide, kOxideSide});
   b.box(kX2, kX3, kY1, kY2, kZOxide, kZGate,
         {0, kGateContact, kGateSide, kGateSide, kGateSide, kGateSide});
 
