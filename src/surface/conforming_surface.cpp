@@ -26,6 +26,12 @@ namespace conforming {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// Verdict of the local (floating-point) test on a triangle.
+enum class Local { Safe, Unsafe, Unknown };
+
+/// Largest centre offset (in circumradii) the local triangle test tries.
+constexpr double kWideSearch = 8;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -153,7 +159,7 @@ class Conformer {
   // local pass
   void rebuild_grids();
   bool subseg_encroached(u32 s) const;
-  bool triangle_safe(u32 a, u32 b, u32 c) const;
+  Local triangle_safe(u32 a, u32 b, u32 c) const;
   void insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
                            std::vector<u32>& splits);
   u32 walk(const Patch& p, u32 t, const double* target, u32& crossed) const;
@@ -179,6 +185,7 @@ class Conformer {
   std::vector<u32> edge_ends_;
   std::vector<u32> edge_patch_start_, edge_patch_;
   std::vector<u32> edge_splits_;
+  std::vector<char> edge_gabriel_;
   std::vector<std::array<u32, 3>> facet_triples_;
   std::vector<char> facet_has_triple_;
 
@@ -581,6 +588,12 @@ void Conformer::build_patches() {
       p.hole_xy.insert(p.hole_xy.end(), xy, xy + 2);
     }
   }
+  // Feature edges that must be Gabriel in the local pass: the free segments (no triangle
+  // brings them).
+  edge_gabriel_.assign(edge_ends_.size() / 2, 0);
+  for (u32 e = 0; e + 1 < edge_patch_start_.size(); ++e) {
+    edge_gabriel_[e] = edge_patch_start_[e] == edge_patch_start_[e + 1];
+  }
   out_.stats.patches = patches_.size();
   out_.stats.feature_edges = edge_ends_.size() / 2;
 }
@@ -882,20 +895,19 @@ bool Conformer::subseg_encroached(u32 s) const {
 /// Some sphere through a, b, c with centre within R of the circumcentre along the normal is
 /// empty (floating point): the triangle is almost surely a Delaunay face. Centres c + t n;
 /// a point p is outside sphere(t) iff 2 t (n·(p-c)) <= |p-c|^2 - R^2, a half-line in t.
-bool Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
+Local Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
   const double* pa = &xyz_[3 * std::size_t(a)];
   const double* pb = &xyz_[3 * std::size_t(b)];
   const double* pc = &xyz_[3 * std::size_t(c)];
   const geom::Vec3 cc = geom::triangle_circumcenter(pa, pb, pc);
   const double r2 = geom::norm2(geom::sub(pa, cc.data()));
-  if (!std::isfinite(r2)) return false;
+  if (!std::isfinite(r2)) return Local::Unknown;
   const double r = std::sqrt(r2);
   geom::Vec3 n = geom::cross(geom::sub(pb, pa), geom::sub(pc, pa));
   n = geom::scale(n, 1 / geom::norm(n));
-  double tmin = -r, tmax = r;
   const double tol = 1e-10 * r2;
   bool empty_ball = true;
-  bool ok = grid_.visit(cc.data(), r, [&](u32 i) {
+  grid_.visit(cc.data(), r, [&](u32 i) {
     if (i == a || i == b || i == c) return true;
     const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
     if (geom::norm2(d) < r2 - tol) {
@@ -904,25 +916,37 @@ bool Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
     }
     return true;
   });
-  (void)ok;
-  if (empty_ball) return true;
-  ok = grid_.visit(cc.data(), 2.42 * r, [&](u32 i) {
-    if (i == a || i == b || i == c) return true;
-    const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
-    const double q = geom::norm2(d) - r2;
-    const double h = geom::dot(n, d);
-    if (std::abs(h) <= 1e-12 * r) {
-      return q >= -tol;
+  if (empty_ball) return Local::Safe;
+  // Centres within k R of the circumcentre: the spheres lie in the ball of radius
+  // (k + sqrt(1 + k^2)) R around it. Small k first (cheap), then a wider search for near-flat
+  // folds, whose empty spheres are large. The constraints of the points seen bound the
+  // interval over all t: when that is already empty, no sphere can be empty (Unsafe); when it
+  // is not but misses [-kR, kR], only the exact tetrahedralization can tell (Unknown).
+  bool empty_everywhere = false;
+  for (double k : {1.0, kWideSearch}) {
+    double tmin = -std::numeric_limits<double>::infinity();
+    double tmax = std::numeric_limits<double>::infinity();
+    grid_.visit(cc.data(), (k + std::sqrt(1 + k * k)) * r * 1.001, [&](u32 i) {
+      if (i == a || i == b || i == c) return true;
+      const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
+      const double q = geom::norm2(d) - r2;
+      const double h = geom::dot(n, d);
+      if (std::abs(h) <= 1e-12 * r) {
+        if (q < -tol) tmin = std::numeric_limits<double>::infinity();
+      } else if (h > 0) {
+        tmax = std::min(tmax, q / (2 * h));
+      } else {
+        tmin = std::max(tmin, q / (2 * h));
+      }
+      return tmax - tmin > 1e-9 * r;
+    });
+    if (!(tmax - tmin > 1e-9 * r)) {
+      empty_everywhere = true;
+      break;
     }
-    const double t = q / (2 * h);
-    if (h > 0) {
-      tmax = std::min(tmax, t);
-    } else {
-      tmin = std::max(tmin, t);
-    }
-    return tmax - tmin > 1e-9 * r;
-  });
-  return ok && tmax - tmin > 1e-9 * r;
+    if (std::min(tmax, k * r) - std::max(tmin, -k * r) > 1e-9 * r) return Local::Safe;
+  }
+  return empty_everywhere ? Local::Unsafe : Local::Unknown;
 }
 
 /// Walks from triangle t of patch p towards `target` (2D); returns the triangle containing it,
@@ -1074,10 +1098,7 @@ void Conformer::local_pass() {
     // Subsegments on the surface need no test of their own: a triangle that is a Delaunay
     // face brings its edges. Free segments must be Gabriel edges.
     for (u32 s = 0; s < subs_.size(); ++s) {
-      const u32 e = subs_[s].edge;
-      if (edge_patch_start_[e] == edge_patch_start_[e + 1] && subseg_encroached(s)) {
-        splits.push_back(s);
-      }
+      if (edge_gabriel_[subs_[s].edge] && subseg_encroached(s)) splits.push_back(s);
     }
     if (!splits.empty()) {
       apply_splits(splits);
@@ -1116,13 +1137,16 @@ void Conformer::local_pass() {
         if (!near) continue;
       }
       const std::size_t before = candidates.size();
+      std::size_t unknown = 0;
       for (int k = 0; k < 3; ++k) {
         p.reach_lo[k] = std::numeric_limits<double>::infinity();
         p.reach_hi[k] = -std::numeric_limits<double>::infinity();
       }
       for (u32 t = 0; 3 * t < p.tri.size(); ++t) {
         const u32* v = &p.tri[3 * t];
-        if (!triangle_safe(v[0], v[1], v[2])) candidates.push_back({pid, t});
+        const Local verdict = triangle_safe(v[0], v[1], v[2]);
+        if (verdict == Local::Unsafe) candidates.push_back({pid, t});
+        unknown += verdict == Local::Unknown;
         const double* a = &xyz_[3 * std::size_t(v[0])];
         const geom::Vec3 cc = geom::triangle_circumcenter(a, &xyz_[3 * std::size_t(v[1])],
                                                           &xyz_[3 * std::size_t(v[2])]);
@@ -1132,7 +1156,7 @@ void Conformer::local_pass() {
           p.reach_hi[k] = std::max(p.reach_hi[k], cc[k] + r);
         }
       }
-      p.checked = candidates.size() == before &&
+      p.checked = candidates.size() == before && unknown == 0 &&
                   std::isfinite(p.reach_lo[0] + p.reach_lo[1] + p.reach_lo[2] +
                                 p.reach_hi[0] + p.reach_hi[1] + p.reach_hi[2]);
     }

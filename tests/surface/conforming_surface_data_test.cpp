@@ -57,14 +57,12 @@ TEST_P(ConformingData, EveryTriangleIsADelaunayFace) {
   } catch (const delmesh::PlcError& e) {
     GTEST_SKIP() << "PLC errors: " << e.report().summary();
   }
-  // Inputs where a conforming surface needs far too many points: the test expects the Steiner
-  // limit, reported with the place where splitting concentrated.
-  //   step.off: vertices 1/5 and 6/9 are 5e-4 apart in a model of size 2000 (local feature
-  //             size / diameter = 2.5e-7).
-  //   casting.off: saddle-shaped vertices whose facets lie on both sides of each other's
-  //             planes (no protecting balls yet: splitting repeats at every scale there).
+  // An input where splitting does not settle (docs/surface.md, "Termination"): the test
+  // expects the Steiner limit, reported with the place where splitting concentrated.
+  //   casting.off: facets meeting at near-flat folds (0.05 to 5 degrees) whose triangles are
+  //             not Delaunay across the fold, with points of the solid's other side close by.
   const std::string name = path.filename().string();
-  if (name == "step.off" || name == "casting.off") {
+  if (name == "casting.off") {
     delmesh::ConformingOptions opt;
     opt.max_steiner_points = 20000;
     try {
