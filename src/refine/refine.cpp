@@ -85,6 +85,14 @@ struct Cavity {
   double nearest = 0;            ///< distance from p to the nearest cavity vertex
 };
 
+/// A boundary face of a cavity at one of its edges, with the face's vertex off that edge.
+struct EdgeUse {
+  std::uint64_t key;
+  FaceId face;
+  VertexId apex;
+  bool operator<(const EdgeUse& o) const { return key < o.key; }
+};
+
 struct QueueItem {
   double priority;
   TetId tet;
@@ -202,6 +210,10 @@ class Refiner {
   std::vector<std::pair<std::uint64_t, VertexId>> seg_queue_;
   std::vector<std::uint32_t> tri_queue_;
   std::vector<TetId> new_tets_;
+  // Scratch buffers of dig(), kept to avoid reallocating per insertion.
+  std::vector<std::uint64_t> scratch_edges_;
+  std::vector<VertexId> scratch_verts_;
+  std::vector<EdgeUse> scratch_uses_;
   std::map<std::array<VertexId, 4>, std::string> reasons_;
   std::size_t inserted_ = 0;
   std::uint64_t walk_seed_ = 0x2545F4914F6CDD1Dull;
@@ -582,26 +594,27 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
     return;
   }
 
-  // Edges and vertices on the cavity boundary.
-  std::unordered_set<std::uint64_t> bedges;
-  std::unordered_set<VertexId> bverts;
+  // Edges and vertices on the cavity boundary (sorted vectors: cavities are small).
+  std::vector<std::uint64_t>& bedges = scratch_edges_;
+  std::vector<VertexId>& bverts = scratch_verts_;
+  bedges.clear();
+  bverts.clear();
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
     const auto& fv = kFaceVertex[b & 3];
     const VertexId u = m_.vertex(t, fv[0]), v = m_.vertex(t, fv[1]), w = m_.vertex(t, fv[2]);
-    bedges.insert(edge_key(u, v));
-    bedges.insert(edge_key(v, w));
-    bedges.insert(edge_key(w, u));
-    bverts.insert(u);
-    bverts.insert(v);
-    bverts.insert(w);
+    bedges.insert(bedges.end(), {edge_key(u, v), edge_key(v, w), edge_key(w, u)});
+    bverts.insert(bverts.end(), {u, v, w});
   }
+  std::sort(bedges.begin(), bedges.end());
+  std::sort(bverts.begin(), bverts.end());
+  bverts.erase(std::unique(bverts.begin(), bverts.end()), bverts.end());
   double nearest = std::numeric_limits<double>::infinity();
   for (TetId t : cav.tets) {
     for (int i = 0; i < 4; ++i) {
       const VertexId v = m_.vertex(t, i);
       nearest = std::min(nearest, geom::distance(pt(v), p));
-      if (!bverts.count(v)) {
+      if (!std::binary_search(bverts.begin(), bverts.end(), v)) {
         cav.failure = "the cavity would swallow a vertex";
         return;
       }
@@ -609,7 +622,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
     for (const auto& e : geom::kTetEdges) {
       const std::uint64_t k = edge_key(m_.vertex(t, e[0]), m_.vertex(t, e[1]));
       if (k == split_seg || !seg_index_.count(k)) continue;
-      const bool kept = bedges.count(k) != 0;
+      const bool kept = std::binary_search(bedges.begin(), bedges.end(), k);
       if (kind != Kind::Segment && (!kept || seg_encroached_by(k, p, true))) {
         cav.encroached_segment = k;
         cav.has_encroached_segment = true;
@@ -640,39 +653,37 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
   // the new tets on two boundary faces that share an edge, apex of one against the sphere of
   // the other (exact, SoS). A failure there means p encroaches that surface face.
   {
-    std::unordered_map<std::uint64_t, std::array<std::pair<FaceId, VertexId>, 2>> at_edge;
-    std::unordered_map<std::uint64_t, int> count;
+    std::vector<EdgeUse>& uses = scratch_uses_;
+    uses.clear();
     for (FaceId b : cav.boundary) {
       const TetId t = b >> 2;
       const auto& fv = kFaceVertex[b & 3];
       const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
-      for (int k = 0; k < 3; ++k) {
-        const std::uint64_t key = edge_key(w[k], w[(k + 1) % 3]);
-        const int c = count[key]++;
-        if (c < 2) at_edge[key][c] = {b, w[(k + 2) % 3]};
-      }
+      for (int k = 0; k < 3; ++k) uses.push_back({edge_key(w[k], w[(k + 1) % 3]), b, w[(k + 2) % 3]});
     }
-    for (const auto& [key, c] : count) {
+    std::sort(uses.begin(), uses.end());
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i;
+      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+      const std::size_t c = j - i;
       if (c > 2) {
         cav.failure = "the cavity boundary is not a manifold";
         return;
       }
-      if (c != 2) continue;
-      const auto& pr = at_edge[key];
-      for (int side = 0; side < 2; ++side) {
-        const FaceId b = pr[side].first;
-        const VertexId x = pr[1 - side].second;
+      if (c == 2) {
+        const FaceId b = uses[i].face;
+        const VertexId x = uses[i + 1].apex;
         const TetId t = b >> 2;
         const double* q[4];
         std::uint64_t id[4];
-        for (int i = 0; i < 4; ++i) {
-          const bool is_p = i == int(b & 3);
-          q[i] = is_p ? p : pt(m_.vertex(t, i));
-          id[i] = is_p ? pid : m_.vertex(t, i);
+        for (int k = 0; k < 4; ++k) {
+          const bool is_p = k == int(b & 3);
+          q[k] = is_p ? p : pt(m_.vertex(t, k));
+          id[k] = is_p ? pid : m_.vertex(t, k);
         }
         if (geom::insphere_sos(q[0], q[1], q[2], q[3], pt(x), id[0], id[1], id[2], id[3], x) ==
             Sign::Positive) {
-          const FaceId s0 = pr[0].first, s1 = pr[1].first;
+          const FaceId s0 = uses[i].face, s1 = uses[i + 1].face;
           const FaceId surf = is_surface(s0) ? s0 : is_surface(s1) ? s1 : kNone;
           if (surf != kNone) {
             cav.blocked = surf;
@@ -682,8 +693,8 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
           }
           return;
         }
-        break;  // the test is symmetric: one side suffices
       }
+      i = j;
     }
   }
   // Visibility: every new tet (a boundary face with p) positively oriented.
@@ -1171,6 +1182,7 @@ void Refiner::run() {
       reasons_[q] = why;
     }
   }
+  if (opt_.progress) opt_.progress(inserted_, tets_.size());
   finish();
   st_.seconds = seconds_since(t0);
 }

@@ -171,6 +171,7 @@ TEST(Refine, ProgressAndSteinerLimit) {
   EXPECT_TRUE(r.stats.steiner_limit_reached);
   EXPECT_EQ(r.stats.volume_points + r.stats.facet_points + r.stats.segment_points, 50u);
   EXPECT_GT(r.stats.remaining_bad, 0u);
+  EXPECT_GE(calls, 1u);
   RefineOptions bad;
   bad.radius_edge_bound = 0.9;
   MeshResult m = mesh(plc);
