@@ -273,8 +273,10 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
       }
     }
   }
+  // A mesh not closed by ghosts: its open faces lead to an outside cell holding no tet.
+  if (c.outside_cell == kNone) c.outside_cell = ncells++;
   c.cell_kind.assign(ncells, CellKind::Region);
-  if (c.outside_cell != kNone) c.cell_kind[c.outside_cell] = CellKind::Outside;
+  c.cell_kind[c.outside_cell] = CellKind::Outside;
 
   // Sides of every triangle: the tet whose face reads (a,b,c) in its outward order lies behind.
   c.triangle_cells.resize(ntri);
