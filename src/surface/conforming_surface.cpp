@@ -317,6 +317,11 @@ void Conformer::make_patch_projection(Patch& p) {
     }
   }
   p.normal = n;
+  // Dropping a coordinate is exact but an isometry only for axis-aligned planes; elsewhere it
+  // would stretch circles into ellipses, and the 2D Delaunay triangulation would not be the
+  // Delaunay triangulation of the plane. Tilted patches use an orthonormal frame (rounded).
+  const int zeros = (n[0] == 0) + (n[1] == 0) + (n[2] == 0);
+  if (zeros != 2) p.proj.general = true;
   if (!p.proj.general) {
     int k = 0;
     for (int c = 1; c < 3; ++c) {

@@ -57,22 +57,6 @@ TEST_P(ConformingData, EveryTriangleIsADelaunayFace) {
   } catch (const delmesh::PlcError& e) {
     GTEST_SKIP() << "PLC errors: " << e.report().summary();
   }
-  // An input where splitting does not settle (docs/surface.md, "Termination"): the test
-  // expects the Steiner limit, reported with the place where splitting concentrated.
-  //   casting.off: facets meeting at near-flat folds (0.05 to 5 degrees) whose triangles are
-  //             not Delaunay across the fold, with points of the solid's other side close by.
-  const std::string name = path.filename().string();
-  if (name == "casting.off") {
-    delmesh::ConformingOptions opt;
-    opt.max_steiner_points = 20000;
-    try {
-      delmesh::conforming_surface(plc, opt);
-      ADD_FAILURE() << "expected the Steiner limit";
-    } catch (const delmesh::ConformingError& e) {
-      EXPECT_NE(std::string(e.what()).find("near ("), std::string::npos) << e.what();
-    }
-    return;
-  }
   const auto t0 = std::chrono::steady_clock::now();
   const auto s = delmesh::conforming_surface(plc);
   const double secs =
