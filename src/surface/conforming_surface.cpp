@@ -149,6 +149,7 @@ class Conformer {
   void triangulate(u32 pid);
   void triangulate_dirty();
   void assign_facets(Patch& p, std::size_t first_tri);
+  void build_locator(Patch& p);
   u32 locate_facet(const Patch& p, const double* xy) const;
   // points and splits
   u32 add_point(const double* p, SurfacePointKind kind);
@@ -463,7 +464,10 @@ void Conformer::build_patches() {
     p.holes_mode = p.facets.size() == 1 && !joinable[p.facets[0]];
     p.proj.general = general;
     make_patch_projection(p);
-    if (p.facets.size() > 1) make_input_triangles(p);
+    if (p.facets.size() > 1) {
+      make_input_triangles(p);
+      build_locator(p);
+    }
     const u32 pid = u32(patches_.size());
     for (u32 f : p.facets) facet_patch_[f] = pid;
     patches_.push_back(std::move(p));
@@ -627,6 +631,27 @@ void Conformer::triangulate(u32 pid) {
   for (std::size_t i = 0; i < g.size(); ++i) local_[g[i]] = u32(i);
   std::vector<double> xy(2 * g.size());
   for (std::size_t i = 0; i < g.size(); ++i) xy_of(p, g[i], &xy[2 * i]);
+  if (g.size() == 3 && p.segs.size() == 3 && !p.holes_mode &&
+      std::all_of(p.segs.begin(), p.segs.end(), [](u32 s) { return (s & kToggleBit) != 0; })) {
+    // A lone triangle: no triangulator needed.
+    const Sign o = geom::orient2d(&xy[0], &xy[2], &xy[4]);
+    if (o != Sign::Zero) {
+      p.tri = {g[0], o == Sign::Positive ? g[1] : g[2], o == Sign::Positive ? g[2] : g[1]};
+      p.adj.assign(3, kNo);
+      p.tseg.assign(3, kNo);
+      for (u32 e = 0; e < 3; ++e) {
+        const u32 x = p.tri[(e + 1) % 3], y = p.tri[(e + 2) % 3];
+        for (u32 s : p.segs) {
+          const Subseg& sub = subs_[s & ~kToggleBit];
+          if ((sub.u == x && sub.v == y) || (sub.u == y && sub.v == x)) p.tseg[e] = s & ~kToggleBit;
+        }
+      }
+      p.tri_facet.assign(1, p.facets[0]);
+      p.dirty = false;
+      p.checked = false;
+      return;
+    }
+  }
   std::vector<u32> segs(2 * p.segs.size());
   for (std::size_t i = 0; i < p.segs.size(); ++i) {
     const Subseg& s = subs_[p.segs[i] & ~kToggleBit];
@@ -705,11 +730,69 @@ void Conformer::triangulate(u32 pid) {
   p.checked = false;
 }
 
+void Conformer::build_locator(Patch& p) {
+  const std::size_t nt = p.in_tri.size() / 3;
+  double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  double hi[2] = {-lo[0], -lo[1]};
+  std::vector<double> box(4 * nt);
+  for (std::size_t t = 0; t < nt; ++t) {
+    double b[4] = {lo[0], lo[1], hi[0], hi[1]};
+    for (int k = 0; k < 3; ++k) {
+      double xy[2];
+      xy_of(p, p.in_tri[3 * t + k], xy);
+      b[0] = std::min(b[0], xy[0]), b[1] = std::min(b[1], xy[1]);
+      b[2] = std::max(b[2], xy[0]), b[3] = std::max(b[3], xy[1]);
+    }
+    std::copy(b, b + 4, &box[4 * t]);
+    lo[0] = std::min(lo[0], b[0]), lo[1] = std::min(lo[1], b[1]);
+    hi[0] = std::max(hi[0], b[2]), hi[1] = std::max(hi[1], b[3]);
+  }
+  const double w = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  const int side = std::max(1, int(std::sqrt(double(nt))));
+  const double h = w > 0 ? w / side : 1;
+  p.loc_lo[0] = lo[0], p.loc_lo[1] = lo[1];
+  p.loc_inv = 1 / h;
+  for (int k = 0; k < 2; ++k) {
+    p.loc_dims[k] = std::min(side, int(((k == 0 ? hi[0] : hi[1]) - lo[k]) * p.loc_inv) + 1);
+  }
+  auto cell = [&](double x, int k) {
+    const int c = int((x - p.loc_lo[k]) * p.loc_inv);
+    return std::clamp(c, 0, p.loc_dims[k] - 1);
+  };
+  const std::size_t cells = std::size_t(p.loc_dims[0]) * p.loc_dims[1];
+  p.loc_start.assign(cells + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<u32> fill;
+    if (pass == 1) {
+      for (std::size_t c = 0; c < cells; ++c) p.loc_start[c + 1] += p.loc_start[c];
+      p.loc_ids.resize(p.loc_start[cells]);
+      fill.assign(p.loc_start.begin(), p.loc_start.end() - 1);
+    }
+    for (std::size_t t = 0; t < nt; ++t) {
+      const double* b = &box[4 * t];
+      for (int y = cell(b[1], 1); y <= cell(b[3], 1); ++y) {
+        for (int x = cell(b[0], 0); x <= cell(b[2], 0); ++x) {
+          const std::size_t c = std::size_t(y) * p.loc_dims[0] + x;
+          if (pass == 0) {
+            ++p.loc_start[c + 1];
+          } else {
+            p.loc_ids[fill[c]++] = u32(t);
+          }
+        }
+      }
+    }
+  }
+}
+
 u32 Conformer::locate_facet(const Patch& p, const double* q) const {
-  // Linear scan over the input triangles with a bounding-box reject; patches with many
-  // facets are rare enough in practice, and this runs once per output triangle.
+  // The input triangle containing q, from the cell of q in the patch's grid.
   u32 best = p.facets[0];
-  for (std::size_t t = 0; 3 * t < p.in_tri.size(); ++t) {
+  const int cx = std::clamp(int((q[0] - p.loc_lo[0]) * p.loc_inv), 0, p.loc_dims[0] - 1);
+  const int cy = std::clamp(int((q[1] - p.loc_lo[1]) * p.loc_inv), 0, p.loc_dims[1] - 1);
+  const std::size_t cell = std::size_t(cy) * p.loc_dims[0] + cx;
+  if (p.loc_start.empty()) return best;
+  for (u32 k = p.loc_start[cell]; k < p.loc_start[cell + 1]; ++k) {
+    const u32 t = p.loc_ids[k];
     double a[2], b[2], c[2];
     xy_of(p, p.in_tri[3 * t], a);
     xy_of(p, p.in_tri[3 * t + 1], b);
@@ -1279,7 +1362,6 @@ void Conformer::exact_rounds() {
                             e.what());
     }
     out_.stats.delaunay_seconds += seconds_since(t0);
-    const auto t1 = Clock::now();
     ++out_.stats.rounds;
     if (opt_.progress) opt_.progress("conform", out_.stats.rounds, 0);
     build_vertex_tets(out_.delaunay.mesh);
@@ -1302,10 +1384,7 @@ void Conformer::exact_rounds() {
       const u32* v = &patches_[c.first].tri[3 * c.second];
       return is_face(v[0], v[1], v[2]);
     });
-    if (splits.empty() && candidates.empty()) {
-      out_.stats.conform_seconds += seconds_since(t1);
-      return;
-    }
+    if (splits.empty() && candidates.empty()) return;
     rebuild_grids();
     const std::size_t before = steiner_;
     if (splits.empty()) {
@@ -1347,10 +1426,7 @@ void Conformer::exact_rounds() {
       }
       check_limit();
     }
-    out_.stats.conform_seconds += seconds_since(t1);
-    const auto t2 = Clock::now();
     local_pass();
-    out_.stats.conform_seconds += seconds_since(t2);
   }
 }
 
@@ -1382,12 +1458,13 @@ void Conformer::run() {
   const auto t0 = Clock::now();
   init_points();
   build_patches();
-  out_.stats.triangulate_seconds += seconds_since(t0);
-  const auto t1 = Clock::now();
   local_pass();
-  out_.stats.conform_seconds += seconds_since(t1);
   exact_rounds();
   write_output();
+  // The local pass and the rounds re-triangulate patches and call the kernel: conform_seconds
+  // is the rest.
+  out_.stats.conform_seconds = std::max(
+      0.0, seconds_since(t0) - out_.stats.triangulate_seconds - out_.stats.delaunay_seconds);
 }
 
 }  // namespace
