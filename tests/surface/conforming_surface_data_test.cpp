@@ -86,3 +86,31 @@ INSTANTIATE_TEST_SUITE_P(Shared, ConformingData, testing::ValuesIn(inputs()),
                          });
 
 }  // namespace
+
+namespace {
+
+// With a feature angle, near-flat facets form patches (projected onto their average plane) and
+// their common edges may flip: still every triangle is a Delaunay face; the surface lies within
+// the angle's reach of the input (no area check: a flipped edge between two non-coplanar facets
+// changes the area).
+TEST(ConformingDataFeatureAngle, NearFlatPatches) {
+  for (const char* file : {"tetgen-tests/testingdrafts/stanfordbunny.smesh",
+                           "tetgen-tests/meshlab/casting.off", "tetgen-tests/cgal/am.off"}) {
+    SCOPED_TRACE(file);
+    const fs::path path = kShared / file;
+    if (!fs::exists(path)) GTEST_SKIP() << "absent: " << path;
+    delmesh::Plc plc = delmesh::io::read_plc(path.string());
+    plc = delmesh::merge_duplicate_vertices(plc).plc;
+    plc = delmesh::remove_duplicate_facets(plc);
+    delmesh::require_valid_plc(plc);
+    delmesh::ConformingOptions opt;
+    opt.feature_angle_degrees = 5;
+    const auto s = delmesh::conforming_surface(plc, opt);
+    conforming_test::verify(plc, s, 1e-2, false);
+    EXPECT_LT(s.stats.patches, plc.num_facets());
+    std::printf("[stats] %s, feature angle 5: points %zu, patches %zu, flips %zu, rounds %zu\n",
+                file, s.points.size() / 3, s.stats.patches, s.stats.flips, s.stats.rounds);
+  }
+}
+
+}  // namespace
