@@ -164,6 +164,7 @@ class Conformer {
   void insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
                            std::vector<u32>& splits);
   u32 walk(const Patch& p, u32 t, const double* target, u32& crossed) const;
+  bool adopt_extra_point(u32 pid, u32 t);
   void local_pass();
   // exact rounds
   void build_vertex_tets(const TetMesh& m);
@@ -187,6 +188,7 @@ class Conformer {
   std::vector<u32> edge_patch_start_, edge_patch_;
   std::vector<u32> edge_splits_;
   std::vector<char> edge_gabriel_;
+  std::vector<char> adopted_;  ///< per kept extra point: a vertex of some patch
   std::vector<std::array<u32, 3>> facet_triples_;
   std::vector<char> facet_has_triple_;
 
@@ -254,6 +256,7 @@ void Conformer::init_points() {
   }
   stamp_.assign(xyz_.size() / 3, 0);
   local_.assign(xyz_.size() / 3, 0);
+  adopted_.assign(out_.num_extra_points, 0);
 }
 
 bool Conformer::facet_triple(u32 f, std::array<u32, 3>& t) const {
@@ -1077,6 +1080,43 @@ u32 Conformer::walk(const Patch& p, u32 t, const double* target, u32& crossed) c
   return kNo;
 }
 
+bool Conformer::adopt_extra_point(u32 pid, u32 t) {
+  // An extra point exactly in the triangle's plane and strictly inside it can only be a vertex
+  // of the surface: it joins the patch (no circumcentre would ever remove it).
+  Patch& p = patches_[pid];
+  const u32* v = &p.tri[3 * t];
+  const double* a = &xyz_[3 * std::size_t(v[0])];
+  const double* b = &xyz_[3 * std::size_t(v[1])];
+  const double* c = &xyz_[3 * std::size_t(v[2])];
+  const geom::Vec3 cc = geom::triangle_circumcenter(a, b, c);
+  const double r = geom::distance(a, cc.data());
+  if (!std::isfinite(r)) return false;
+  const std::size_t e0 = out_.num_input_points, e1 = e0 + out_.num_extra_points;
+  u32 found = kNo;
+  grid_.visit(cc.data(), r, [&](u32 i) {
+    if (i < e0 || i >= e1 || adopted_[i - e0]) return true;
+    const double* q = &xyz_[3 * std::size_t(i)];
+    if (geom::orient3d(a, b, c, q) != Sign::Zero) return true;
+    double xa[2], xb[2], xc[2], xq[2];
+    xy_of(p, v[0], xa);
+    xy_of(p, v[1], xb);
+    xy_of(p, v[2], xc);
+    xy_of(p, i, xq);
+    if (geom::orient2d(xa, xb, xq) == Sign::Positive &&
+        geom::orient2d(xb, xc, xq) == Sign::Positive &&
+        geom::orient2d(xc, xa, xq) == Sign::Positive) {
+      found = i;
+      return false;
+    }
+    return true;
+  });
+  if (found == kNo) return false;
+  adopted_[found - e0] = 1;
+  p.points.push_back(found);
+  p.dirty = true;
+  return true;
+}
+
 void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
                                     std::vector<u32>& splits) {
   std::vector<std::vector<char>> used(patches_.size());
@@ -1086,6 +1126,10 @@ void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& cand
     auto& u = used[pid];
     if (u.empty()) u.assign(p.tri.size() / 3, 0);
     if (u[t]) continue;
+    if (out_.num_extra_points > 0 && adopt_extra_point(pid, t)) {
+      u[t] = 1;
+      continue;
+    }
     const double* a = &xyz_[3 * std::size_t(p.tri[3 * t])];
     const double* b = &xyz_[3 * std::size_t(p.tri[3 * t + 1])];
     const double* c = &xyz_[3 * std::size_t(p.tri[3 * t + 2])];

@@ -306,6 +306,20 @@ TEST(ConformingSurface, FreeSegmentsAndExtraPoints) {
   EXPECT_EQ(s.point_kind[8], delmesh::SurfacePointKind::Extra);
 }
 
+TEST(ConformingSurface, ExtraPointsOnFacetsBecomeSurfaceVertices) {
+  Plc plc = cube_quads(2);
+  plc.extra_points = {1, 1, 0, 0.5, 1.5, 2, 1, 1, 1};
+  const auto s = conforming_surface(plc);
+  conforming_test::verify(plc, s);
+  std::size_t used = 0;
+  for (auto v : s.triangles) used += v == 8;
+  EXPECT_GT(used, 0u);
+  used = 0;
+  for (auto v : s.triangles) used += v == 9;
+  EXPECT_GT(used, 0u);
+  for (auto v : s.triangles) EXPECT_NE(v, 10u);  // the point inside the cube is not
+}
+
 TEST(ConformingSurface, SteinerLimitRaisesWithAPlace) {
   const Plc plc = flat_bipyramid(0.01);
   ConformingOptions opt;
