@@ -156,7 +156,9 @@ class Conformer {
   void split_subseg(u32 s);
   void apply_splits(std::vector<u32>& subsegs);
   void check_limit();
-  void xy_of(const Patch& p, u32 v, double* xy) const { p.proj.apply(&xyz_[3 * std::size_t(v)], xy); }
+  void xy_of(const Patch& p, u32 v, double* xy) const {
+    p.proj.apply(&xyz_[3 * std::size_t(v)], xy);
+  }
   // local pass
   void rebuild_grids();
   bool subseg_encroached(u32 s) const;
@@ -365,8 +367,7 @@ void Conformer::make_input_triangles(Patch& p) {
     }
     try {
       const auto ft = surface::triangulate_facet(
-          xyz_, plc_.polygon_vertices,
-          std::span<const u32>(plc_.polygon_offsets.data() + q, 2));
+          xyz_, plc_.polygon_vertices, std::span<const u32>(plc_.polygon_offsets.data() + q, 2));
       p.in_tri.insert(p.in_tri.end(), ft.triangles.begin(), ft.triangles.end());
       p.in_tri_facet.insert(p.in_tri_facet.end(), ft.triangles.size() / 3, f);
     } catch (const surface::FacetError& e) {
@@ -412,8 +413,8 @@ void Conformer::build_patches() {
   std::vector<std::array<double, 3>> fnormal(nf);
   for (std::size_t f = 0; f < nf; ++f) {
     facet_has_triple_[f] = facet_triple(u32(f), facet_triples_[f]);
-    joinable[f] = plc_.facet_num_polygons(f) == 1 && plc_.facet_num_holes(f) == 0 &&
-                  facet_has_triple_[f];
+    joinable[f] =
+        plc_.facet_num_polygons(f) == 1 && plc_.facet_num_holes(f) == 0 && facet_has_triple_[f];
     if (plc_.facet_num_polygons(f) > 0) {
       fnormal[f] = newell(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
     }
@@ -432,9 +433,8 @@ void Conformer::build_patches() {
       const EdgeUse& x = uses[i];
       const EdgeUse& y = uses[i + 1];
       const u32 f = x.facet, g = y.facet;
-      if (f != g && joinable[f] && joinable[g] &&
-          plc_.facet_markers[f] == plc_.facet_markers[g] && !is_segment(x.key) &&
-          x.forward != y.forward) {
+      if (f != g && joinable[f] && joinable[g] && plc_.facet_markers[f] == plc_.facet_markers[g] &&
+          !is_segment(x.key) && x.forward != y.forward) {
         if (exactly_coplanar(f, g)) {
           exact.unite(f, g);
           near.unite(f, g);
@@ -528,7 +528,8 @@ void Conformer::build_patches() {
   for (std::size_t i = 0; i < uses.size();) {
     std::size_t j = i;
     while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-    const bool joined = join[i] != 0 && facet_patch_[uses[i].facet] == facet_patch_[uses[i + 1].facet];
+    const bool joined =
+        join[i] != 0 && facet_patch_[uses[i].facet] == facet_patch_[uses[i + 1].facet];
     if (!joined) {
       const u32 a = u32(uses[i].key >> 32), b = u32(uses[i].key & 0xFFFFFFFFu);
       add_edge(a, b);
@@ -661,14 +662,14 @@ void Conformer::triangulate(u32 pid) {
     segs[2 * i] = local_[s.u];
     segs[2 * i + 1] = local_[s.v];
   }
-  const std::string where = "conforming_surface: facet " + std::to_string(p.facets[0]) +
-                            (p.facets.size() > 1 ? " (patch of " + std::to_string(p.facets.size()) +
-                                                       " coplanar facets)"
-                                                 : std::string());
+  const std::string where =
+      "conforming_surface: facet " + std::to_string(p.facets[0]) +
+      (p.facets.size() > 1 ? " (patch of " + std::to_string(p.facets.size()) + " coplanar facets)"
+                           : std::string());
   surface::Cdt2dResult cdt;
   try {
-    cdt = surface::cdt2d(xy, segs, p.holes_mode ? std::span<const double>(p.hole_xy)
-                                               : std::span<const double>());
+    cdt = surface::cdt2d(
+        xy, segs, p.holes_mode ? std::span<const double>(p.hole_xy) : std::span<const double>());
   } catch (const surface::Cdt2dError& e) {
     throw ConformingError(where + ": triangulation failed: " + e.what());
   }
@@ -700,7 +701,8 @@ void Conformer::triangulate(u32 pid) {
           for (int k = 0; k < 3; ++k) {
             const u32 a = cdt.adjacency[3 * x + k];
             if (a == kNo || state[a / 3] >= 0) continue;
-            state[a / 3] = static_cast<signed char>(state[x] ^ (toggles(cdt.edge_segment[3 * x + k]) ? 1 : 0));
+            state[a / 3] =
+                static_cast<signed char>(state[x] ^ (toggles(cdt.edge_segment[3 * x + k]) ? 1 : 0));
             stack.push_back(a / 3);
           }
         }
@@ -1289,8 +1291,8 @@ void Conformer::local_pass() {
         }
       }
       p.checked = candidates.size() == before && unknown == 0 &&
-                  std::isfinite(p.reach_lo[0] + p.reach_lo[1] + p.reach_lo[2] +
-                                p.reach_hi[0] + p.reach_hi[1] + p.reach_hi[2]);
+                  std::isfinite(p.reach_lo[0] + p.reach_lo[1] + p.reach_lo[2] + p.reach_hi[0] +
+                                p.reach_hi[1] + p.reach_hi[2]);
     }
     checked_points_ = np;
     if (candidates.empty()) return;
@@ -1357,8 +1359,8 @@ bool Conformer::try_flip(u32 pid, u32 t, u32 e) {
     return false;
   }
   if (!is_face(a, d, c) || !is_face(d, b, c)) return false;
-  const u32 n1 = p.adj[3 * t + (e + 1) % 3], s1 = p.tseg[3 * t + (e + 1) % 3];  // (b,c)
-  const u32 n2 = p.adj[3 * t + (e + 2) % 3], s2 = p.tseg[3 * t + (e + 2) % 3];  // (c,a)
+  const u32 n1 = p.adj[3 * t + (e + 1) % 3], s1 = p.tseg[3 * t + (e + 1) % 3];      // (b,c)
+  const u32 n2 = p.adj[3 * t + (e + 2) % 3], s2 = p.tseg[3 * t + (e + 2) % 3];      // (c,a)
   const u32 n3 = p.adj[3 * t2 + (e2 + 1) % 3], s3 = p.tseg[3 * t2 + (e2 + 1) % 3];  // (a,d)
   const u32 n4 = p.adj[3 * t2 + (e2 + 2) % 3], s4 = p.tseg[3 * t2 + (e2 + 2) % 3];  // (d,b)
   auto set = [&](u32 x, int k, u32 v, u32 nb, u32 sg) {
@@ -1402,8 +1404,8 @@ void Conformer::exact_rounds() {
     try {
       out_.delaunay = delaunay(xyz_);
     } catch (const std::exception& e) {
-      throw ConformingError(std::string("conforming_surface: Delaunay tetrahedralization failed: ") +
-                            e.what());
+      throw ConformingError(
+          std::string("conforming_surface: Delaunay tetrahedralization failed: ") + e.what());
     }
     out_.stats.delaunay_seconds += seconds_since(t0);
     ++out_.stats.rounds;

@@ -49,7 +49,7 @@ struct Patch {
   bool holes_mode = false;
   Projection proj;
   std::array<double, 3> normal{0, 0, 0};  ///< reference normal (Newell), not normalised
-  std::vector<double> hole_xy;             ///< projected hole seeds (holes mode)
+  std::vector<double> hole_xy;            ///< projected hole seeds (holes mode)
   std::vector<u32> segs;    ///< subsegment ids, kToggleBit when crossing it flips parity
   std::vector<u32> points;  ///< vertices of the facets and interior points (input, extra, Steiner)
   // Current triangulation.

@@ -59,8 +59,7 @@ TEST_P(ConformingData, EveryTriangleIsADelaunayFace) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   const auto s = delmesh::conforming_surface(plc);
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   conforming_test::verify(plc, s);
   const auto& st = s.stats;
   std::printf(
@@ -68,9 +67,8 @@ TEST_P(ConformingData, EveryTriangleIsADelaunayFace) {
       "patches %zu, rounds %zu, flips %zu, %.3f s (triangulate %.3f, delaunay %.3f, conform "
       "%.3f), deviation %.2g\n",
       GetParam().c_str(), plc.num_points(), plc.num_facets(), s.points.size() / 3,
-      st.segment_splits, st.facet_splits, s.triangles.size() / 3, st.patches, st.rounds,
-      st.flips, secs, st.triangulate_seconds, st.delaunay_seconds, st.conform_seconds,
-      st.max_deviation);
+      st.segment_splits, st.facet_splits, s.triangles.size() / 3, st.patches, st.rounds, st.flips,
+      secs, st.triangulate_seconds, st.delaunay_seconds, st.conform_seconds, st.max_deviation);
   // Sane point counts: small-angle inputs need splits, but not an explosion.
   EXPECT_LT(s.points.size() / 3, 50 * plc.num_points() + 1000);
   EXPECT_LE(st.rounds, 12u);

@@ -11,9 +11,9 @@
 
 #include "surface/conforming_surface_verify.hpp"
 
+using delmesh::conforming_surface;
 using delmesh::ConformingError;
 using delmesh::ConformingOptions;
-using delmesh::conforming_surface;
 using delmesh::Plc;
 
 namespace {

@@ -182,9 +182,9 @@ inline void verify(const Plc& plc, const ConformingSurface& s, double plane_tole
       hi[k] = std::max(hi[k], s.points[3 * i + k]);
     }
   }
-  const double diag = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                (hi[2] - lo[2]) * (hi[2] - lo[2]));
+  const double diag =
+      std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                (hi[2] - lo[2]) * (hi[2] - lo[2]));
   const auto group = coplanar_groups(plc);
   std::map<std::size_t, double> area_out, area_in;
   std::size_t missing = 0, misoriented = 0, off_plane = 0;
@@ -209,8 +209,7 @@ inline void verify(const Plc& plc, const ConformingSurface& s, double plane_tole
     const double fl = std::sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
     const double* o = plc.point(plc.polygon(plc.facet_first_polygon(f))[0]);
     for (const double* p : {a, b, c}) {
-      const double d =
-          ((p[0] - o[0]) * fn[0] + (p[1] - o[1]) * fn[1] + (p[2] - o[2]) * fn[2]) / fl;
+      const double d = ((p[0] - o[0]) * fn[0] + (p[1] - o[1]) * fn[1] + (p[2] - o[2]) * fn[2]) / fl;
       if (std::abs(d) > plane_tolerance * diag) ++off_plane;
     }
   }
