@@ -27,6 +27,11 @@
 /// shells, so splitting terminates), and a missing triangle whose edges are present gets its
 /// circumcenter (in its plane) inserted into its patch, unless that point encroaches a
 /// subsegment of the patch, which is split instead. Rounds stop when nothing is missing.
+/// Before each round a local floating-point pass (no tetrahedralization) splits what cannot be
+/// a Delaunay face (no sphere through the triangle is empty of nearby points), so that on the
+/// inputs measured in docs/surface.md the first round already finds nothing missing. Tilted
+/// patches are triangulated in an orthonormal frame of their plane (dropping a coordinate
+/// would not preserve circles, so its 2D Delaunay triangles would not be Delaunay in 3D).
 ///
 /// Steiner points lie on the input surface up to rounding: a segment's midpoint is the rounded
 /// (a+b)/2, a facet point the rounded circumcenter. So with `feature_angle_degrees == 0` the
