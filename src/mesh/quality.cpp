@@ -112,6 +112,8 @@ QualityReport quality_report(const TetMesh& mesh) {
   double min_re = HUGE_VAL, max_re = 0, sum_re = 0;
   double min_rr = HUGE_VAL, sum_rr = 0;
   std::size_t finite_re = 0;
+  std::vector<double> min_angles;  // per real tet, for the percentiles
+  min_angles.reserve(slots);
 
   for (std::size_t t = 0; t < slots; ++t) {
     if (mesh.tet_flags[t] & kTetDeleted) continue;
@@ -146,6 +148,10 @@ QualityReport quality_report(const TetMesh& mesh) {
     }
     min_rr = std::min(min_rr, q.radius_ratio);
     sum_rr += q.radius_ratio;
+    // NaN would break the strict weak order of the selection below; it ranks as the worst.
+    min_angles.push_back(std::isnan(q.min_dihedral) ? 0.0 : q.min_dihedral);
+    for (std::size_t i = 0; i < QualityReport::kLowAngleThresholds.size(); ++i)
+      if (!(q.min_dihedral >= QualityReport::kLowAngleThresholds[i])) ++r.num_min_dihedral_below[i];
 
     ++r.min_dihedral_histogram[angle_bin(q.min_dihedral)];
     ++r.max_dihedral_histogram[angle_bin(q.max_dihedral)];
@@ -178,6 +184,18 @@ QualityReport quality_report(const TetMesh& mesh) {
   r.mean_radius_edge = finite_re ? sum_re / static_cast<double>(finite_re) : HUGE_VAL;
   r.min_radius_ratio = min_rr;
   r.mean_radius_ratio = sum_rr / static_cast<double>(r.num_tets);
+
+  // Nearest rank k = ceil(p n / 100) in 1..n; the 5th percentile's selection leaves the k1 - 1
+  // smaller values in front of it, so the 1st percentile is selected among those.
+  const std::size_t n = min_angles.size();
+  const std::size_t k5 = std::max<std::size_t>(1, (5 * n + 99) / 100);
+  const std::size_t k1 = std::max<std::size_t>(1, (n + 99) / 100);
+  std::nth_element(min_angles.begin(), min_angles.begin() + static_cast<std::ptrdiff_t>(k5 - 1),
+                   min_angles.end());
+  r.min_dihedral_p5 = min_angles[k5 - 1];
+  std::nth_element(min_angles.begin(), min_angles.begin() + static_cast<std::ptrdiff_t>(k1 - 1),
+                   min_angles.begin() + static_cast<std::ptrdiff_t>(k5));
+  r.min_dihedral_p1 = min_angles[k1 - 1];
   return r;
 }
 
@@ -200,6 +218,13 @@ std::string format_quality_report(const QualityReport& r) {
           r.longest_edge);
   appendf(s, "  Smallest dihedral:  %14.6g   |  Largest dihedral:   %14.6g\n", r.min_dihedral,
           r.max_dihedral);
+  appendf(s, "  Smallest dihedral, 1st percentile: %.6g   |  5th percentile: %.6g\n",
+          r.min_dihedral_p1, r.min_dihedral_p5);
+  s += "  Tets with smallest dihedral";
+  for (std::size_t i = 0; i < QualityReport::kLowAngleThresholds.size(); ++i)
+    appendf(s, "%s < %g: %zu", i ? "  |" : "", QualityReport::kLowAngleThresholds[i],
+            r.num_min_dihedral_below[i]);
+  s += '\n';
   appendf(s, "  Smallest radius-edge ratio: %.6g   |  Largest: %.6g   |  Mean: %.6g\n",
           r.min_radius_edge, r.max_radius_edge, r.mean_radius_edge);
   appendf(s, "  Smallest radius ratio:      %.6g   |  Mean: %.6g\n", r.min_radius_ratio,
@@ -258,8 +283,8 @@ std::string format_quality_report(const QualityReport& r) {
     s += "        region         tets          volume    min dihedral    max dihedral  "
          "max radius-edge\n";
     for (const auto& g : r.regions)
-      appendf(s, "    %10d %12zu  %14.6g  %14.6g  %14.6g  %14.6g\n", g.region, g.num_tets,
-              g.volume, g.min_dihedral, g.max_dihedral, g.max_radius_edge);
+      appendf(s, "    %10d %12zu  %14.6g  %14.6g  %14.6g  %14.6g\n", g.region, g.num_tets, g.volume,
+              g.min_dihedral, g.max_dihedral, g.max_radius_edge);
   }
   return s;
 }
@@ -294,6 +319,17 @@ std::string quality_report_json(const QualityReport& r) {
   num("longest_edge", r.longest_edge);
   num("min_dihedral", r.min_dihedral);
   num("max_dihedral", r.max_dihedral);
+  num("min_dihedral_p1", r.min_dihedral_p1);
+  num("min_dihedral_p5", r.min_dihedral_p5);
+  key("low_angle_thresholds");
+  s += '[';
+  for (std::size_t i = 0; i < QualityReport::kLowAngleThresholds.size(); ++i) {
+    if (i) s += ',';
+    s += json_number(QualityReport::kLowAngleThresholds[i]);
+  }
+  s += ']';
+  key("num_min_dihedral_below");
+  s += json_array(r.num_min_dihedral_below);
   num("min_radius_edge", r.min_radius_edge);
   num("max_radius_edge", r.max_radius_edge);
   num("mean_radius_edge", r.mean_radius_edge);
@@ -322,8 +358,9 @@ std::string quality_report_json(const QualityReport& r) {
     const auto& g = r.regions[i];
     if (i) s += ',';
     s += "{\"region\":" + std::to_string(g.region) + ",\"num_tets\":" + std::to_string(g.num_tets) +
-         ",\"volume\":" + json_number(g.volume) + ",\"min_dihedral\":" +
-         json_number(g.min_dihedral) + ",\"max_dihedral\":" + json_number(g.max_dihedral) +
+         ",\"volume\":" + json_number(g.volume) +
+         ",\"min_dihedral\":" + json_number(g.min_dihedral) +
+         ",\"max_dihedral\":" + json_number(g.max_dihedral) +
          ",\"max_radius_edge\":" + json_number(g.max_radius_edge) + "}";
   }
   s += "]}";

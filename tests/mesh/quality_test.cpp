@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numeric>
 
 #include "delmesh/geom/measures.hpp"
+#include "delmesh/mesh/check.hpp"
 
 namespace {
 
@@ -77,8 +79,8 @@ TEST(QualityReport, RegularTetWithGhosts) {
   EXPECT_NEAR(r.total_volume, 8.0 / 3.0, 1e-15);
   EXPECT_EQ(r.min_dihedral_histogram[14], 1u);  // [70, 75)
   EXPECT_EQ(r.max_dihedral_histogram[14], 1u);
-  EXPECT_EQ(r.radius_edge_histogram[0], 1u);    // < 0.7
-  EXPECT_EQ(r.radius_ratio_histogram[9], 1u);   // [0.9, 1]
+  EXPECT_EQ(r.radius_edge_histogram[0], 1u);   // < 0.7
+  EXPECT_EQ(r.radius_ratio_histogram[9], 1u);  // [0.9, 1]
   EXPECT_TRUE(r.regions.empty());
 }
 
@@ -190,7 +192,9 @@ TEST(QualityReport, NonFiniteCoordinatesStayInTheHistograms) {
   m.new_tet(0, 1, 2, 4);
   const auto r = quality_report(m);
   EXPECT_EQ(r.num_tets, 2u);
-  const auto sum = [](const auto& h) { return std::accumulate(h.begin(), h.end(), std::size_t(0)); };
+  const auto sum = [](const auto& h) {
+    return std::accumulate(h.begin(), h.end(), std::size_t(0));
+  };
   EXPECT_EQ(sum(r.min_dihedral_histogram), 2u);
   EXPECT_EQ(sum(r.max_dihedral_histogram), 2u);
   EXPECT_EQ(sum(r.radius_edge_histogram), 2u);
@@ -271,6 +275,117 @@ TEST(QualityReport, JsonIsWellFormed) {
   for (const char* k : {"\"num_tets\":6", "\"min_dihedral\":", "\"radius_edge_histogram\":[",
                         "\"min_dihedral_histogram\":[", "\"regions\":[{\"region\":1"})
     EXPECT_NE(json.find(k), std::string::npos) << k << " in " << json;
+}
+
+/// A tet whose smallest dihedral angle is `deg` (for deg up to ~30), at the edge along x:
+/// O = (0,0,0), A = (1,0,0) on the edge, B = (0,1,0) in the plane z = 0 and
+/// D = (0, cos t, sin t) in the plane rotated by t about the x axis. The other edges have
+/// angles near 90 (OB, OD, AB, AD) and 45 degrees (BD). Placed at x offset `x0`, on its own
+/// vertices.
+void add_wedge_tet(TetMesh& m, double deg, double x0) {
+  const double t = deg * M_PI / 180;
+  const VertexId o = add_point(m, x0, 0, 0), a = add_point(m, x0 + 1, 0, 0),
+                 b = add_point(m, x0, 1, 0), d = add_point(m, x0, std::cos(t), std::sin(t));
+  const TetId id = add_positive_tet(m, o, a, b, d);
+  // The construction, checked independently of the report.
+  const auto q = geom::tet_quality(m.point(m.vertex(id, 0)), m.point(m.vertex(id, 1)),
+                                   m.point(m.vertex(id, 2)), m.point(m.vertex(id, 3)));
+  ASSERT_NEAR(q.min_dihedral, deg, 1e-9);
+}
+
+/// 200 tets: one at 2 degrees, one at 7, eight at 12 and 190 Kuhn tets (45). Nearest rank:
+/// the 1st percentile is the 2nd smallest (7), the 5th the 10th smallest (12); an off-by-one
+/// in either rank gives 2 or 12, and 12 or 45.
+TEST(QualityReport, LowAnglePercentilesAndCounts) {
+  TetMesh m;
+  double x = 0;
+  add_wedge_tet(m, 12, x += 3);
+  add_wedge_tet(m, 7, x += 3);
+  for (int i = 0; i < 4; ++i) add_wedge_tet(m, 12, x += 3);
+  add_wedge_tet(m, 2, x += 3);
+  for (int i = 0; i < 3; ++i) add_wedge_tet(m, 12, x += 3);
+  ASSERT_FALSE(::testing::Test::HasFatalFailure());
+  // 190 Kuhn tets: 32 cubes of 6, the last two slots deleted.
+  for (int c = 0; c < 32; ++c) {
+    const VertexId base = static_cast<VertexId>(m.num_vertices());
+    for (int k = 0; k < 2; ++k)
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) add_point(m, -3.0 * (c + 1) + i, j, k);
+    add_kuhn_cube(m, base, 1, 2, 4);
+  }
+  for (int i = 0; i < 2; ++i) m.delete_tet(static_cast<TetId>(m.num_tet_slots() - 1 - i));
+  const CheckResult ok = check(m, CheckLevel::Geometry);
+  ASSERT_TRUE(ok.ok()) << ok.message();
+
+  const auto r = quality_report(m);
+  ASSERT_EQ(r.num_tets, 200u);
+  EXPECT_NEAR(r.min_dihedral, 2, 1e-9);
+  EXPECT_NEAR(r.min_dihedral_p1, 7, 1e-9);
+  EXPECT_NEAR(r.min_dihedral_p5, 12, 1e-9);
+  EXPECT_EQ(r.num_min_dihedral_below[0], 1u);   // < 5
+  EXPECT_EQ(r.num_min_dihedral_below[1], 2u);   // < 10
+  EXPECT_EQ(r.num_min_dihedral_below[2], 10u);  // < 15
+  // The counts agree with the 5-degree histogram.
+  EXPECT_EQ(r.min_dihedral_histogram[0], 1u);
+  EXPECT_EQ(r.min_dihedral_histogram[1], 1u);
+  EXPECT_EQ(r.min_dihedral_histogram[2], 8u);
+  EXPECT_EQ(r.min_dihedral_histogram[9], 190u);
+
+  const std::string text = format_quality_report(r);
+  EXPECT_NE(text.find("1st percentile: 7   |  5th percentile: 12"), std::string::npos) << text;
+  EXPECT_NE(text.find("< 5: 1  | < 10: 2  | < 15: 10"), std::string::npos) << text;
+  const std::string json = quality_report_json(r);
+  EXPECT_NE(json.find("\"low_angle_thresholds\":[5,10,15],\"num_min_dihedral_below\":[1,2,10]"),
+            std::string::npos)
+      << json;
+  const auto json_value = [&json](const std::string& k) {
+    const std::size_t at = json.find("\"" + k + "\":");
+    return at == std::string::npos ? std::nan("")
+                                   : std::strtod(json.c_str() + at + k.size() + 3, nullptr);
+  };
+  EXPECT_NEAR(json_value("min_dihedral_p1"), 7, 1e-9) << json;
+  EXPECT_NEAR(json_value("min_dihedral_p5"), 12, 1e-9) << json;
+}
+
+/// Few tets: both percentiles are small ranks (k = 1 below 20 tets for the 5th), and the
+/// 101st tet moves the 1st percentile to rank 2.
+TEST(QualityReport, PercentileRanksAtSmallCounts) {
+  TetMesh m;
+  add_wedge_tet(m, 20, 0);
+  add_wedge_tet(m, 8, 3);
+  add_wedge_tet(m, 14, 6);
+  ASSERT_FALSE(::testing::Test::HasFatalFailure());
+  auto r = quality_report(m);
+  EXPECT_NEAR(r.min_dihedral_p1, 8, 1e-9);
+  EXPECT_NEAR(r.min_dihedral_p5, 8, 1e-9);
+  EXPECT_EQ(r.num_min_dihedral_below[0], 0u);
+  EXPECT_EQ(r.num_min_dihedral_below[1], 1u);
+  EXPECT_EQ(r.num_min_dihedral_below[2], 2u);
+  // 21 tets: the 5th percentile is rank ceil(105/100) = 2, i.e. 14.
+  for (int i = 0; i < 18; ++i) add_wedge_tet(m, 25, 9 + 3 * i);
+  ASSERT_FALSE(::testing::Test::HasFatalFailure());
+  r = quality_report(m);
+  ASSERT_EQ(r.num_tets, 21u);
+  EXPECT_NEAR(r.min_dihedral_p1, 8, 1e-9);
+  EXPECT_NEAR(r.min_dihedral_p5, 14, 1e-9);
+  // 101 tets: the 1st percentile is rank 2.
+  for (int i = 0; i < 80; ++i) add_wedge_tet(m, 25, 100 + 3 * i);
+  ASSERT_FALSE(::testing::Test::HasFatalFailure());
+  const CheckResult ok = check(m, CheckLevel::Geometry);
+  ASSERT_TRUE(ok.ok()) << ok.message();
+  r = quality_report(m);
+  ASSERT_EQ(r.num_tets, 101u);
+  EXPECT_NEAR(r.min_dihedral_p1, 14, 1e-9);
+  EXPECT_NEAR(r.min_dihedral_p5, 25, 1e-9);  // rank 6: 8, 14, 20, then 25
+  EXPECT_EQ(r.num_min_dihedral_below[2], 2u);
+}
+
+TEST(QualityReport, PercentilesOfAnEmptyMeshAreZero) {
+  TetMesh m;
+  const auto r = quality_report(m);
+  EXPECT_EQ(r.min_dihedral_p1, 0);
+  EXPECT_EQ(r.min_dihedral_p5, 0);
+  EXPECT_EQ(r.num_min_dihedral_below[1], 0u);
 }
 
 }  // namespace

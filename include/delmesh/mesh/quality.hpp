@@ -5,10 +5,11 @@
 /// block users know: smallest/largest dihedral, ratios, histograms) and as JSON.
 ///
 /// One pass over the tet slots, skipping deleted and ghost tets; per tet one
-/// `geom::tet_quality` call (no allocation). Shape measures are computed in plain double
-/// arithmetic (measures.hpp has their error bounds); the counts of inverted and flat tets use
-/// the sign of that floating-point volume, so they are diagnostics, not exact orientation tests
-/// (the validity checker, check.hpp, does those exactly).
+/// `geom::tet_quality` call. The only per-tet storage is one double per tet (its smallest
+/// dihedral angle) for the percentiles, selected in linear time. Shape measures are computed in
+/// plain double arithmetic (measures.hpp has their error bounds); the counts of inverted and flat
+/// tets use the sign of that floating-point volume, so they are diagnostics, not exact orientation
+/// tests (the validity checker, check.hpp, does those exactly).
 
 #include <array>
 #include <cstddef>
@@ -22,11 +23,11 @@ namespace delmesh {
 
 /// Per-region summary (only when `TetMesh::tet_region` is in use).
 struct RegionQuality {
-  std::int32_t region = 0;         ///< the tag in tet_region
+  std::int32_t region = 0;  ///< the tag in tet_region
   std::size_t num_tets = 0;
-  double volume = 0;               ///< sum of signed volumes
-  double min_dihedral = 0;         ///< degrees
-  double max_dihedral = 0;         ///< degrees
+  double volume = 0;        ///< sum of signed volumes
+  double min_dihedral = 0;  ///< degrees
+  double max_dihedral = 0;  ///< degrees
   double max_radius_edge = 0;
 };
 
@@ -53,6 +54,18 @@ struct QualityReport {
   /// 3 r_in / R_circ in [0, 1], 1 for the regular tet (flat tets contribute 0).
   double min_radius_ratio = 0, mean_radius_ratio = 0;
 
+  // --- low tail of the per-tet smallest dihedral angle (the numbers compared across meshers) --
+  /// Nearest-rank percentiles of the per-tet smallest dihedral angle, degrees: the p-th
+  /// percentile of n tets is the k-th smallest value with k = ceil(p n / 100), so at least p% of
+  /// the tets have a smallest angle at or below it. With fewer than 100 tets the 1st percentile
+  /// is the minimum. A NaN angle (non-finite coordinates) ranks as 0.
+  double min_dihedral_p1 = 0, min_dihedral_p5 = 0;
+  /// Thresholds, degrees, of `num_min_dihedral_below`.
+  static constexpr std::array<double, 3> kLowAngleThresholds = {5, 10, 15};
+  /// num_min_dihedral_below[i]: tets whose smallest dihedral angle is below
+  /// kLowAngleThresholds[i] (strictly; NaN counts as below).
+  std::array<std::size_t, kLowAngleThresholds.size()> num_min_dihedral_below{};
+
   // --- histograms -----------------------------------------------------------------------------
   /// 5-degree bins [0,5), [5,10), ..., [175,180]: bin i counts tets whose angle is in
   /// [5i, 5i+5). A tet's smallest dihedral is at most 70.53° (acos 1/3), its largest at least
@@ -72,7 +85,8 @@ struct QualityReport {
   std::array<std::size_t, kRadiusRatioBins> radius_ratio_histogram{};
 };
 
-/// Quality statistics of the real tets of `mesh`. O(slots + vertices), no per-tet allocation.
+/// Quality statistics of the real tets of `mesh`. O(slots + vertices) time; one double per
+/// real tet of scratch memory (for the percentiles).
 /// Throws std::runtime_error when the per-tet arrays disagree in size (tet_vertices shorter
 /// than 4 per slot, or tet_region non-empty with a size other than the slot count).
 QualityReport quality_report(const TetMesh& mesh);
