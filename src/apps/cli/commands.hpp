@@ -48,6 +48,7 @@ int run_demo(const DemoCommand& command);
 struct QualityCommand {
   std::string input;  ///< .node/.ele or .vtu
   bool json = false;
+  std::string svg;  ///< also draw the histograms into this SVG file; empty: none
 };
 int run_quality(const QualityCommand& command);
 

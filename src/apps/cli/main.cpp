@@ -131,6 +131,8 @@ int main(int argc, char** argv) {
       app.add_subcommand("quality", "quality report of a tetrahedral mesh (.node/.ele or .vtu)");
   quality_cmd->add_option("MESH", quality.input, "mesh file")->required();
   quality_cmd->add_flag("--json", quality.json, "print the report as one JSON object");
+  quality_cmd->add_option("--svg", quality.svg,
+                          "also write the dihedral-angle and radius-edge histograms as an SVG");
 
   ConvertCommand convert;
   CLI::App* convert_cmd = app.add_subcommand(
