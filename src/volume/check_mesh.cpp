@@ -92,8 +92,8 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
   }
   if (!m.free_tets.empty()) err.add("size: the mesh has free tet slots (not compacted)");
   if (result.face_marker.size() != 4 * slots) {
-    err.add("size: face_marker has " + std::to_string(result.face_marker.size()) +
-            " entries for " + std::to_string(slots) + " tet slots");
+    err.add("size: face_marker has " + std::to_string(result.face_marker.size()) + " entries for " +
+            std::to_string(slots) + " tet slots");
     return out;
   }
   if (m.tet_region.size() != slots) {
@@ -122,8 +122,7 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     if (m.is_deleted(t)) continue;
     for (int f = 0; f < 4; ++f) {
       const auto& fv = kFaceVertex[f];
-      FaceSides& s =
-          faces[sorted_key(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]))];
+      FaceSides& s = faces[sorted_key(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]))];
       if (s.n < 2) s.h[s.n] = 4 * t + static_cast<FaceId>(f);
       ++s.n;
     }
@@ -174,8 +173,8 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
                 " has no neighbour but is no surface triangle");
       } else if (m.tet_region[t] != m.tet_region[n >> 2]) {
         err.add("interface: tets " + std::to_string(t) + " (region " +
-                std::to_string(m.tet_region[t]) + ") and " + std::to_string(n >> 2) +
-                " (region " + std::to_string(m.tet_region[n >> 2]) +
+                std::to_string(m.tet_region[t]) + ") and " + std::to_string(n >> 2) + " (region " +
+                std::to_string(m.tet_region[n >> 2]) +
                 ") meet across a face that is no surface triangle");
       }
     }
@@ -233,7 +232,8 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
       if (plc.facet_polygon_offsets[f + 1] - plc.facet_polygon_offsets[f] != 1) continue;
       if (plc.facet_hole_offsets[f + 1] != plc.facet_hole_offsets[f]) continue;
       std::vector<std::uint32_t> key;
-      for (const std::uint32_t v : plc.polygon(plc.facet_polygon_offsets[f])) key.push_back(canon[v]);
+      for (const std::uint32_t v : plc.polygon(plc.facet_polygon_offsets[f]))
+        key.push_back(canon[v]);
       std::sort(key.begin(), key.end());
       key.erase(std::unique(key.begin(), key.end()), key.end());
       auto [it, fresh] = seen.emplace(std::move(key), f);
@@ -271,15 +271,15 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
                                   3 * std::size_t(h1 - h0)));
     } catch (const surface::FacetError& e) {
       if (!facet_tris[f].empty())
-        err.add("facet coverage: facet " + std::to_string(f) + " cannot be triangulated: " +
-                e.what());
+        err.add("facet coverage: facet " + std::to_string(f) +
+                " cannot be triangulated: " + e.what());
       continue;
     }
     if (g.ft.triangles.empty()) continue;
     g.ok = true;
-    const double nlen = std::sqrt(g.ft.normal[0] * g.ft.normal[0] +
-                                  g.ft.normal[1] * g.ft.normal[1] +
-                                  g.ft.normal[2] * g.ft.normal[2]);
+    const double nlen =
+        std::sqrt(g.ft.normal[0] * g.ft.normal[0] + g.ft.normal[1] * g.ft.normal[1] +
+                  g.ft.normal[2] * g.ft.normal[2]);
     for (int k = 0; k < 3; ++k) g.nu[k] = g.ft.normal[k] / nlen;
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (const std::uint32_t v : g.ft.triangles)
@@ -317,7 +317,8 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     std::vector<std::array<std::uint32_t, 3>> edges;
     for (std::uint32_t f = 0; f < nf; ++f) {
       if (!geo[f].ok) continue;
-      for (std::uint32_t q = plc.facet_polygon_offsets[f]; q < plc.facet_polygon_offsets[f + 1]; ++q) {
+      for (std::uint32_t q = plc.facet_polygon_offsets[f]; q < plc.facet_polygon_offsets[f + 1];
+           ++q) {
         const auto loop = plc.polygon(q);
         if (loop.size() < 3) continue;
         for (std::size_t i = 0; i < loop.size(); ++i) {
@@ -365,7 +366,9 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
   std::map<std::int64_t, double> facet_volume, facet_abs;
   double total_enclosed = 0, total_abs = 0;
   constexpr double kEps = 2.220446049250313e-16;
-  auto dot3 = [](const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto dot3 = [](const double* a, const double* b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
 
   for (const auto& patch : patches) {
     if (patch.empty()) continue;
@@ -448,8 +451,7 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
         tri_has[hit] = 1;
         tri_sides[hit] = sides;
       } else if (tri_sides[hit] != sides) {
-        err.add("region volume: surface triangles of facet " +
-                std::to_string(itris[hit].first) +
+        err.add("region volume: surface triangles of facet " + std::to_string(itris[hit].first) +
                 " inside one input triangle have different regions on their sides");
       }
     }
@@ -519,7 +521,8 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     listed += r.tets;
     if (mesh_tets[r.id] != r.tets || !close(r.volume, mesh_volume[r.id], 0))
       err.add("region volume: the summary of region " + std::to_string(r.id) + " (" +
-              std::to_string(r.tets) + " tets, volume " + num(r.volume) + ") disagrees with the mesh");
+              std::to_string(r.tets) + " tets, volume " + num(r.volume) +
+              ") disagrees with the mesh");
   }
   if (listed != slots)
     err.add("region volume: the region summaries list " + std::to_string(listed) + " tets of " +

@@ -242,12 +242,11 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
   }
   for (std::size_t i = 0; i < ntri; ++i)
     if (tri_face[i] == kNone)
-      throw MeshError(MeshError::Kind::Surface,
-                      "surface triangle " + std::to_string(i) + " (" +
-                          std::to_string(triangles[3 * i]) + ", " +
-                          std::to_string(triangles[3 * i + 1]) + ", " +
-                          std::to_string(triangles[3 * i + 2]) +
-                          ") is not a face of the Delaunay tetrahedralization");
+      throw MeshError(
+          MeshError::Kind::Surface,
+          "surface triangle " + std::to_string(i) + " (" + std::to_string(triangles[3 * i]) + ", " +
+              std::to_string(triangles[3 * i + 1]) + ", " + std::to_string(triangles[3 * i + 2]) +
+              ") is not a face of the Delaunay tetrahedralization");
 
   // Flood fill.
   std::uint32_t ncells = 0;
@@ -303,10 +302,10 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
   for (std::size_t h = 0; h < plc.num_holes(); ++h) {
     const double* q = plc.holes.data() + 3 * h;
     const std::uint32_t cell =
-        start == kNone ? kNone
-                       : cell_of_point(dt, c, q, start,
-                                       [&](std::uint32_t k) { return k != c.outside_cell; },
-                                       nullptr);
+        start == kNone
+            ? kNone
+            : cell_of_point(
+                  dt, c, q, start, [&](std::uint32_t k) { return k != c.outside_cell; }, nullptr);
     if (cell == kNone || c.cell_kind[cell] == CellKind::Outside) {
       c.warnings.push_back("hole point " + std::to_string(h) + " " + point_text(q) +
                            " lies outside the domain; ignored");
@@ -330,9 +329,8 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
                                dt, c, reg.point, start,
                                [&](std::uint32_t k) { return c.cell_kind[k] == CellKind::Region; },
                                &on_surface);
-      const std::string name =
-          "region seed " + std::to_string(r) + " (id " + std::to_string(reg.id) + ") " +
-          point_text(reg.point);
+      const std::string name = "region seed " + std::to_string(r) + " (id " +
+                               std::to_string(reg.id) + ") " + point_text(reg.point);
       if (cell == kNone || c.cell_kind[cell] == CellKind::Outside) {
         c.warnings.push_back(name + " lies outside the domain; ignored");
         continue;
@@ -342,8 +340,8 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
         continue;
       }
       if (seed_of[cell] != SIZE_MAX) {
-        c.warnings.push_back(name + " lies in the region of seed " +
-                             std::to_string(seed_of[cell]) + "; ignored");
+        c.warnings.push_back(name + " lies in the region of seed " + std::to_string(seed_of[cell]) +
+                             "; ignored");
         continue;
       }
       if (on_surface)

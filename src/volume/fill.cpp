@@ -141,8 +141,8 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     const TetId r = inner >> 2;
     if (cell_of[r] == front_cell[k]) continue;
     if (cell_of[r] != kNone)
-      throw MeshError(MeshError::Kind::Fill, "front fill: tet " + std::to_string(r) +
-                                                 " reached from two cells");
+      throw MeshError(MeshError::Kind::Fill,
+                      "front fill: tet " + std::to_string(r) + " reached from two cells");
     cell_of[r] = front_cell[k];
     stack.assign(1, r);
     while (!stack.empty()) {
@@ -154,8 +154,8 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
         const TetId u = n >> 2;
         if (cell_of[u] == front_cell[k]) continue;
         if (cell_of[u] != kNone)
-          throw MeshError(MeshError::Kind::Fill, "front fill: tet " + std::to_string(u) +
-                                                     " reached from two cells");
+          throw MeshError(MeshError::Kind::Fill,
+                          "front fill: tet " + std::to_string(u) + " reached from two cells");
         cell_of[u] = front_cell[k];
         stack.push_back(u);
       }
@@ -182,8 +182,8 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
   for (std::size_t i = 0; i < ntri; ++i) {
     const auto& cells = c.triangle_cells[i];
     if (cells[0] != cells[1] || !is_region(cells[0])) continue;
-    const FaceId F = find_face(out, triangles[3 * i], triangles[3 * i + 1], triangles[3 * i + 2],
-                               scratch, seen);
+    const FaceId F =
+        find_face(out, triangles[3 * i], triangles[3 * i + 1], triangles[3 * i + 2], scratch, seen);
     if (F == kNone || out.is_deleted(F >> 2))
       throw MeshError(MeshError::Kind::Fill, "front fill: surface triangle " + std::to_string(i) +
                                                  " inside a region is no face of the fill");
@@ -235,7 +235,8 @@ void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSu
   res.face_marker.assign(face_tri.size(), kNoFaceMarker);
   for (std::size_t h = 0; h < face_tri.size(); ++h)
     if (face_tri[h] != kNone)
-      res.face_marker[h] = maps.caller_facet_marker[maps.caller_facet[s.triangle_facet[face_tri[h]]]];
+      res.face_marker[h] =
+          maps.caller_facet_marker[maps.caller_facet[s.triangle_facet[face_tri[h]]]];
 
   res.surface_triangles.clear();
   res.surface_facet.clear();

@@ -30,8 +30,8 @@ MeshResult mesh(const Plc& plc, const MeshOptions& options) {
   try {
     res.input_report = require_valid_plc(plc, options.plc_check);
   } catch (const PlcError& e) {
-    throw MeshError(MeshError::Kind::InvalidInput,
-                    std::string("invalid input: ") + e.what(), e.report());
+    throw MeshError(MeshError::Kind::InvalidInput, std::string("invalid input: ") + e.what(),
+                    e.report());
   }
   MergedPlc merged = merge_duplicate_vertices(plc);
   volume_detail::InputMaps maps;

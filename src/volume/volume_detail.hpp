@@ -30,10 +30,10 @@ struct Classification {
   /// Per surface triangle (a,b,c): {cell behind it, cell in front of it}; the front side is the
   /// one its right-hand normal (b-a)x(c-a) points into.
   std::vector<std::array<std::uint32_t, 2>> triangle_cells;
-  std::vector<CellKind> cell_kind;     ///< per cell
-  std::vector<int> cell_region;        ///< per cell: region id (Region cells)
-  std::vector<double> cell_attribute;  ///< per cell: region attribute (Region cells)
-  std::vector<double> cell_max_volume; ///< per cell: PlcRegion::max_volume or -1
+  std::vector<CellKind> cell_kind;      ///< per cell
+  std::vector<int> cell_region;         ///< per cell: region id (Region cells)
+  std::vector<double> cell_attribute;   ///< per cell: region attribute (Region cells)
+  std::vector<double> cell_max_volume;  ///< per cell: PlcRegion::max_volume or -1
   std::uint32_t outside_cell = kNone;
   std::vector<std::string> warnings;
 };

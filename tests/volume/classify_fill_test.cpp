@@ -111,9 +111,9 @@ Synthetic make_synthetic(std::size_t n, std::uint64_t seed, const Label& label) 
   s.comp_volume.assign(nc, 0);
   for (TetId t = 0; t < slots; ++t)
     if (!m.is_deleted(t) && !m.is_ghost(t))
-      s.comp_volume[s.tet_comp[t]] += geom::tet_signed_volume(
-          m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)), m.point(m.vertex(t, 2)),
-          m.point(m.vertex(t, 3)));
+      s.comp_volume[s.tet_comp[t]] +=
+          geom::tet_signed_volume(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
+                                  m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3)));
   return s;
 }
 
@@ -176,7 +176,9 @@ int two_boxes_and_ball(const double* p) {
   return 0;
 }
 
-int everything(const double*) { return 1; }
+int everything(const double*) {
+  return 1;
+}
 
 TEST(VolumeClassify, UnseededCellsAreNumberedAndMatchTheLabels) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {

@@ -20,8 +20,8 @@ namespace {
 
 const fs::path kShared = DELMESH_SHARED_DATA;
 
-#define REQUIRE_FILE(p)                                                  \
-  do {                                                                   \
+#define REQUIRE_FILE(p)                                                     \
+  do {                                                                      \
     if (!fs::exists(p)) GTEST_SKIP() << "shared data file absent: " << (p); \
   } while (0)
 
@@ -73,10 +73,11 @@ TEST(VolumeMeshData, Bunny) {
   const MeshResult r = test::mesh_both(plc, "stanfordbunny.smesh");
   ASSERT_EQ(r.regions.size(), 1u);
   const auto& s = r.stats;
-  std::printf("stanfordbunny: %zu vertices %zu tets; check %.3f surface %.3f classify %.3f fill %.3f "
-              "total %.3f s\n",
-              s.vertices, s.tets, s.check_seconds, s.surface_seconds, s.classify_seconds,
-              s.fill_seconds, s.total_seconds);
+  std::printf(
+      "stanfordbunny: %zu vertices %zu tets; check %.3f surface %.3f classify %.3f fill %.3f "
+      "total %.3f s\n",
+      s.vertices, s.tets, s.check_seconds, s.surface_seconds, s.classify_seconds, s.fill_seconds,
+      s.total_seconds);
 }
 
 TEST(VolumeMeshData, CleanThingi) {
@@ -120,7 +121,8 @@ TEST(VolumeMeshData, MultiRegionStl) {
   }
   const MeshResult r = test::mesh_both(all, "sp2tmp01_{1,2,3}.stl");
   EXPECT_GE(r.regions.size(), 2u);
-  for (const RegionSummary& g : r.regions) std::printf("sp2tmp01 region %d: %zu tets volume %.9g\n", g.id, g.tets, g.volume);
+  for (const RegionSummary& g : r.regions)
+    std::printf("sp2tmp01 region %d: %zu tets volume %.9g\n", g.id, g.tets, g.volume);
 }
 
 // The two defect classes that stop at the input check or mesh quickly; the others are in

@@ -25,8 +25,8 @@ TEST(VolumeMeshLong, BigInputs) {
   for (const char* f : {"tetgen-tests/cgal/am.off", "tetgen-tests/cgal/u_arch.off",
                         "tetgen-tests/meshlab/casting.off", "tetgen-tests/cgal/elephant.mesh",
                         "tetgen-tests/meshlab/knot_max_simplified.stl",
-                        "tetgen-tests/meshlab/ascii-screwdriver.ply",
-                        "tetgen-tests/cgal/cubes.off", "tetgen-tests/cgal/step.off"}) {
+                        "tetgen-tests/meshlab/ascii-screwdriver.ply", "tetgen-tests/cgal/cubes.off",
+                        "tetgen-tests/cgal/step.off"}) {
     const fs::path p = kShared / f;
     if (fs::exists(p)) test::mesh_file(p);
   }

@@ -41,10 +41,11 @@ inline void mesh_file(const std::filesystem::path& p) {
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto& st = r.stats;
-  std::printf("%-40s %zu regions %zu vertices %zu tets; insert: check %.3f surface %.3f classify "
-              "%.3f fill %.3f total %.3f s; both fills + checks %.2f s\n",
-              p.filename().c_str(), r.regions.size(), st.vertices, st.tets, st.check_seconds,
-              st.surface_seconds, st.classify_seconds, st.fill_seconds, st.total_seconds, s);
+  std::printf(
+      "%-40s %zu regions %zu vertices %zu tets; insert: check %.3f surface %.3f classify "
+      "%.3f fill %.3f total %.3f s; both fills + checks %.2f s\n",
+      p.filename().c_str(), r.regions.size(), st.vertices, st.tets, st.check_seconds,
+      st.surface_seconds, st.classify_seconds, st.fill_seconds, st.total_seconds, s);
   std::fflush(stdout);
 }
 
