@@ -37,8 +37,12 @@ std::uint64_t edge_key(VertexId a, VertexId b) {
   if (a > b) std::swap(a, b);
   return (std::uint64_t(a) << 32) | b;
 }
-VertexId key_lo(std::uint64_t k) { return static_cast<VertexId>(k >> 32); }
-VertexId key_hi(std::uint64_t k) { return static_cast<VertexId>(k & 0xFFFFFFFFu); }
+VertexId key_lo(std::uint64_t k) {
+  return static_cast<VertexId>(k >> 32);
+}
+VertexId key_hi(std::uint64_t k) {
+  return static_cast<VertexId>(k & 0xFFFFFFFFu);
+}
 
 Key3 tri_key(VertexId a, VertexId b, VertexId c) {
   Key3 k{a, b, c};
@@ -80,9 +84,9 @@ struct Cavity {
   FaceId blocked = kNone;        ///< a surface face the cavity may not cross but would have to
   std::uint64_t encroached_segment = 0;  ///< a subsegment p encroaches (or would swallow)
   bool has_encroached_segment = false;
-  FaceId encroached_face = kNone;        ///< a boundary surface face p encroaches
+  FaceId encroached_face = kNone;  ///< a boundary surface face p encroaches
   const char* failure = nullptr;
-  double nearest = 0;            ///< distance from p to the nearest cavity vertex
+  double nearest = 0;  ///< distance from p to the nearest cavity vertex
 };
 
 /// A boundary face of a cavity at one of its edges, with the face's vertex off that edge.
@@ -168,8 +172,12 @@ class Refiner {
   /// Returns the tet reached, or kNone with *hit = the surface face that stopped it.
   TetId walk(TetId t, const double* p, const std::vector<std::uint32_t>& allowed,
              FaceId* hit) const;
+  /// The cavity of p from `start`. `forced` tets join it whatever their insphere test says:
+  /// the tets around a subsegment being split, the two tets of the subfacet holding a facet
+  /// point (a rounded split point can fall outside a huge circumsphere through the edge).
   void dig(const double* p, VertexId pid, TetId start, Kind kind,
-           const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg, Cavity& cav);
+           const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg, Cavity& cav,
+           const std::vector<TetId>& forced = {});
   VertexId commit(const double* p, Kind kind, const Cavity& cav, std::uint64_t split_seg,
                   double floor_h);
   void after_insert(VertexId p);
@@ -193,9 +201,9 @@ class Refiner {
   std::vector<std::uint8_t> tri_dead_;
   std::unordered_map<std::uint64_t, std::uint32_t> seg_index_;
   std::vector<std::uint8_t> seg_dead_;
-  std::vector<int> facet_marker_;        ///< marker per facet index
-  std::vector<double> h_;                ///< per vertex: inherited initial local spacing
-  std::vector<double> input_angle_;      ///< per vertex: smallest input angle (initial vertices)
+  std::vector<int> facet_marker_;    ///< marker per facet index
+  std::vector<double> h_;            ///< per vertex: inherited initial local spacing
+  std::vector<double> input_angle_;  ///< per vertex: smallest input angle (initial vertices)
   /// Small input angles (below kSmallAngle), for the reports: between two subsegments at a
   /// vertex (a == b) or between two facets along an edge (a, b).
   struct SmallAngle {
@@ -317,7 +325,8 @@ void Refiner::compute_input_angles() {
   std::unordered_map<std::uint64_t, std::vector<std::pair<std::uint32_t, VertexId>>> edges;
   for (std::uint32_t i = 0; i < r_.surface_facet.size(); ++i) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
-    for (int k = 0; k < 3; ++k) edges[edge_key(v[k], v[(k + 1) % 3])].push_back({i, v[(k + 2) % 3]});
+    for (int k = 0; k < 3; ++k)
+      edges[edge_key(v[k], v[(k + 1) % 3])].push_back({i, v[(k + 2) % 3]});
   }
   for (const auto& [key, list] : edges) {
     for (std::size_t i = 0; i < list.size(); ++i)
@@ -374,8 +383,7 @@ double Refiner::point_floor(std::initializer_list<VertexId> vs, std::int32_t reg
 
 double Refiner::tet_floor(TetId t) const {
   const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[t];
-  return point_floor({m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)},
-                     region);
+  return point_floor({m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}, region);
 }
 
 // --- location ----------------------------------------------------------------------------------
@@ -458,8 +466,7 @@ std::uint32_t Refiner::facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) 
   return kNone;
 }
 
-std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p,
-                                  std::uint64_t* crossed) const {
+std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64_t* crossed) const {
   *crossed = 0;
   const std::uint32_t* tv = &r_.surface_triangles[3 * std::size_t(ti)];
   const Vec3 n = geom::cross(geom::sub(pt(tv[1]), pt(tv[0])), geom::sub(pt(tv[2]), pt(tv[0])));
@@ -509,8 +516,8 @@ TetId Refiner::walk(TetId t, const double* p, const std::vector<std::uint32_t>& 
     for (int j = 0; j < 4 && next < 0; ++j) {
       const int f = (first + j) & 3;
       const auto& fv = kFaceVertex[f];
-      if (geom::orient3d(pt(m_.vertex(t, fv[0])), pt(m_.vertex(t, fv[1])),
-                         pt(m_.vertex(t, fv[2])), p) == Sign::Positive)
+      if (geom::orient3d(pt(m_.vertex(t, fv[0])), pt(m_.vertex(t, fv[1])), pt(m_.vertex(t, fv[2])),
+                         p) == Sign::Positive)
         next = f;
     }
     if (next < 0) return t;
@@ -532,10 +539,11 @@ TetId Refiner::walk(TetId t, const double* p, const std::vector<std::uint32_t>& 
 // --- cavity ------------------------------------------------------------------------------------
 
 void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
-                  const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg,
-                  Cavity& cav) {
+                  const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg, Cavity& cav,
+                  const std::vector<TetId>& forced) {
   cav = Cavity{};
-  if (!conflict(start, p, pid)) {
+  const bool start_forced = std::find(forced.begin(), forced.end(), start) != forced.end();
+  if (!start_forced && !conflict(start, p, pid)) {
     cav.failure = "the point is not in conflict with its own tet";
     return;
   }
@@ -544,6 +552,11 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
   };
   cav.tets.push_back(start);
   m_.tet_flags[start] |= kTetMarked;
+  for (TetId t : forced) {
+    if (m_.tet_flags[t] & kTetMarked) continue;
+    m_.tet_flags[t] |= kTetMarked;
+    cav.tets.push_back(t);
+  }
   for (std::size_t i = 0; i < cav.tets.size(); ++i) {
     const TetId t = cav.tets[i];
     for (int f = 0; f < 4; ++f) {
@@ -653,13 +666,25 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
   // the new tets on two boundary faces that share an edge, apex of one against the sphere of
   // the other (exact, SoS). A failure there means p encroaches that surface face.
   {
+    // Edges where the boundary may be open: the rim of the crossed faces with nothing behind
+    // them (the fan of p closes it there).
+    std::vector<std::uint64_t> fan_edges;
+    for (FaceId x : cav.crossed) {
+      if (m_.adjacent(x >> 2, x & 3) != kNone) continue;
+      const TetId t = x >> 2;
+      const auto& fv = kFaceVertex[x & 3];
+      const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
+      for (int k = 0; k < 3; ++k) fan_edges.push_back(edge_key(w[k], w[(k + 1) % 3]));
+    }
+    std::sort(fan_edges.begin(), fan_edges.end());
     std::vector<EdgeUse>& uses = scratch_uses_;
     uses.clear();
     for (FaceId b : cav.boundary) {
       const TetId t = b >> 2;
       const auto& fv = kFaceVertex[b & 3];
       const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
-      for (int k = 0; k < 3; ++k) uses.push_back({edge_key(w[k], w[(k + 1) % 3]), b, w[(k + 2) % 3]});
+      for (int k = 0; k < 3; ++k)
+        uses.push_back({edge_key(w[k], w[(k + 1) % 3]), b, w[(k + 2) % 3]});
     }
     std::sort(uses.begin(), uses.end());
     for (std::size_t i = 0; i < uses.size();) {
@@ -668,6 +693,10 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
       const std::size_t c = j - i;
       if (c > 2) {
         cav.failure = "the cavity boundary is not a manifold";
+        return;
+      }
+      if (c == 1 && !std::binary_search(fan_edges.begin(), fan_edges.end(), uses[i].key)) {
+        cav.failure = "the cavity boundary is not closed";
         return;
       }
       if (c == 2) {
@@ -822,9 +851,15 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav, std::uin
   }
   ++inserted_;
   switch (kind) {
-    case Kind::Volume: ++st_.volume_points; break;
-    case Kind::Facet: ++st_.facet_points; break;
-    case Kind::Segment: ++st_.segment_points; break;
+    case Kind::Volume:
+      ++st_.volume_points;
+      break;
+    case Kind::Facet:
+      ++st_.facet_points;
+      break;
+    case Kind::Segment:
+      ++st_.segment_points;
+      break;
   }
   return pid;
 }
@@ -899,8 +934,10 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   }
   // The facets around the subsegment: every surface face with both ends.
   std::vector<std::uint32_t> allowed;
+  std::vector<TetId> around{start};  // the tets around the subsegment
   {
-    std::vector<TetId> stack{start}, seen{start};
+    std::vector<TetId> stack{start};
+    std::vector<TetId>& seen = around;
     while (!stack.empty()) {
       const TetId t = stack.back();
       stack.pop_back();
@@ -927,7 +964,7 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   }
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
   Cavity cav;
-  dig(m.data(), pid, start, Kind::Segment, allowed, s, cav);
+  dig(m.data(), pid, start, Kind::Segment, allowed, s, cav, around);
   if (cav.failure) {
     if (cav.blocked != kNone && depth < 2) {
       const std::uint32_t ti = face_triangle(cav.blocked);
@@ -938,12 +975,17 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   }
   if (cav.nearest < std::max(floor, kTooClose * r_new)) {
     ++st_.rejected;
-    if (why) *why = "subsegment split point too close to a vertex";
+    if (why) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "subsegment (%u,%u) split point within %.3g of a vertex (size floor %.3g)", a,
+                    b, cav.nearest, floor);
+      *why = buf;
+    }
     return false;
   }
   const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[start];
-  const VertexId v = commit(m.data(), Kind::Segment, cav, s, point_floor({a, b}, region) / kFloorFraction);
-  (void)v;
+  commit(m.data(), Kind::Segment, cav, s, point_floor({a, b}, region) / kFloorFraction);
   push_encroachments_of_new_tets();
   return true;
 }
@@ -968,8 +1010,9 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   if (rad < floor) {
     if (why) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "subfacet (%u,%u,%u) of circumradius %.3g is at the size floor %.3g",
-                    a, b, c, rad, floor);
+      std::snprintf(buf, sizeof buf,
+                    "subfacet (%u,%u,%u) of circumradius %.3g is at the size floor %.3g", a, b, c,
+                    rad, floor);
       *why = buf;
     }
     return false;
@@ -989,15 +1032,20 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
     return false;
   }
   const std::vector<std::uint32_t> allowed{facet};
-  FaceId hit = kNone;
-  const TetId loc = walk(start, cc.data(), allowed, &hit);
-  if (loc == kNone) {
-    if (why) *why = "subfacet circumcentre not reached in the mesh";
-    return false;
+  std::vector<TetId> home_tets{start};
+  {
+    const std::uint32_t* hv = &r_.surface_triangles[3 * std::size_t(home)];
+    for (int f = 0; f < 4; ++f) {
+      const VertexId o = m_.vertex(start, f);
+      if (o == hv[0] || o == hv[1] || o == hv[2]) continue;
+      const FaceId adj = m_.adjacent(start, f);
+      if (adj != kNone) home_tets.push_back(adj >> 2);
+    }
   }
+  const TetId loc = start;
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
   Cavity cav;
-  dig(cc.data(), pid, loc, Kind::Facet, allowed, ~std::uint64_t{0}, cav);
+  dig(cc.data(), pid, loc, Kind::Facet, allowed, ~std::uint64_t{0}, cav, home_tets);
   if (cav.has_encroached_segment)
     return depth < 3 && split_segment(cav.encroached_segment, floor, depth + 1, why);
   if (cav.failure) {
@@ -1014,7 +1062,13 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   }
   if (cav.nearest < std::max(floor, kTooClose * rad)) {
     ++st_.rejected;
-    if (why) *why = "subfacet split point too close to a vertex";
+    if (why) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "subfacet (%u,%u,%u) split point within %.3g of a vertex (size floor %.3g)", a,
+                    b, c, cav.nearest, floor);
+      *why = buf;
+    }
     return false;
   }
   const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[loc];
@@ -1025,8 +1079,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
 }
 
 bool Refiner::split_tet(TetId t, std::string* why) {
-  const VertexId a = m_.vertex(t, 0), b = m_.vertex(t, 1), c = m_.vertex(t, 2),
-                 d = m_.vertex(t, 3);
+  const VertexId a = m_.vertex(t, 0), b = m_.vertex(t, 1), c = m_.vertex(t, 2), d = m_.vertex(t, 3);
   const geom::Sphere s = geom::tet_circumsphere(pt(a), pt(b), pt(c), pt(d));
   const double floor = tet_floor(t);
   if (!std::isfinite(s.radius)) {
@@ -1201,15 +1254,14 @@ void Refiner::finish() {
     std::array<VertexId, 4> q = rb.vertices;
     std::sort(q.begin(), q.end());
     auto it = reasons_.find(q);
-    std::string why = it != reasons_.end()      ? it->second
+    std::string why = it != reasons_.end()        ? it->second
                       : st_.steiner_limit_reached ? std::string("Steiner point limit reached")
                                                   : std::string("left after its split");
-    const Vec3 cen = geom::scale(
-        geom::add(geom::add(Vec3{pt(q[0])[0], pt(q[0])[1], pt(q[0])[2]},
-                            Vec3{pt(q[1])[0], pt(q[1])[1], pt(q[1])[2]}),
-                  geom::add(Vec3{pt(q[2])[0], pt(q[2])[1], pt(q[2])[2]},
-                            Vec3{pt(q[3])[0], pt(q[3])[1], pt(q[3])[2]})),
-        0.25);
+    const Vec3 cen = geom::scale(geom::add(geom::add(Vec3{pt(q[0])[0], pt(q[0])[1], pt(q[0])[2]},
+                                                     Vec3{pt(q[1])[0], pt(q[1])[1], pt(q[1])[2]}),
+                                           geom::add(Vec3{pt(q[2])[0], pt(q[2])[1], pt(q[2])[2]},
+                                                     Vec3{pt(q[3])[0], pt(q[3])[1], pt(q[3])[2]})),
+                                 0.25);
     rb.reason = why + angle_note(cen.data());
     st_.remaining.push_back(std::move(rb));
   }
@@ -1247,9 +1299,9 @@ void Refiner::finish() {
     g.volume = 0;
   }
   for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
-    const auto it = std::lower_bound(
-        r_.regions.begin(), r_.regions.end(), m_.tet_region[t],
-        [](const RegionSummary& g, std::int32_t id) { return g.id < id; });
+    const auto it =
+        std::lower_bound(r_.regions.begin(), r_.regions.end(), m_.tet_region[t],
+                         [](const RegionSummary& g, std::int32_t id) { return g.id < id; });
     if (it == r_.regions.end() || it->id != m_.tet_region[t]) continue;
     ++it->tets;
     it->volume += geom::tet_signed_volume(pt(m_.vertex(t, 0)), pt(m_.vertex(t, 1)),

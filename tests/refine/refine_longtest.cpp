@@ -29,18 +29,29 @@ Plc unit_cube() {
   return plc;
 }
 
-void refine_and_check(const Plc& plc, const RefineOptions& o, const std::string& what) {
+void refine_and_check(const Plc& plc, const RefineOptions& o, const std::string& what,
+                      bool expect_all_good = true) {
   MeshResult r = mesh(plc);
+  const bool input_ok = check_mesh_conformity(r, plc).ok();
+  if (!input_ok) std::printf("[refine] %s: the input mesh fails the checker\n", what.c_str());
   const auto t0 = std::chrono::steady_clock::now();
   const RefineStats st = refine(r, o);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("[refine] %s: tets %zu -> %zu (vol %zu, facet %zu, seg %zu points), remaining %zu, "
-              "%.2f s (%.0f tets/s)\n",
-              what.c_str(), st.tets_before, st.tets_after, st.volume_points, st.facet_points,
-              st.segment_points, st.remaining_bad, secs, st.tets_after / secs);
-  EXPECT_EQ(st.remaining_bad, 0u) << what;
+  std::printf(
+      "[refine] %s: tets %zu -> %zu (vol %zu, facet %zu, seg %zu points), remaining %zu, "
+      "%.2f s (%.0f tets/s)\n",
+      what.c_str(), st.tets_before, st.tets_after, st.volume_points, st.facet_points,
+      st.segment_points, st.remaining_bad, secs, st.tets_after / secs);
+  if (expect_all_good) {
+    EXPECT_EQ(st.remaining_bad, 0u) << what;
+  }
+  for (std::size_t i = 0; i < st.remaining.size() && i < 2; ++i)
+    std::printf("[refine]   remaining: ratio %.2f: %s\n", st.remaining[i].radius_edge,
+                st.remaining[i].reason.c_str());
   const CheckResult c = check_mesh_conformity(r, plc);
-  EXPECT_TRUE(c.ok()) << what << ":\n" << c.message();
+  if (input_ok) {
+    EXPECT_TRUE(c.ok()) << what << ":\n" << c.message();
+  }
   const TetMesh& m = r.mesh;
   std::size_t over = 0;
   for (TetId t = 0; t < m.num_tet_slots(); ++t) {
@@ -65,6 +76,32 @@ TEST(RefineLong, ExampleRegionsTight) {
   RefineOptions o;
   o.radius_edge_bound = 1.2;
   refine_and_check(io::read_plc(path), o, "example.poly q1.2 with region bounds");
+}
+
+/// Surface inputs of the shared data (CAD parts, scans): mesh, refine at TetGen's default and
+/// tighter bounds, check. Inputs mesh() rejects are skipped.
+TEST(RefineLong, SharedSurfaces) {
+  const std::string base = std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/";
+  for (const char* rel : {"cgal/cubes.off", "cgal/step.off", "cgal/u_arch.off", "cgal/am.off",
+                          "meshlab/casting.off", "testingdrafts/stanfordbunny.smesh"}) {
+    const std::string path = base + rel;
+    const char* only = std::getenv("REFINE_INPUT");  // run one input when set
+    if (only && std::string(only) != rel) continue;
+    if (!std::filesystem::exists(path)) continue;
+    Plc plc;
+    try {
+      plc = io::read_plc(path);
+      (void)mesh(plc);
+    } catch (const std::exception& e) {
+      std::printf("[refine] %s skipped: %s\n", rel, e.what());
+      continue;
+    }
+    for (double q : {2.0, 1.414}) {
+      RefineOptions o;
+      o.radius_edge_bound = q;
+      refine_and_check(plc, o, std::string(rel) + " q" + std::to_string(q), false);
+    }
+  }
 }
 
 }  // namespace

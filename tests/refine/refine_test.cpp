@@ -1,6 +1,8 @@
 // refine() end to end: PLCs meshed by mesh(), refined, then checked by the conformity checker
 // and by an independent recount of the bounds (every tet meets them except the reported ones).
 
+#include "delmesh/refine/refine.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -13,7 +15,6 @@
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/io/read_plc.hpp"
 #include "delmesh/mesh/check.hpp"
-#include "delmesh/refine/refine.hpp"
 #include "delmesh/volume/check_mesh.hpp"
 #include "delmesh/volume/mesh.hpp"
 
@@ -99,8 +100,8 @@ Outcome run(const Plc& plc, const RefineOptions& o, const std::string& what) {
   for (TetId t = 0; t < m.num_tet_slots(); ++t) {
     const double *a = m.point(m.vertex(t, 0)), *b = m.point(m.vertex(t, 1)),
                  *cc = m.point(m.vertex(t, 2)), *d = m.point(m.vertex(t, 3));
-    bool bad = o.radius_edge_bound > 0 &&
-               geom::tet_radius_edge_ratio(a, b, cc, d) > o.radius_edge_bound;
+    bool bad =
+        o.radius_edge_bound > 0 && geom::tet_radius_edge_ratio(a, b, cc, d) > o.radius_edge_bound;
     const double mv = max_volume_for(out.mesh, o, m.tet_region[t]);
     if (mv > 0 && geom::tet_signed_volume(a, b, cc, d) > mv) bad = true;
     if (bad) ++out.recount;
@@ -112,11 +113,12 @@ Outcome run(const Plc& plc, const RefineOptions& o, const std::string& what) {
   for (std::size_t i = 0; i < region_volume.size(); ++i)
     EXPECT_NEAR(out.mesh.regions[i].volume, region_volume[i], 1e-9 * (1 + region_volume[i]))
         << what << " region " << out.mesh.regions[i].id;
-  std::printf("[refine] %-28s q=%.3f V=%g: tets %zu -> %zu, points vol %zu facet %zu seg %zu, "
-              "rejected %zu, remaining %zu, %.3f s\n",
-              what.c_str(), o.radius_edge_bound, o.max_volume, before, out.stats.tets_after,
-              out.stats.volume_points, out.stats.facet_points, out.stats.segment_points,
-              out.stats.rejected, out.stats.remaining_bad, secs);
+  std::printf(
+      "[refine] %-28s q=%.3f V=%g: tets %zu -> %zu, points vol %zu facet %zu seg %zu, "
+      "rejected %zu, remaining %zu, %.3f s\n",
+      what.c_str(), o.radius_edge_bound, o.max_volume, before, out.stats.tets_after,
+      out.stats.volume_points, out.stats.facet_points, out.stats.segment_points, out.stats.rejected,
+      out.stats.remaining_bad, secs);
   for (std::size_t i = 0; i < out.stats.remaining.size() && i < 1; ++i)
     std::printf("[refine]   remaining: ratio %.2f: %s\n", out.stats.remaining[i].radius_edge,
                 out.stats.remaining[i].reason.c_str());
