@@ -331,6 +331,28 @@ TEST(VolumeCheck, RejectsAWrongRegionOrAMissingTet) {
   const CheckResult c = check_mesh_conformity(bad, s.plc);
   EXPECT_FALSE(c.ok());
   EXPECT_NE(c.message().find("interface:"), std::string::npos) << c.message();
+  // The last tet removed: its neighbours' faces open off the surface, and volume is lost.
+  MeshResult bad3 = r;
+  {
+    TetMesh& m = bad3.mesh;
+    const TetId last = static_cast<TetId>(m.num_tet_slots() - 1);
+    for (int f = 0; f < 4; ++f) {
+      const FaceId n = m.adjacent(last, f);
+      if (n != kNone) m.tet_adjacent[n] = kNone;
+    }
+    m.tet_vertices.resize(4 * std::size_t(last));
+    m.tet_adjacent.resize(4 * std::size_t(last));
+    m.tet_flags.resize(last);
+    m.tet_region.resize(last);
+    bad3.face_marker.resize(4 * std::size_t(last));
+    for (TetId& h : m.vertex_tet)
+      if (h == last) h = kNone;
+    for (TetId t = 0; t < last; ++t)
+      for (int i = 0; i < 4; ++i) m.vertex_tet[m.vertex(t, i)] = t;
+  }
+  const CheckResult c3 = check_mesh_conformity(bad3, s.plc);
+  EXPECT_FALSE(c3.ok());
+  EXPECT_NE(c3.message().find("region volume:"), std::string::npos) << c3.message();
   // A surface triangle's facet changed: coverage fails.
   MeshResult bad2 = r;
   std::swap(bad2.surface_facet[0], bad2.surface_facet[1]);
