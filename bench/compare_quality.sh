@@ -176,7 +176,7 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 f = lambda x, p: "inf" if x is None else ("%.*f" % (p, x))
 below = dict(zip(r["low_angle_thresholds"], r["num_min_dihedral_below"]))
-print(r["num_tets"], f(r["min_dihedral"], 2), f(r["min_dihedral_p1"], 2), below[10], f(r["max_radius_edge"], 3))
+print(r["num_tets"], f(r["min_dihedral"], 2), f(r["min_dihedral_p1"], 2), below[10], ("inf" if r["max_radius_edge"] is None else "%.4g" % r["max_radius_edge"]))
 ' "$work/q.json"
 }
 
