@@ -214,6 +214,7 @@ class Conformer {
   std::size_t steiner_ = 0;
   std::size_t iterations_ = 0;
   std::size_t checked_points_ = 0;  ///< points that existed at the last local test
+  std::vector<u32> new_cell_start_, new_cell_points_;  ///< grid of the points added since
 };
 
 // --- setup ------------------------------------------------------------------------------------
@@ -1254,6 +1255,32 @@ void Conformer::local_pass() {
         new_hi[k] = std::max(new_hi[k], xyz_[3 * i + k]);
       }
     }
+    // The new points in a small uniform grid over their box, so that a patch looks only at
+    // the cells its reach box meets (patches x new points would dominate on large inputs).
+    constexpr int kCells = 16;
+    double cell_size[3];
+    for (int k = 0; k < 3; ++k) {
+      cell_size[k] = np > checked_points_ ? (new_hi[k] - new_lo[k]) / kCells : 0.0;
+      if (!(cell_size[k] > 0)) cell_size[k] = 1.0;
+    }
+    auto cell_of = [&](double x, int k) {
+      const double c = std::floor((x - new_lo[k]) / cell_size[k]);
+      return static_cast<int>(std::clamp(c, 0.0, double(kCells - 1)));
+    };
+    new_cell_start_.assign(kCells * kCells * kCells + 1, 0);
+    new_cell_points_.resize(np - checked_points_);
+    if (few_new) {
+      auto cell_index = [&](std::size_t i) {
+        const double* x = &xyz_[3 * i];
+        return (cell_of(x[0], 0) * kCells + cell_of(x[1], 1)) * kCells + cell_of(x[2], 2);
+      };
+      for (std::size_t i = checked_points_; i < np; ++i) ++new_cell_start_[cell_index(i) + 1];
+      for (std::size_t c = 0; c + 1 < new_cell_start_.size(); ++c)
+        new_cell_start_[c + 1] += new_cell_start_[c];
+      std::vector<u32> fill(new_cell_start_.begin(), new_cell_start_.end() - 1);
+      for (std::size_t i = checked_points_; i < np; ++i)
+        new_cell_points_[fill[cell_index(i)]++] = u32(i);
+    }
     for (u32 pid = 0; pid < patches_.size(); ++pid) {
       Patch& p = patches_[pid];
       if (p.checked && few_new) {
@@ -1263,10 +1290,23 @@ void Conformer::local_pass() {
           overlap = overlap && new_lo[k] <= p.reach_hi[k] && new_hi[k] >= p.reach_lo[k];
         }
         if (!overlap) continue;
-        for (std::size_t i = checked_points_; i < np && !near; ++i) {
-          const double* x = &xyz_[3 * i];
-          near = x[0] >= p.reach_lo[0] && x[0] <= p.reach_hi[0] && x[1] >= p.reach_lo[1] &&
-                 x[1] <= p.reach_hi[1] && x[2] >= p.reach_lo[2] && x[2] <= p.reach_hi[2];
+        int c0[3], c1[3];
+        for (int k = 0; k < 3; ++k) {
+          c0[k] = cell_of(std::max(p.reach_lo[k], new_lo[k]), k);
+          c1[k] = cell_of(std::min(p.reach_hi[k], new_hi[k]), k);
+        }
+        for (int cx = c0[0]; cx <= c1[0] && !near; ++cx) {
+          for (int cy = c0[1]; cy <= c1[1] && !near; ++cy) {
+            for (int cz = c0[2]; cz <= c1[2] && !near; ++cz) {
+              const int c = (cx * kCells + cy) * kCells + cz;
+              for (u32 j = new_cell_start_[c]; j < new_cell_start_[c + 1] && !near; ++j) {
+                const double* x = &xyz_[3 * std::size_t(new_cell_points_[j])];
+                near = x[0] >= p.reach_lo[0] && x[0] <= p.reach_hi[0] &&
+                       x[1] >= p.reach_lo[1] && x[1] <= p.reach_hi[1] &&
+                       x[2] >= p.reach_lo[2] && x[2] <= p.reach_hi[2];
+              }
+            }
+          }
         }
         if (!near) continue;
       }
