@@ -70,6 +70,8 @@ constexpr double kFloorFraction = 1.0 / 32;
 constexpr double kTooClose = 1e-3;
 /// Input angles (degrees) below which a vertex counts as a small-angle apex in reports.
 constexpr double kSmallAngle = 60.0;
+/// Times a blocked split is queued again behind the subfacet that blocks it.
+constexpr int kMaxDeferrals = 1;
 /// Remaining bad tets listed with their reasons.
 constexpr std::size_t kMaxListed = 200;
 
@@ -101,6 +103,7 @@ struct QueueItem {
   double priority;
   TetId tet;
   std::array<VertexId, 4> v;
+  int retries = 0;  ///< times re-queued after its split was deferred
   bool operator<(const QueueItem& o) const { return priority < o.priority; }
 };
 
@@ -215,8 +218,24 @@ class Refiner {
   std::size_t initial_vertices_ = 0;
 
   std::priority_queue<QueueItem> tets_;
-  std::vector<std::pair<std::uint64_t, VertexId>> seg_queue_;
-  std::vector<std::uint32_t> tri_queue_;
+  /// Encroached subsegments (with the encroaching vertex) and subfacets. `level` counts
+  /// deferrals: a split blocked by another subfacet queues that one first and itself again,
+  /// one level up, at most kMaxDeferrals times, so blocked chains resolve without cycling.
+  struct SegItem {
+    std::uint64_t key;
+    VertexId v;
+    int level;
+  };
+  struct TriItem {
+    std::uint32_t ti;
+    int level;
+  };
+  std::vector<SegItem> seg_queue_;
+  std::vector<TriItem> tri_queue_;
+  int level_ = 0;  ///< level of the queue item being served
+  void defer_facet(std::uint32_t ti) {
+    if (ti != kNone && level_ < kMaxDeferrals) tri_queue_.push_back({ti, level_ + 1});
+  }
   std::vector<TetId> new_tets_;
   // Scratch buffers of dig(), kept to avoid reallocating per insertion.
   std::vector<std::uint64_t> scratch_edges_;
@@ -882,7 +901,7 @@ void Refiner::push_encroachments_of_new_tets() {
       for (int i = 0; i < 4; ++i) {
         if (i == ed[0] || i == ed[1]) continue;
         if (seg_encroached_by(k, pt(m_.vertex(t, i)))) {
-          seg_queue_.push_back({k, m_.vertex(t, i)});
+          seg_queue_.push_back({k, m_.vertex(t, i), 0});
           break;
         }
       }
@@ -892,7 +911,7 @@ void Refiner::push_encroachments_of_new_tets() {
       if (!is_surface(fid)) continue;
       const std::uint32_t ti = face_triangle(fid);
       if (ti == kNone) continue;
-      if (tri_encroached_by(ti, pt(m_.vertex(t, f)))) tri_queue_.push_back(ti);
+      if (tri_encroached_by(ti, pt(m_.vertex(t, f)))) tri_queue_.push_back({ti, 0});
     }
   }
 }
@@ -966,9 +985,11 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   Cavity cav;
   dig(m.data(), pid, start, Kind::Segment, allowed, s, cav, around);
   if (cav.failure) {
-    if (cav.blocked != kNone && depth < 2) {
+    if (cav.blocked != kNone) {
       const std::uint32_t ti = face_triangle(cav.blocked);
-      if (ti != kNone && split_facet(ti, floor, depth + 1, why)) return true;
+      if (depth < 2 && ti != kNone && split_facet(ti, floor, depth + 1, why)) return true;
+      if (level_ < kMaxDeferrals) seg_queue_.push_back({s, a, level_ + 1});
+      defer_facet(ti);
     }
     if (why && why->empty()) *why = std::string("subsegment split rejected: ") + cav.failure;
     return false;
@@ -1049,9 +1070,14 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   if (cav.has_encroached_segment)
     return depth < 3 && split_segment(cav.encroached_segment, floor, depth + 1, why);
   if (cav.failure) {
-    if (cav.blocked != kNone && depth < 2) {
+    if (cav.blocked != kNone) {
       const std::uint32_t tj = face_triangle(cav.blocked);
-      if (tj != kNone && tj != ti && split_facet(tj, floor, depth + 1, why)) return true;
+      if (depth < 2 && tj != kNone && tj != ti && split_facet(tj, floor, depth + 1, why))
+        return true;
+      if (tj != ti) {
+        defer_facet(ti);
+        defer_facet(tj);
+      }
     }
     if (why && why->empty()) *why = std::string("subfacet split rejected: ") + cav.failure;
     return false;
@@ -1200,18 +1226,22 @@ void Refiner::run() {
       opt_.progress(inserted_, tets_.size());
     }
     if (!seg_queue_.empty()) {
-      const auto [s, v] = seg_queue_.back();
+      const SegItem it = seg_queue_.back();
       seg_queue_.pop_back();
-      if (!seg_index_.count(s)) continue;
-      split_segment(s, point_floor({key_lo(s), key_hi(s), v}, 0), 0, nullptr);
+      if (!seg_index_.count(it.key)) continue;
+      level_ = it.level;
+      split_segment(it.key, point_floor({key_lo(it.key), key_hi(it.key), it.v}, 0), 0, nullptr);
+      level_ = 0;
       continue;
     }
     if (!tri_queue_.empty()) {
-      const std::uint32_t ti = tri_queue_.back();
+      const TriItem it = tri_queue_.back();
       tri_queue_.pop_back();
-      if (tri_dead_[ti]) continue;
-      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
-      split_facet(ti, point_floor({v[0], v[1], v[2]}, 0), 0, nullptr);
+      if (tri_dead_[it.ti]) continue;
+      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(it.ti)];
+      level_ = it.level;
+      split_facet(it.ti, point_floor({v[0], v[1], v[2]}, 0), 0, nullptr);
+      level_ = 0;
       continue;
     }
     if (tets_.empty()) break;
@@ -1223,12 +1253,17 @@ void Refiner::run() {
     for (int i = 0; i < 4; ++i) same &= m_.vertex(t, i) == item.v[i];
     if (!same) continue;
     std::string why;
+    const std::size_t queued = seg_queue_.size() + tri_queue_.size();
     if (split_tet(t, &why)) {
       if (!m_.is_deleted(t)) {
         bool still = true;
         for (int i = 0; i < 4; ++i) still &= m_.vertex(t, i) == item.v[i];
         if (still) push_tet(t);
       }
+    } else if (seg_queue_.size() + tri_queue_.size() > queued && item.retries < kMaxDeferrals) {
+      QueueItem again = item;  // its split waits for the subfacets queued in front of it
+      ++again.retries;
+      tets_.push(again);
     } else {
       std::array<VertexId, 4> q = item.v;
       std::sort(q.begin(), q.end());
