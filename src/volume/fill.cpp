@@ -8,6 +8,7 @@
 #include <string>
 
 #include "delmesh/front/advance_front.hpp"
+#include "delmesh/front/regrid.hpp"
 #include "delmesh/geom/measures.hpp"
 #include "volume/volume_detail.hpp"
 
@@ -252,11 +253,27 @@ void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSu
   res.input_vertex.assign(maps.caller_point.size(), kNone);
   for (std::size_t i = 0; i < maps.caller_point.size(); ++i)
     res.input_vertex[i] = new_id[maps.caller_point[i]];
-  res.extra_vertex.assign(s.num_extra_points, kNone);
+  res.extra_vertex.assign(s.extra_vertex.size(), kNone);
   std::size_t extra_used = 0;
-  for (std::size_t e = 0; e < s.num_extra_points; ++e) {
-    res.extra_vertex[e] = new_id[s.num_input_points + e];
+  for (std::size_t e = 0; e < s.extra_vertex.size(); ++e) {
+    res.extra_vertex[e] = new_id[s.extra_vertex[e]];
     extra_used += res.extra_vertex[e] != kNone;
+  }
+  // Feature subsegments that are edges of the mesh (the conforming surface makes every one an
+  // edge of the tetrahedralization; those outside the regions are dropped with their tets).
+  res.segments.clear();
+  for (std::size_t i = 0; 2 * i < s.segments.size(); ++i) {
+    VertexId a = new_id[s.segments[2 * i]], b = new_id[s.segments[2 * i + 1]];
+    if (a == kNone || b == kNone) continue;
+    bool edge = false;
+    for (const TetId t : vertex_star(m, a)) {
+      const VertexId* tv = &m.tet_vertices[4 * std::size_t(t)];
+      edge = edge || tv[0] == b || tv[1] == b || tv[2] == b || tv[3] == b;
+    }
+    if (!edge) continue;
+    if (a > b) std::swap(a, b);
+    res.segments.push_back(a);
+    res.segments.push_back(b);
   }
 
   std::map<int, RegionSummary> regions;
@@ -279,7 +296,7 @@ void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSu
   for (auto& [id, r] : regions)
     if (r.tets > 0) res.regions.push_back(r);
 
-  res.stats.extra_points = s.num_extra_points;
+  res.stats.extra_points = s.extra_vertex.size();
   res.stats.extra_points_used = extra_used;
   res.stats.segment_steiner = s.stats.segment_splits;
   res.stats.facet_steiner = s.stats.facet_splits;

@@ -62,6 +62,24 @@ TEST(VolumeMesh, OneBox) {
   EXPECT_EQ(r.stats.tets, r.mesh.num_tet_slots());
   EXPECT_EQ(r.stats.vertices, r.mesh.num_vertices());
   EXPECT_TRUE(r.warnings.empty());
+  // The feature subsegments cover the box's 12 edges (no Steiner points on this box), each a
+  // mesh edge with its smaller end first.
+  ASSERT_EQ(r.segments.size(), 24u);
+  for (std::size_t i = 0; i < r.segments.size(); i += 2) {
+    const VertexId a = r.segments[i], b = r.segments[i + 1];
+    ASSERT_LT(a, b);
+    int axes_differing = 0;
+    for (int k = 0; k < 3; ++k) axes_differing += r.mesh.point(a)[k] != r.mesh.point(b)[k];
+    EXPECT_EQ(axes_differing, 1) << "segment " << a << "-" << b << " is not a box edge";
+    bool edge = false;
+    for (std::size_t t = 0; t < r.mesh.num_tet_slots(); ++t) {
+      int hits = 0;
+      for (int j = 0; j < 4; ++j) hits += r.mesh.tet_vertices[4 * t + j] == a ||
+                                          r.mesh.tet_vertices[4 * t + j] == b;
+      edge = edge || hits == 2;
+    }
+    EXPECT_TRUE(edge) << "segment " << a << "-" << b << " is not a mesh edge";
+  }
 }
 
 TEST(VolumeMesh, TwoBoxesWithSeeds) {
