@@ -99,6 +99,16 @@ struct EdgeUse {
   bool operator<(const EdgeUse& o) const { return key < o.key; }
 };
 
+/// Clears kTetMarked on the tets of a search when it goes out of scope (searches around an edge
+/// mark the tets they visit instead of looking them up).
+struct MarkGuard {
+  TetMesh& mesh;
+  const std::vector<TetId>& tets;
+  ~MarkGuard() {
+    for (TetId t : tets) mesh.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
+  }
+};
+
 struct QueueItem {
   double priority;
   TetId tet;
@@ -411,6 +421,8 @@ TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
   TetId start = m_.vertex_tet[a];
   if (start == kNone || m_.is_deleted(start)) return kNone;
   std::vector<TetId> stack{start}, seen{start};
+  m_.tet_flags[start] |= kTetMarked;
+  const MarkGuard guard{m_, seen};
   while (!stack.empty()) {
     const TetId t = stack.back();
     stack.pop_back();
@@ -425,7 +437,8 @@ TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
       const FaceId adj = m_.adjacent(t, f);
       if (adj == kNone) continue;
       const TetId n = adj >> 2;
-      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      if (m_.tet_flags[n] & kTetMarked) continue;
+      m_.tet_flags[n] |= kTetMarked;
       seen.push_back(n);
       stack.push_back(n);
     }
@@ -439,6 +452,8 @@ TetId Refiner::find_triangle_tet(std::uint32_t ti) const {
   const TetId t0 = find_edge_tet(a, b);
   if (t0 == kNone) return kNone;
   std::vector<TetId> stack{t0}, seen{t0};
+  m_.tet_flags[t0] |= kTetMarked;
+  const MarkGuard guard{m_, seen};
   while (!stack.empty()) {
     const TetId t = stack.back();
     stack.pop_back();
@@ -450,7 +465,8 @@ TetId Refiner::find_triangle_tet(std::uint32_t ti) const {
       const FaceId adj = m_.adjacent(t, f);
       if (adj == kNone) continue;
       const TetId n = adj >> 2;
-      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      if (m_.tet_flags[n] & kTetMarked) continue;
+      m_.tet_flags[n] |= kTetMarked;
       seen.push_back(n);
       stack.push_back(n);
     }
@@ -463,6 +479,8 @@ std::uint32_t Refiner::facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) 
   const TetId t0 = find_edge_tet(u, v);
   if (t0 == kNone) return kNone;
   std::vector<TetId> stack{t0}, seen{t0};
+  m_.tet_flags[t0] |= kTetMarked;
+  const MarkGuard guard{m_, seen};
   while (!stack.empty()) {
     const TetId t = stack.back();
     stack.pop_back();
@@ -477,7 +495,8 @@ std::uint32_t Refiner::facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) 
       const FaceId adj = m_.adjacent(t, f);
       if (adj == kNone) continue;
       const TetId n = adj >> 2;
-      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      if (m_.tet_flags[n] & kTetMarked) continue;
+      m_.tet_flags[n] |= kTetMarked;
       seen.push_back(n);
       stack.push_back(n);
     }
@@ -586,12 +605,18 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
       if (m_.tet_flags[n] & kTetMarked) continue;
       if (!conflict(n, p, pid)) continue;
       if (is_surface(fid) && !is_allowed(face_facet(fid))) {
-        if (cav.blocked == kNone) cav.blocked = fid;
-        continue;
+        cav.blocked = fid;  // no need to dig further: the point is not inserted
+        break;
       }
       m_.tet_flags[n] |= kTetMarked;
       cav.tets.push_back(n);
     }
+    if (cav.blocked != kNone) break;
+  }
+  if (cav.blocked != kNone) {
+    for (TetId t : cav.tets) m_.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
+    cav.failure = "the cavity would cross a surface face";
+    return;
   }
   // Classify the faces of the cavity tets: boundary, crossed (a surface face of an allowed
   // facet with the cavity on both sides, or on the outer boundary), interior.
@@ -957,6 +982,8 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   {
     std::vector<TetId> stack{start};
     std::vector<TetId>& seen = around;
+    m_.tet_flags[start] |= kTetMarked;
+    const MarkGuard guard{m_, seen};
     while (!stack.empty()) {
       const TetId t = stack.back();
       stack.pop_back();
@@ -975,7 +1002,8 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
         const FaceId adj = m_.adjacent(t, f);
         if (adj == kNone) continue;
         const TetId n = adj >> 2;
-        if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+        if (m_.tet_flags[n] & kTetMarked) continue;
+        m_.tet_flags[n] |= kTetMarked;
         seen.push_back(n);
         stack.push_back(n);
       }
