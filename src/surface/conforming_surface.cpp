@@ -214,6 +214,7 @@ class Conformer {
   std::size_t steiner_ = 0;
   std::size_t iterations_ = 0;
   std::size_t checked_points_ = 0;  ///< points that existed at the last local test
+  std::size_t steiner_limit_ = 0;   ///< max_steiner_points, or the automatic limit
   std::vector<u32> new_cell_start_, new_cell_points_;  ///< grid of the points added since
 };
 
@@ -852,10 +853,18 @@ u32 Conformer::add_point(const double* p, SurfacePointKind kind) {
 }
 
 void Conformer::check_limit() {
-  if (steiner_ > opt_.max_steiner_points) {
-    throw ConformingError("conforming_surface: more than " +
-                          std::to_string(opt_.max_steiner_points) + " Steiner points; " +
-                          concentration());
+  if (steiner_limit_ == 0) {
+    // Automatic: generous for real inputs (they need a fraction of their size), yet reached in
+    // seconds where splitting cannot end (surfaces closer than rounding, folds at tiny angles).
+    steiner_limit_ = opt_.max_steiner_points != 0
+                         ? opt_.max_steiner_points
+                         : std::max<std::size_t>(20000, 20 * (plc_.num_points() + plc_.num_facets()));
+  }
+  if (steiner_ > steiner_limit_) {
+    throw ConformingError("conforming_surface: more than " + std::to_string(steiner_limit_) +
+                          " Steiner points; " + concentration() +
+                          "; splitting that does not end means surfaces that nearly touch or "
+                          "meet at a tiny angle there");
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -133,6 +134,34 @@ TEST(VolumeMeshData, ThingiHolesAndSelfIntersecting) {
   for (const char* cls : {"holes", "self_intersecting"}) {
     for (const auto& p : files_in(root / cls, ".stl")) test::mesh_file(p);
   }
+}
+
+}  // namespace
+}  // namespace delmesh
+
+namespace delmesh {
+namespace {
+
+// Two parts of this Thingi10K model lie 1e-16 apart (one face at x = 0, the other at x =
+// 1.1e-16): the conforming surface cannot separate them in finitely many splits. The automatic
+// Steiner limit must stop it quickly with a message naming the place, not run for hours.
+TEST(VolumeMeshData, NearlyTouchingPartsStopAtTheSteinerLimit) {
+  const fs::path p = kShared / "thingi10k-small/multiple_components/44901.stl";
+  if (!fs::exists(p)) GTEST_SKIP() << "shared data file absent: " << p;
+  const Plc plc = io::read_plc(p.string());
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    (void)mesh(plc);
+    FAIL() << "expected MeshError(Surface)";
+  } catch (const MeshError& e) {
+    EXPECT_EQ(e.kind(), MeshError::Kind::Surface);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Steiner points"), std::string::npos) << what;
+    EXPECT_NE(what.find("facet 9"), std::string::npos) << what;
+  }
+  const double secs =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(secs, 120.0);  // about 1.2 s in Release; generous for sanitizer builds
 }
 
 }  // namespace

@@ -55,8 +55,10 @@ struct ConformingOptions {
   /// Facets meeting within this angle (degrees) of flat may share flippable edges. 0: only
   /// exactly coplanar facets with equal markers.
   double feature_angle_degrees = 0;
-  /// Safety limit on the number of Steiner points; ConformingError when exceeded.
-  std::size_t max_steiner_points = 5'000'000;
+  /// Safety limit on the number of surface Steiner points (ConformingError when exceeded);
+  /// 0: automatic, max(20000, 20 x (points + facets)), enough for real inputs and reached
+  /// within seconds where splitting cannot end (surfaces closer than rounding).
+  std::size_t max_steiner_points = 0;
   /// Called now and then: (stage, done, total). Stages: "triangulate", "conform".
   std::function<void(const char*, std::size_t, std::size_t)> progress;
 };

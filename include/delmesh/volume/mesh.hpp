@@ -56,8 +56,10 @@ struct MeshOptions {
   double feature_angle_degrees = 0;
   /// Options of the input check (planarity tolerance, ...).
   PlcCheckOptions plc_check;
-  /// Safety limit on surface Steiner points.
-  std::size_t max_steiner_points = 5'000'000;
+  /// Safety limit on the number of surface Steiner points (ConformingError when exceeded);
+  /// 0: automatic, max(20000, 20 x (points + facets)), enough for real inputs and reached
+  /// within seconds where splitting cannot end (surfaces closer than rounding).
+  std::size_t max_steiner_points = 0;
   /// Called at the start of each stage and now and then inside long ones: (stage, done,
   /// total); total 0 when unknown.
   std::function<void(const char*, std::size_t, std::size_t)> progress;

@@ -23,6 +23,7 @@ struct MeshCommand {
   std::vector<std::string> outputs;       ///< mesh files (.vtu, .msh, .mesh, .node/.ele/.face)
   std::string fill = "insert";            ///< "insert" or "front"
   double feature_angle = 0;               ///< MeshOptions::feature_angle_degrees
+  std::size_t max_steiner = 0;            ///< MeshOptions::max_steiner_points (0: automatic)
   std::vector<std::string> extra;         ///< TetGen .node files of extra points (-i)
   bool json = false;                      ///< one JSON object instead of text
   bool check = false;                     ///< run check_mesh_conformity on the result

@@ -85,6 +85,9 @@ int main(int argc, char** argv) {
                    "facets within DEG degrees of flat are treated as one patch (default 0: "
                    "only exactly coplanar facets)")
       ->check(CLI::Range(0.0, 90.0));
+  mesh_cmd->add_option("--max-steiner", mesh.max_steiner,
+                       "limit on Steiner points of the conforming surface (default 0: "
+                       "automatic, max(20000, 20 x (points + facets)))");
   mesh_cmd->add_option("--extra", mesh.extra,
                        "TetGen .node file of extra points the mesh must "
                        "contain (TetGen -i; may be repeated)");

@@ -73,6 +73,7 @@ int run_mesh(const MeshCommand& command) {
   MeshOptions options;
   options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;
   options.feature_angle_degrees = command.feature_angle;
+  options.max_steiner_points = command.max_steiner;
   options.plc_check.check_intersections = command.check_input_intersections;
   const std::string source = join(command.inputs, " + ");
   const RefineRequest refinement{command.radius_edge, command.max_volume};
