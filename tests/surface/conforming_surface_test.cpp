@@ -321,9 +321,15 @@ TEST(ConformingSurface, ExtraPointsOnFacetsBecomeSurfaceVertices) {
 }
 
 TEST(ConformingSurface, SteinerLimitRaisesWithAPlace) {
-  const Plc plc = flat_bipyramid(0.01);
+  // A small box floating 1e-3 above a unit cube: the gap needs a few hundred Steiner points.
+  Plc plc;
+  for (int b = 0; b < 2; ++b) {
+    const auto v = b == 0 ? add_box_points(plc, 0, 0, 0, 1, 1, 1)
+                          : add_box_points(plc, 0.3, 0.3, 1.001, 0.7, 0.7, 1.5);
+    for (const auto& q : kBoxQuads) plc.add_facet({v[q[0]], v[q[1]], v[q[2]], v[q[3]]}, b + 1);
+  }
   ConformingOptions opt;
-  opt.max_steiner_points = 0;
+  opt.max_steiner_points = 10;  // 0 would mean the automatic limit
   try {
     conforming_surface(plc, opt);
     FAIL() << "no ConformingError";
