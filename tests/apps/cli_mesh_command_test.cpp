@@ -2,6 +2,12 @@
 /// read back (delmesh's readers, meshio, Gmsh), the JSON report, the fills, several inputs and
 /// extra points, and the errors for unusable input.
 
+// GCC 12 reports -Wmaybe-uninitialized inside <regex> (std::function in the NFA states) when
+// building with the sanitizers; a false positive in the library headers.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
