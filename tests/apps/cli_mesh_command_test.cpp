@@ -24,52 +24,21 @@
 
 #include "delmesh/io/mesh_io.hpp"
 #include "delmesh/mesh/check.hpp"
+#include "apps/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {
 
 using delmesh::testing::TempDir;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
+using Outcome = delmesh::testing::CliOutcome;
+using delmesh::testing::slurp;
+std::string quote(const std::string& s) { return delmesh::testing::shell_quote(s); }
 
 /// Runs `delmesh args...` in `cwd` (default: the directory) with stdout and stderr captured.
 Outcome delmesh(const TempDir& dir, const std::vector<std::string>& args, std::string cwd = "") {
-  if (cwd.empty()) cwd = dir.path().string();
-  std::string cmd = "cd " + quote(cwd) + " && " + quote(DELMESH_BINARY);
-  for (const std::string& a : args) cmd.append(" ").append(quote(a));
-  const std::string base = dir.path().string();
-  const std::string out = base + ".out", err = base + ".err";
-  cmd.append(" </dev/null >").append(quote(out)).append(" 2>").append(quote(err));
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
+  return delmesh::testing::run_cli(dir, args, "/dev/null",
+                                   cwd.empty() ? dir.path().string() : cwd);
 }
 
 bool have_volume(const TempDir& dir) {

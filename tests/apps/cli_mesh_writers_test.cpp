@@ -11,18 +11,14 @@
 #include <string>
 
 #include "delmesh/io/mesh_io.hpp"
+#include "apps/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {
 
 using delmesh::testing::TempDir;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using delmesh::testing::slurp;
 
 /// Runs delmesh with `args` (no quoting needed: temporary paths), output to `dir`/log.
 int run_delmesh(const TempDir& dir, const std::string& args) {

@@ -15,6 +15,7 @@
 #include "delmesh/io/mesh_io.hpp"
 #include "delmesh/mesh/check.hpp"
 #include "delmesh/mesh/quality.hpp"
+#include "apps/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {
@@ -22,23 +23,13 @@ namespace {
 using namespace delmesh;
 using delmesh::testing::TempDir;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+std::string quote(const std::string& s) { return delmesh::testing::shell_quote(s); }
+using delmesh::testing::slurp;
 
 /// Exit code of a shell command.
 int run(const std::string& cmd) {
   const int status = std::system(cmd.c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 bool have_python() {

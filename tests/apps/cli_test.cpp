@@ -17,56 +17,21 @@
 
 #include "delmesh/io/mesh_io.hpp"
 #include "delmesh/io/points.hpp"
+#include "apps/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {
 
 using delmesh::testing::TempDir;
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
+using Outcome = delmesh::testing::CliOutcome;
+using delmesh::testing::shell_quote;
+using delmesh::testing::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      q += "'\\''";
-    } else {
-      q += c;
-    }
-  }
-  return q + "'";
-}
-
-/// Runs `delmesh args...` with stdout and stderr captured in files of `dir`.
+/// Runs `delmesh args...` with stdout and stderr captured.
 Outcome delmesh(const TempDir& dir, const std::vector<std::string>& args,
                 const std::string& stdin_file = "/dev/null") {
-  std::string cmd = shell_quote(DELMESH_BINARY);
-  for (const std::string& a : args) cmd.append(" ").append(shell_quote(a));
-  const std::string out =
-      (dir.path().parent_path() / (dir.path().filename().string() + ".out")).string();
-  const std::string err =
-      (dir.path().parent_path() / (dir.path().filename().string() + ".err")).string();
-  cmd.append(" <").append(shell_quote(stdin_file));
-  cmd.append(" >").append(shell_quote(out));
-  cmd.append(" 2>").append(shell_quote(err));
-  int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
+  return delmesh::testing::run_cli(dir, args, stdin_file);
 }
 
 bool have_python() {
