@@ -47,22 +47,6 @@ std::string point_text(const double* p) {
   return buf;
 }
 
-/// Newell's vector area (twice the area vector) of a loop, relative to its first vertex.
-std::array<double, 3> newell(const std::vector<double>& xyz, std::span<const u32> loop) {
-  std::array<double, 3> n{0, 0, 0};
-  if (loop.size() < 3) return n;
-  const double* o = &xyz[3 * std::size_t(loop[0])];
-  for (std::size_t i = 0; i < loop.size(); ++i) {
-    const double* p = &xyz[3 * std::size_t(loop[i])];
-    const double* q = &xyz[3 * std::size_t(loop[(i + 1) % loop.size()])];
-    const double px = p[0] - o[0], py = p[1] - o[1], pz = p[2] - o[2];
-    const double qx = q[0] - o[0], qy = q[1] - o[1], qz = q[2] - o[2];
-    n[0] += py * qz - pz * qy;
-    n[1] += pz * qx - px * qz;
-    n[2] += px * qy - py * qx;
-  }
-  return n;
-}
 
 struct UnionFind {
   std::vector<u32> parent;
@@ -314,13 +298,13 @@ void Conformer::make_patch_projection(Patch& p) {
     double best = -1;
     for (std::size_t q = plc_.facet_first_polygon(f);
          q < plc_.facet_first_polygon(f) + plc_.facet_num_polygons(f); ++q) {
-      const auto m = newell(xyz_, plc_.polygon(q));
+      const auto m = surface::newell_normal(xyz_, plc_.polygon(q));
       const double l = geom::norm2(m);
       if (l > best) best = l, n = m;
     }
   } else {
     for (u32 f : p.facets) {
-      const auto m = newell(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
+      const auto m = surface::newell_normal(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
       for (int k = 0; k < 3; ++k) n[k] += m[k];
     }
   }
@@ -418,7 +402,7 @@ void Conformer::build_patches() {
     joinable[f] =
         plc_.facet_num_polygons(f) == 1 && plc_.facet_num_holes(f) == 0 && facet_has_triple_[f];
     if (plc_.facet_num_polygons(f) > 0) {
-      fnormal[f] = newell(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
+      fnormal[f] = surface::newell_normal(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
     }
   }
   const double angle = opt_.feature_angle_degrees;

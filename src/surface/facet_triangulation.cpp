@@ -15,8 +15,13 @@
 namespace delmesh::surface {
 namespace {
 
-/// Newell's vector area (twice the area vector) of a closed loop, relative to its first vertex
-/// so large offsets from the origin do not cancel the result.
+
+std::string loop_edge_name(std::uint32_t loop, std::uint32_t edge) {
+  return "loop " + std::to_string(loop) + " edge " + std::to_string(edge);
+}
+
+}  // namespace
+
 std::array<double, 3> newell_normal(std::span<const double> points,
                                     std::span<const std::uint32_t> loop) {
   std::array<double, 3> n{0, 0, 0};
@@ -33,12 +38,6 @@ std::array<double, 3> newell_normal(std::span<const double> points,
   }
   return n;
 }
-
-std::string loop_edge_name(std::uint32_t loop, std::uint32_t edge) {
-  return "loop " + std::to_string(loop) + " edge " + std::to_string(edge);
-}
-
-}  // namespace
 
 FacetTriangulation triangulate_facet(std::span<const double> points,
                                      std::span<const std::uint32_t> loop_vertices,

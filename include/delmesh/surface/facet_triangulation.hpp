@@ -77,6 +77,12 @@ struct FacetTriangulation {
   std::size_t num_duplicates = 0;
 };
 
+/// Newell's vector area (twice the area vector) of the closed loop `loop` of indices into
+/// `points` (3 doubles each), computed relative to the loop's first vertex so that large offsets
+/// from the origin do not cancel it. Zero for fewer than three vertices.
+std::array<double, 3> newell_normal(std::span<const double> points,
+                                    std::span<const std::uint32_t> loop);
+
 /// Triangulate one planar facet in its own plane.
 ///
 /// \param points         #P*3 global coordinates.
