@@ -173,6 +173,15 @@ class Refiner {
   }
 
   // --- operations ----------------------------------------------------------------------------
+  /// What a search does at face f of tet t.
+  enum class Step { Skip, Cross, Stop };
+  /// Depth-first search from `start` over live tets: each tet taken is passed to stop_at (true
+  /// ends the search there), then each of its faces to at_face (Cross: go to the neighbour
+  /// unless already reached; Stop: end the search at this tet). Returns the tet the search
+  /// ended at, or kNone. `reached`, when given, receives every tet reached, start first.
+  template <class StopAt, class AtFace>
+  TetId search(TetId start, StopAt stop_at, AtFace at_face,
+               std::vector<TetId>* reached = nullptr) const;
   TetId find_edge_tet(VertexId a, VertexId b) const;
   /// A live tet with the three vertices of surface triangle ti, or kNone.
   TetId find_triangle_tet(std::uint32_t ti) const;
@@ -417,23 +426,22 @@ double Refiner::tet_floor(TetId t) const {
 
 // --- location ----------------------------------------------------------------------------------
 
-TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
-  TetId start = m_.vertex_tet[a];
-  if (start == kNone || m_.is_deleted(start)) return kNone;
-  std::vector<TetId> stack{start}, seen{start};
+template <class StopAt, class AtFace>
+TetId Refiner::search(TetId start, StopAt stop_at, AtFace at_face,
+                      std::vector<TetId>* reached) const {
+  std::vector<TetId> stack{start}, local;
+  std::vector<TetId>& seen = reached ? *reached : local;
+  seen.assign(1, start);
   m_.tet_flags[start] |= kTetMarked;
   const MarkGuard guard{m_, seen};
   while (!stack.empty()) {
     const TetId t = stack.back();
     stack.pop_back();
-    int ia = -1;
-    for (int i = 0; i < 4; ++i) {
-      if (m_.vertex(t, i) == b) return t;
-      if (m_.vertex(t, i) == a) ia = i;
-    }
-    if (ia < 0) continue;
+    if (stop_at(t)) return t;
     for (int f = 0; f < 4; ++f) {
-      if (f == ia) continue;
+      const Step step = at_face(t, f);
+      if (step == Step::Stop) return t;
+      if (step == Step::Skip) continue;
       const FaceId adj = m_.adjacent(t, f);
       if (adj == kNone) continue;
       const TetId n = adj >> 2;
@@ -444,6 +452,22 @@ TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
     }
   }
   return kNone;
+}
+
+TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
+  const TetId start = m_.vertex_tet[a];
+  if (start == kNone || m_.is_deleted(start)) return kNone;
+  auto has = [this](TetId t, VertexId v) {
+    for (int i = 0; i < 4; ++i)
+      if (m_.vertex(t, i) == v) return true;
+    return false;
+  };
+  // Around a: cross the faces of tets of a that contain a.
+  return search(
+      start, [&](TetId t) { return has(t, b); },
+      [&](TetId t, int f) {
+        return has(t, a) && m_.vertex(t, f) != a ? Step::Cross : Step::Skip;
+      });
 }
 
 TetId Refiner::find_triangle_tet(std::uint32_t ti) const {
@@ -451,57 +475,41 @@ TetId Refiner::find_triangle_tet(std::uint32_t ti) const {
   const VertexId a = tv[0], b = tv[1], c = tv[2];
   const TetId t0 = find_edge_tet(a, b);
   if (t0 == kNone) return kNone;
-  std::vector<TetId> stack{t0}, seen{t0};
-  m_.tet_flags[t0] |= kTetMarked;
-  const MarkGuard guard{m_, seen};
-  while (!stack.empty()) {
-    const TetId t = stack.back();
-    stack.pop_back();
-    for (int i = 0; i < 4; ++i)
-      if (m_.vertex(t, i) == c) return t;
-    for (int f = 0; f < 4; ++f) {
-      const VertexId opp = m_.vertex(t, f);
-      if (opp == a || opp == b) continue;
-      const FaceId adj = m_.adjacent(t, f);
-      if (adj == kNone) continue;
-      const TetId n = adj >> 2;
-      if (m_.tet_flags[n] & kTetMarked) continue;
-      m_.tet_flags[n] |= kTetMarked;
-      seen.push_back(n);
-      stack.push_back(n);
-    }
-  }
-  return kNone;
+  // Around the edge ab: cross the faces that contain it.
+  return search(
+      t0,
+      [&](TetId t) {
+        for (int i = 0; i < 4; ++i)
+          if (m_.vertex(t, i) == c) return true;
+        return false;
+      },
+      [&](TetId t, int f) {
+        const VertexId opp = m_.vertex(t, f);
+        return opp == a || opp == b ? Step::Skip : Step::Cross;
+      });
 }
 
 std::uint32_t Refiner::facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) const {
   const std::uint32_t facet = r_.surface_facet[ti];
   const TetId t0 = find_edge_tet(u, v);
   if (t0 == kNone) return kNone;
-  std::vector<TetId> stack{t0}, seen{t0};
-  m_.tet_flags[t0] |= kTetMarked;
-  const MarkGuard guard{m_, seen};
-  while (!stack.empty()) {
-    const TetId t = stack.back();
-    stack.pop_back();
-    for (int f = 0; f < 4; ++f) {
-      const VertexId opp = m_.vertex(t, f);
-      if (opp == u || opp == v) continue;
-      const FaceId fid = 4 * t + static_cast<FaceId>(f);
-      if (is_surface(fid)) {
-        const std::uint32_t tj = face_triangle(fid);
-        if (tj != kNone && tj != ti && r_.surface_facet[tj] == facet) return tj;
-      }
-      const FaceId adj = m_.adjacent(t, f);
-      if (adj == kNone) continue;
-      const TetId n = adj >> 2;
-      if (m_.tet_flags[n] & kTetMarked) continue;
-      m_.tet_flags[n] |= kTetMarked;
-      seen.push_back(n);
-      stack.push_back(n);
-    }
-  }
-  return kNone;
+  std::uint32_t found = kNone;
+  search(
+      t0, [](TetId) { return false; },
+      [&](TetId t, int f) {
+        const VertexId opp = m_.vertex(t, f);
+        if (opp == u || opp == v) return Step::Skip;
+        const FaceId fid = 4 * t + static_cast<FaceId>(f);
+        if (is_surface(fid)) {
+          const std::uint32_t tj = face_triangle(fid);
+          if (tj != kNone && tj != ti && r_.surface_facet[tj] == facet) {
+            found = tj;
+            return Step::Stop;
+          }
+        }
+        return Step::Cross;
+      });
+  return found;
 }
 
 std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64_t* crossed) const {
@@ -978,37 +986,22 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   }
   // The facets around the subsegment: every surface face with both ends.
   std::vector<std::uint32_t> allowed;
-  std::vector<TetId> around{start};  // the tets around the subsegment
-  {
-    std::vector<TetId> stack{start};
-    std::vector<TetId>& seen = around;
-    m_.tet_flags[start] |= kTetMarked;
-    const MarkGuard guard{m_, seen};
-    while (!stack.empty()) {
-      const TetId t = stack.back();
-      stack.pop_back();
-      for (int f = 0; f < 4; ++f) {
+  std::vector<TetId> around;  // the tets around the subsegment
+  search(
+      start, [](TetId) { return false; },
+      [&](TetId t, int f) {
+        // face f contains the edge only if the opposite vertex is neither end
         const VertexId opp = m_.vertex(t, f);
-        if (opp == a || opp == b) {
-          // face f contains the edge only if the opposite vertex is neither end
-          continue;
-        }
+        if (opp == a || opp == b) return Step::Skip;
         const FaceId fid = 4 * t + static_cast<FaceId>(f);
         if (is_surface(fid)) {
           const std::uint32_t facet = face_facet(fid);
           if (facet != kNone && std::find(allowed.begin(), allowed.end(), facet) == allowed.end())
             allowed.push_back(facet);
         }
-        const FaceId adj = m_.adjacent(t, f);
-        if (adj == kNone) continue;
-        const TetId n = adj >> 2;
-        if (m_.tet_flags[n] & kTetMarked) continue;
-        m_.tet_flags[n] |= kTetMarked;
-        seen.push_back(n);
-        stack.push_back(n);
-      }
-    }
-  }
+        return Step::Cross;
+      },
+      &around);
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
   Cavity cav;
   dig(m.data(), pid, start, Kind::Segment, allowed, s, cav, around);
