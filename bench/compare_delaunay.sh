@@ -12,6 +12,7 @@
 # in general position.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/common.sh
 
 n=${1:-1000000}
 seed=${2:-1}
@@ -22,13 +23,7 @@ tetgen=${TETGEN:-tetgen}
 command -v "$tetgen" >/dev/null || { echo "compare_delaunay: tetgen not found (apt-get install tetgen)" >&2; exit 1; }
 [ -x /usr/bin/time ] || { echo "compare_delaunay: /usr/bin/time not found (apt-get install time)" >&2; exit 1; }
 
-if [ -n "${WORKDIR:-}" ]; then
-  work=$WORKDIR
-  mkdir -p "$work"
-else
-  work=$(mktemp -d)
-  trap 'rm -rf "$work"' EXIT
-fi
+bench_workdir
 pts=$work/pts.node
 
 echo "generating $n uniform points in the unit cube (seed $seed)..."

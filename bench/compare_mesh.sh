@@ -18,6 +18,7 @@
 # Delaunay face), TetGen's is constrained Delaunay (no Steiner points unless needed).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/common.sh
 
 delmesh=${DELMESH:-build/delmesh}
 tetgen=${TETGEN:-tetgen}
@@ -27,26 +28,14 @@ limit=${TIMEOUT:-300}
 [ -x "$delmesh" ] || { echo "compare_mesh: $delmesh not found (build first, or set DELMESH)" >&2; exit 1; }
 command -v "$tetgen" >/dev/null || { echo "compare_mesh: tetgen not found (apt-get install tetgen)" >&2; exit 1; }
 
-if [ -n "${WORKDIR:-}" ]; then
-  work=$WORKDIR
-  mkdir -p "$work"
-else
-  work=$(mktemp -d)
-  trap 'rm -rf "$work"' EXIT
-fi
+bench_workdir
 
 inputs=("$@")
 if [ ${#inputs[@]} -eq 0 ]; then
-  for f in tetgen-tests/testingdrafts/stanfordbunny.smesh tetgen-tests/meshlab/casting.off \
-           tetgen-tests/cgal/u_arch.off tetgen-tests/tetgen/example.poly; do
-    if [ -f "$data/$f" ]; then inputs+=("$data/$f"); else echo "compare_mesh: $data/$f missing, skipped" >&2; fi
-  done
-  "$delmesh" demo --quiet -o "" --poly "$work/mosfet.poly" >/dev/null
-  inputs+=("$work/mosfet.poly")
+  bench_default_inputs compare_mesh tetgen-tests/testingdrafts/stanfordbunny.smesh tetgen-tests/meshlab/casting.off \
+    tetgen-tests/cgal/u_arch.off tetgen-tests/tetgen/example.poly
 fi
 
-now() { date +%s.%N; }
-elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a ~ /^[0-9.]+$/ && b ~ /^[0-9.]+$/ && b > 0) printf "%.2f", a / b; else print "-" }'; }
 
 # Runs delmesh mesh on $1 with fill $2; prints "tets seconds" (or "failed(N) -", "timeout -").

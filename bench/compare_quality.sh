@@ -29,6 +29,7 @@
 # degrees, and the largest radius-edge ratio.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/common.sh
 
 delmesh=${DELMESH:-build/delmesh}
 tetgen=${TETGEN:-tetgen}
@@ -46,26 +47,14 @@ have_gmsh=0
 if command -v "$gmsh" >/dev/null; then have_gmsh=1; else echo "compare_quality: $gmsh not found, gmsh runs skipped" >&2; fi
 [ -z "${SVGDIR:-}" ] || mkdir -p "$SVGDIR"
 
-if [ -n "${WORKDIR:-}" ]; then
-  work=$WORKDIR
-  mkdir -p "$work"
-else
-  work=$(mktemp -d)
-  trap 'rm -rf "$work"' EXIT
-fi
+bench_workdir
 
 inputs=("$@")
 if [ ${#inputs[@]} -eq 0 ]; then
-  for f in tetgen-tests/testingdrafts/stanfordbunny.smesh tetgen-tests/cgal/u_arch.off \
-           tetgen-tests/meshlab/casting.off tetgen-tests/tetgen/example.poly; do
-    if [ -f "$data/$f" ]; then inputs+=("$data/$f"); else echo "compare_quality: $data/$f missing, skipped" >&2; fi
-  done
-  "$delmesh" demo --quiet -o "" --poly "$work/mosfet.poly" >/dev/null
-  inputs+=("$work/mosfet.poly")
+  bench_default_inputs compare_quality tetgen-tests/testingdrafts/stanfordbunny.smesh tetgen-tests/cgal/u_arch.off \
+    tetgen-tests/meshlab/casting.off tetgen-tests/tetgen/example.poly
 fi
 
-now() { date +%s.%N; }
-elapsed() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3f", b - a }'; }
 
 # Boundary triangles of $1 as an ASCII STL in $2; fails (exit 1) when the input is not a list of
 # triangles in a format this reads.
