@@ -17,21 +17,12 @@
 #include "delmesh/mesh/check.hpp"
 #include "delmesh/volume/check_mesh.hpp"
 #include "delmesh/volume/mesh.hpp"
+#include "volume/volume_test_util.hpp"
 
 namespace delmesh {
 namespace {
 
-void add_box(Plc& plc, const double lo[3], const double hi[3], int m0) {
-  const auto base = static_cast<std::uint32_t>(plc.num_points());
-  for (int i = 0; i < 8; ++i)
-    plc.points.insert(plc.points.end(),
-                      {i & 1 ? hi[0] : lo[0], i & 2 ? hi[1] : lo[1], i & 4 ? hi[2] : lo[2]});
-  const std::uint32_t quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                                     {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (int f = 0; f < 6; ++f)
-    plc.add_facet({base + quads[f][0], base + quads[f][1], base + quads[f][2], base + quads[f][3]},
-                  m0 + f);
-}
+using test::add_box;
 
 Plc box(double x, double y, double z) {
   Plc plc;

@@ -19,6 +19,7 @@
 #include "delmesh/mesh/check.hpp"
 #include "delmesh/volume/check_mesh.hpp"
 #include "volume/volume_detail.hpp"
+#include "volume/volume_test_util.hpp"
 
 namespace delmesh {
 namespace {
@@ -133,17 +134,6 @@ MeshResult run(const Synthetic& s, FillMethod fill, const Plc& seeds) {
   return res;
 }
 
-/// Region per canonical tet, for comparing the two fills.
-std::map<std::array<VertexId, 4>, int> region_map(const MeshResult& r) {
-  std::map<std::array<VertexId, 4>, int> out;
-  const TetMesh& m = r.mesh;
-  for (TetId t = 0; t < m.num_tet_slots(); ++t) {
-    std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2), m.vertex(t, 3)};
-    std::sort(q.begin(), q.end());
-    out[q] = m.tet_region[t];
-  }
-  return out;
-}
 
 /// Both fills, the checkers, front == insert; returns the insert result.
 MeshResult run_both(const Synthetic& s, const Plc& seeds) {
@@ -157,7 +147,7 @@ MeshResult run_both(const Synthetic& s, const Plc& seeds) {
     EXPECT_TRUE(c.ok()) << c.message();
   }
   EXPECT_EQ(canonical_tets(ins.mesh), canonical_tets(fr.mesh));
-  EXPECT_EQ(region_map(ins), region_map(fr));
+  EXPECT_EQ(test::region_by_tet(ins), test::region_by_tet(fr));
   EXPECT_EQ(ins.face_marker.size(), fr.face_marker.size());
   EXPECT_EQ(ins.surface_triangles, fr.surface_triangles);
   EXPECT_EQ(ins.warnings, fr.warnings);
