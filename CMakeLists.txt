@@ -37,7 +37,7 @@ endif()
 include(cmake/delmesh_layer.cmake)
 
 # Layers, in dependency order (DESIGN.md §2). A layer links only layers listed before it.
-set(DELMESH_LAYERS geom mesh delaunay front surface volume refine io apps)
+set(DELMESH_LAYERS geom mesh delaunay front surface volume refine improve io apps)
 foreach(layer IN LISTS DELMESH_LAYERS)
   if(EXISTS ${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
     add_subdirectory(src/${layer})
