@@ -1,0 +1,179 @@
+/// \file
+/// Edge removal (Shewchuk 2002, "Two discrete optimization algorithms for the topological
+/// improvement of tetrahedral meshes"; HXT's hxt_edgeRemoval.c does the same): the n tets
+/// around an interior edge ab are replaced by the 2(n-2) tets that join a and b to a
+/// triangulation of the ring polygon p_0 .. p_{n-1}, the triangulation chosen by dynamic
+/// programming to maximise the smallest dihedral angle of the new tets.
+///
+///            a                      Ring: tet i is (a, b, p_i, p_{i+1}), positively oriented.
+///          / | \                    A triangle (p_i, p_j, p_k), i < j < k, of the ring
+///        p_i-+--p_{i+1}             polygon gives the new tets (p_i, p_j, p_k, a) and
+///          \ | /                    (p_j, p_i, p_k, b): seen from a the ring turns clockwise.
+///            b
+///
+/// best(i, k), the best worst-angle of a triangulation of the sub-polygon p_i .. p_k, is
+/// max over i < j < k of min(best(i, j), best(j, k), q(i, j, k)), with best(i, i+1) = +inf
+/// and q(i, j, k) the worser of the two tets of triangle ijk; the answer is best(0, n-1).
+/// O(n^3) for n <= kMaxEdgeRing. The 3-2 flip (n = 3) and the 4-4 flip (n = 4) are its
+/// smallest cases.
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "improve/topology.hpp"
+
+namespace delmesh::improve_detail {
+
+namespace {
+
+/// Parity of the permutation (p0, p1, p2, p3) of (0, 1, 2, 3): true when even.
+bool even_permutation(int p0, int p1, int p2, int p3) {
+  const int p[4] = {p0, p1, p2, p3};
+  int inversions = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) inversions += p[i] > p[j];
+  return inversions % 2 == 0;
+}
+
+int local_index(const TetMesh& m, TetId t, VertexId v) {
+  for (int i = 0; i < 4; ++i)
+    if (m.vertex(t, i) == v) return i;
+  return -1;
+}
+
+}  // namespace
+
+bool edge_ring(const Context& ctx, TetId t, int ia, int ib, std::size_t max_n,
+               std::vector<TetId>& tets, std::vector<VertexId>& ring) {
+  const TetMesh& m = ctx.mesh();
+  tets.clear();
+  ring.clear();
+  const VertexId a = m.vertex(t, ia), b = m.vertex(t, ib);
+  int ic = -1, id = -1;
+  for (int i = 0; i < 4; ++i)
+    if (i != ia && i != ib) (ic < 0 ? ic : id) = i;
+  if (!even_permutation(ia, ib, ic, id)) std::swap(ic, id);
+  const std::int32_t region = m.tet_region.empty() ? 0 : m.tet_region[t];
+  tets.push_back(t);
+  ring.push_back(m.vertex(t, ic));
+  ring.push_back(m.vertex(t, id));
+  // Walk: from tet i cross its face opposite ring[i] (it holds a, b, ring[i+1]).
+  for (;;) {
+    const TetId cur = tets.back();
+    const int opposite = local_index(m, cur, ring[ring.size() - 2]);
+    if (opposite < 0 || ctx.is_surface_face(cur, opposite)) return false;
+    const TetId next = m.adjacent(cur, opposite) >> 2;
+    if (next == t) break;
+    if (tets.size() >= max_n) return false;
+    if (!m.tet_region.empty() && m.tet_region[next] != region) return false;
+    const VertexId last = ring.back();
+    VertexId apex = kNone;
+    for (int i = 0; i < 4; ++i) {
+      const VertexId v = m.vertex(next, i);
+      if (v != a && v != b && v != last) apex = v;
+    }
+    if (apex == kNone) return false;
+    tets.push_back(next);
+    ring.push_back(apex);
+  }
+  // The walk closed at t: ring.back() is ring[0] again.
+  if (ring.size() != tets.size() + 1 || ring.back() != ring.front()) return false;
+  ring.pop_back();
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    for (std::size_t j = i + 1; j < ring.size(); ++j)
+      if (ring[i] == ring[j]) return false;
+  return tets.size() >= 3;
+}
+
+bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, std::size_t max_n,
+                    std::vector<TetId>& changed) {
+  static thread_local std::vector<TetId> tets;
+  static thread_local std::vector<VertexId> ring;
+  const TetMesh& m = ctx.mesh();
+  if (!edge_ring(ctx, t, ia, ib, std::min(max_n, kMaxEdgeRing), tets, ring)) return false;
+  const std::size_t n = ring.size();
+  if (n < min_n) return false;
+  const VertexId a = m.vertex(t, ia), b = m.vertex(t, ib);
+  double old_min = 180;
+  for (const TetId x : tets) old_min = std::min(old_min, min_dihedral(m, x));
+
+  // q(i, j, k) of every triangle; a triangle no better than the old worst is unusable.
+  constexpr double kUnusable = -1;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr std::size_t N = kMaxEdgeRing;
+  static thread_local std::array<double, N * N * N> q;
+  static thread_local std::array<double, N * N> best;
+  static thread_local std::array<std::uint8_t, N * N> split;
+  const double* pa = m.point(a);
+  const double* pb = m.point(b);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k) {
+        const double* pi = m.point(ring[i]);
+        const double* pj = m.point(ring[j]);
+        const double* pk = m.point(ring[k]);
+        double v = min_dihedral(pi, pj, pk, pa);
+        if (v > old_min) v = std::min(v, min_dihedral(pj, pi, pk, pb));
+        q[(i * N + j) * N + k] = v > old_min ? v : kUnusable;
+      }
+  for (std::size_t i = 0; i + 1 < n; ++i) best[i * N + i + 1] = kInf;
+  for (std::size_t len = 2; len < n; ++len)
+    for (std::size_t i = 0; i + len < n; ++i) {
+      const std::size_t k = i + len;
+      double bv = kUnusable;
+      std::uint8_t bj = 0;
+      for (std::size_t j = i + 1; j < k; ++j) {
+        const double v = std::min({best[i * N + j], best[j * N + k], q[(i * N + j) * N + k]});
+        if (v > bv) {
+          bv = v;
+          bj = static_cast<std::uint8_t>(j);
+        }
+      }
+      best[i * N + k] = bv;
+      split[i * N + k] = bj;
+    }
+  if (!(best[n - 1] > old_min)) return false;
+
+  // The chosen triangles, by unwinding the splits.
+  std::vector<std::array<VertexId, 4>> fresh;
+  fresh.reserve(2 * (n - 2));
+  std::array<std::array<std::size_t, 2>, N> stack;
+  std::size_t top = 0;
+  stack[top++] = {0, n - 1};
+  while (top > 0) {
+    const auto [i, k] = stack[--top];
+    if (k - i < 2) continue;
+    const std::size_t j = split[i * N + k];
+    fresh.push_back({ring[i], ring[j], ring[k], a});
+    fresh.push_back({ring[j], ring[i], ring[k], b});
+    stack[top++] = {i, j};
+    stack[top++] = {j, k};
+  }
+  return replace_tets(ctx, tets, fresh, changed);
+}
+
+bool find_edge_tet(const TetMesh& m, VertexId a, VertexId b, TetId& t, int& ia, int& ib) {
+  if (a >= m.num_vertices() || b >= m.num_vertices() || a == b) return false;
+  if (m.vertex_tet[a] == kNone) return false;
+  static thread_local std::vector<TetId> star;
+  vertex_star(m, a, star);
+  for (const TetId s : star) {
+    const int j = local_index(m, s, b);
+    if (j < 0) continue;
+    t = s;
+    ia = local_index(m, s, a);
+    ib = j;
+    return true;
+  }
+  return false;
+}
+
+bool remove_edge(Context& ctx, VertexId a, VertexId b, std::vector<TetId>& changed) {
+  TetId t = kNone;
+  int ia = -1, ib = -1;
+  if (!find_edge_tet(ctx.mesh(), a, b, t, ia, ib)) return false;
+  return remove_edge_of(ctx, t, ia, ib, 3, kMaxEdgeRing, changed);
+}
+
+}  // namespace delmesh::improve_detail
