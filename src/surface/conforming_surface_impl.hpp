@@ -59,7 +59,8 @@ struct Patch {
   std::vector<u32> tri_facet;
   // Input triangles of the facets (for the facet of each output triangle, > 1 facet only).
   std::vector<u32> in_tri, in_tri_facet;
-  // Uniform 2D grid over the input triangles' boxes (CSR), for the facet lookup.
+  std::vector<double> in_xy;  ///< the input triangles' projected corners, 6 per triangle
+  // Uniform 2D grid (CSR): per cell the input triangles meeting it, for the facet lookup.
   double loc_lo[2] = {0, 0}, loc_inv = 1;
   int loc_dims[2] = {1, 1};
   std::vector<u32> loc_start, loc_ids;
