@@ -7,8 +7,8 @@
 ///
 ///            a                      Ring: tet i is (a, b, p_i, p_{i+1}), positively oriented.
 ///          / | \                    A triangle (p_i, p_j, p_k), i < j < k, of the ring
-///        p_i-+--p_{i+1}             polygon gives the new tets (p_i, p_j, p_k, a) and
-///          \ | /                    (p_j, p_i, p_k, b): seen from a the ring turns clockwise.
+///        p_i-+--p_{i+1}             polygon gives the new tets (p_j, p_i, p_k, a) and
+///          \ | /                    (p_i, p_j, p_k, b): seen from a the ring turns clockwise.
 ///            b
 ///
 /// best(i, k), the best worst-angle of a triangulation of the sub-polygon p_i .. p_k, is
@@ -113,8 +113,8 @@ bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, st
         const double* pi = m.point(ring[i]);
         const double* pj = m.point(ring[j]);
         const double* pk = m.point(ring[k]);
-        double v = min_dihedral(pi, pj, pk, pa);
-        if (v > old_min) v = std::min(v, min_dihedral(pj, pi, pk, pb));
+        double v = min_dihedral(pj, pi, pk, pa);
+        if (v > old_min) v = std::min(v, min_dihedral(pi, pj, pk, pb));
         q[(i * N + j) * N + k] = v > old_min ? v : kUnusable;
       }
   for (std::size_t i = 0; i + 1 < n; ++i) best[i * N + i + 1] = kInf;
@@ -145,8 +145,8 @@ bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, st
     const auto [i, k] = stack[--top];
     if (k - i < 2) continue;
     const std::size_t j = split[i * N + k];
-    fresh.push_back({ring[i], ring[j], ring[k], a});
-    fresh.push_back({ring[j], ring[i], ring[k], b});
+    fresh.push_back({ring[j], ring[i], ring[k], a});
+    fresh.push_back({ring[i], ring[j], ring[k], b});
     stack[top++] = {i, j};
     stack[top++] = {j, k};
   }

@@ -9,7 +9,7 @@
 ///          / | \            < 0 (the face of the u-tet as the TetMesh numbering lists it); the
 ///         p--+--q           triangle across its edge pq is then (q, p, s), so the ring edges
 ///          \ | /            run p -> q in the same sense, and ring edge (p, q) gives the new
-///            w              tet (p, q, w, u).
+///            w              tet (p, q, u, w).
 ///
 /// S grows greedily from one face: at each step, across the ring edge whose neighbouring
 /// sandwiched triangle yields the best worst angle; the best set met (the new tets' worst angle
@@ -30,12 +30,12 @@ namespace {
 struct RingEdge {
   VertexId p = kNone, z = kNone;
   TetId ut = kNone, wt = kNone;
-  double q = 0;  ///< smallest dihedral angle of the new tet (p, next, w, u)
+  double q = 0;  ///< smallest dihedral angle of the new tet (p, next, u, w)
   // candidate: the sandwiched triangle (next, p, s) with tets u2 = (u, ..) and w2 = (w, ..)
   bool evaluated = false, has = false;
   VertexId s = kNone;
   TetId u2 = kNone, w2 = kNone;
-  double qa = 0, qb = 0, old2 = 0;  ///< new tets (p, s, w, u), (s, next, w, u); old u2, w2
+  double qa = 0, qb = 0, old2 = 0;  ///< new tets (p, s, u, w), (s, next, u, w); old u2, w2
 };
 
 int local_index(const TetMesh& m, TetId t, VertexId v) {
@@ -74,7 +74,7 @@ bool multi_face_of(Context& ctx, TetId t, int f, std::size_t min_ring, std::size
   const VertexId w = m.vertex(t2, static_cast<int>(across & 3));
   const double* pu = m.point(u);
   const double* pw = m.point(w);
-  auto new_q = [&](VertexId p, VertexId q) { return min_dihedral(m.point(p), m.point(q), pw, pu); };
+  auto new_q = [&](VertexId p, VertexId q) { return min_dihedral(m.point(p), m.point(q), pu, pw); };
 
   static thread_local std::vector<RingEdge> ring;
   static thread_local std::vector<TetId> olds;
@@ -163,7 +163,7 @@ bool multi_face_of(Context& ctx, TetId t, int f, std::size_t min_ring, std::size
   std::vector<std::array<VertexId, 4>> fresh;
   fresh.reserve(best_ring.size());
   for (std::size_t i = 0; i < best_ring.size(); ++i)
-    fresh.push_back({best_ring[i], best_ring[(i + 1) % best_ring.size()], w, u});
+    fresh.push_back({best_ring[i], best_ring[(i + 1) % best_ring.size()], u, w});
   return replace_tets(ctx, std::span<const TetId>(olds.data(), best_olds), fresh, changed);
 }
 
