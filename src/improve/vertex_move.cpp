@@ -1,0 +1,133 @@
+// The frame of a vertex move and the star evaluation shared by smoothing and perturbation
+// (vertex_move.hpp).
+
+#include "improve/vertex_move.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "delmesh/geom/measures.hpp"
+
+namespace delmesh::improve_detail {
+namespace {
+
+using geom::Vec3;
+
+/// Two unit vectors spanning the plane with unit normal n; the other two axes when n is an
+/// axis, so moves keep the plane's coordinate exactly.
+void plane_basis(const Vec3& n, Vec3& u, Vec3& w) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(n[k]) == 1) {
+      u = Vec3{0, 0, 0};
+      w = Vec3{0, 0, 0};
+      u[(k + 1) % 3] = 1;
+      w[(k + 2) % 3] = 1;
+      return;
+    }
+  }
+  int k = 0;  // the axis least aligned with n
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(n[j]) < std::abs(n[k])) k = j;
+  Vec3 e{0, 0, 0};
+  e[k] = 1;
+  u = geom::cross(n, e);
+  u = geom::scale(u, 1 / geom::norm(u));
+  w = geom::cross(n, u);
+  w = geom::scale(w, 1 / geom::norm(w));
+}
+
+}  // namespace
+
+Vec3 VertexMove::position(const double* y) const {
+  Vec3 x = origin;
+  for (int j = 0; j < dim; ++j)
+    for (int k = 0; k < 3; ++k) x[k] += y[j] * basis[j][k];
+  return x;
+}
+
+bool VertexMove::admissible(const double* y) const {
+  for (int j = 0; j < dim; ++j)
+    if (!std::isfinite(y[j])) return false;
+  return dim != 1 || (y[0] > lo && y[0] < hi);
+}
+
+double VertexMove::worst_at(const Vec3& x) const {
+  double worst = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < tets.size(); ++i) {
+    std::array<const double*, 4> p = tets[i];
+    p[slot[i]] = x.data();
+    worst = std::min(worst, min_dihedral(p[0], p[1], p[2], p[3]));
+    if (worst == 0) break;
+  }
+  return worst;
+}
+
+std::array<double, 6> VertexMove::angles_at(std::size_t i, const Vec3& x) const {
+  std::array<const double*, 4> p = tets[i];
+  p[slot[i]] = x.data();
+  return geom::tet_dihedral_angles(p[0], p[1], p[2], p[3]);
+}
+
+bool setup_move(const Context& ctx, VertexId v, const std::vector<TetId>& star, VertexMove& move) {
+  const TetMesh& mesh = ctx.mesh();
+  move.v = v;
+  move.tets.clear();
+  move.slot.clear();
+  switch (ctx.freedom_of(v)) {
+    case Freedom::Free: move.dim = 3; break;
+    case Freedom::Facet: move.dim = 2; break;
+    case Freedom::Segment: move.dim = 1; break;
+    case Freedom::Fixed: move.dim = 0; return false;
+  }
+  if (star.empty()) return false;
+  const double* p = mesh.point(v);
+  move.origin = Vec3{p[0], p[1], p[2]};
+  double shortest = std::numeric_limits<double>::infinity();
+  for (TetId t : star) {
+    if (mesh.is_ghost(t)) return false;
+    std::array<const double*, 4> q{};
+    int s = -1;
+    for (int i = 0; i < 4; ++i) {
+      const VertexId w = mesh.vertex(t, i);
+      q[i] = mesh.point(w);
+      if (w == v) {
+        s = i;
+      } else {
+        shortest = std::min(shortest, geom::distance(p, q[i]));
+      }
+    }
+    if (s < 0) return false;
+    move.tets.push_back(q);
+    move.slot.push_back(s);
+  }
+  move.shortest_edge = shortest;
+  if (!(shortest > 0) || !std::isfinite(shortest)) return false;
+
+  if (move.dim == 3) {
+    move.basis = {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
+  } else if (move.dim == 2) {
+    move.basis[2] = Vec3{0, 0, 0};
+    plane_basis(ctx.axis[v], move.basis[0], move.basis[1]);
+  } else {
+    const Vec3& u = ctx.axis[v];
+    move.basis = {u, Vec3{0, 0, 0}, Vec3{0, 0, 0}};
+    const auto [a, b] = ctx.segment_neighbors[v];
+    if (a >= mesh.num_vertices() || b >= mesh.num_vertices()) return false;
+    const double ta = geom::dot(geom::sub(mesh.point(a), p), u);
+    const double tb = geom::dot(geom::sub(mesh.point(b), p), u);
+    move.lo = std::min(ta, tb);
+    move.hi = std::max(ta, tb);
+    if (!(move.lo < 0 && move.hi > 0)) return false;
+  }
+  return true;
+}
+
+void apply_move(Context& ctx, const VertexMove& move, const Vec3& x,
+                const std::vector<TetId>& star, std::vector<TetId>& changed) {
+  double* p = ctx.mesh().coords.data() + 3 * std::size_t(move.v);
+  p[0] = x[0], p[1] = x[1], p[2] = x[2];
+  changed.insert(changed.end(), star.begin(), star.end());
+}
+
+}  // namespace delmesh::improve_detail

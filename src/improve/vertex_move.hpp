@@ -1,0 +1,49 @@
+#pragma once
+/// \file
+/// What smoothing and perturbation share (smooth.cpp, perturb.cpp): the frame in which a vertex
+/// may move and the evaluation of its star's worst dihedral angle at a trial position.
+///
+/// A move is written in frame coordinates y (3, 2 or 1 of them for a Free, Facet or Segment
+/// vertex): x(y) = origin + y0 b0 + y1 b1 + y2 b2. The basis of a facet whose normal is a
+/// coordinate axis is made of the two other axes, so the facet's coordinate of x is the
+/// origin's, bit for bit (the other terms add exact zeros); a segment along an axis likewise
+/// keeps its two constant coordinates.
+#include <array>
+#include <vector>
+
+#include "delmesh/geom/constructions.hpp"
+#include "improve/improve_detail.hpp"
+
+namespace delmesh::improve_detail {
+
+struct VertexMove {
+  VertexId v = kNone;
+  int dim = 0;  ///< 3 Free, 2 Facet, 1 Segment, 0 Fixed (no move)
+  geom::Vec3 origin{};
+  std::array<geom::Vec3, 3> basis{};
+  /// Segment: the move parameter stays strictly inside (lo, hi) (the neighbours along the line).
+  double lo = 0, hi = 0;
+  /// Shortest edge of v's star incident to v.
+  double shortest_edge = 0;
+  /// The star's tets as four point pointers each; v's slot is filled in by `worst_at`.
+  std::vector<std::array<const double*, 4>> tets;
+  std::vector<int> slot;  ///< per tet: v's local index
+
+  geom::Vec3 position(const double* y) const;
+  bool admissible(const double* y) const;
+  /// Smallest dihedral angle (degrees) of the star with v at x; 0 if any tet is not positively
+  /// oriented (exact orient3d).
+  double worst_at(const geom::Vec3& x) const;
+  /// The six dihedral angles of star tet i with v at x (geom::tet_dihedral_angles order).
+  std::array<double, 6> angles_at(std::size_t i, const geom::Vec3& x) const;
+};
+
+/// Fill `move` for vertex v with the star `star` (vertex_star). False when v may not move
+/// (Fixed, no star, a ghost in the star or a degenerate frame).
+bool setup_move(const Context& ctx, VertexId v, const std::vector<TetId>& star, VertexMove& move);
+
+/// Write x as v's coordinates and report the star in `changed`.
+void apply_move(Context& ctx, const VertexMove& move, const geom::Vec3& x,
+                const std::vector<TetId>& star, std::vector<TetId>& changed);
+
+}  // namespace delmesh::improve_detail

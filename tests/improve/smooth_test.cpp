@@ -1,0 +1,252 @@
+// smooth_vertex (smooth.cpp): hand-made stars with a known optimum, the freedom of facet,
+// segment and fixed vertices, and smoothing the worst tets of refined meshes of shared inputs
+// (conformity, markers, region volumes and the worst angle checked afterwards).
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "delmesh/mesh/check.hpp"
+#include "improve/improve_detail.hpp"
+#include "improve/star_test_util.hpp"
+
+namespace delmesh {
+namespace {
+
+using improve_detail::Freedom;
+using test::kOctahedronBest;
+using test::kStarOffset;
+
+double distance_to_offset(const double* p) {
+  double s = 0;
+  for (int k = 0; k < 3; ++k) s += (p[k] - kStarOffset[k]) * (p[k] - kStarOffset[k]);
+  return std::sqrt(s);
+}
+
+void expect_valid(const TetMesh& m) {
+  const CheckResult c = check(m, CheckLevel::Geometry);
+  EXPECT_TRUE(c.ok()) << c.message();
+}
+
+TEST(Smooth, FreeVertexReturnsToTheCentre) {
+  for (const auto& shift : {std::array<double, 3>{0.3, 0.2, -0.1},
+                            std::array<double, 3>{-0.45, 0.05, 0.4},
+                            std::array<double, 3>{0.01, -0.02, 0.015},
+                            std::array<double, 3>{0.6, 0.1, 0.1}}) {
+    MeshResult r = test::octahedron_star(shift.data());
+    improve_detail::Context ctx = improve_detail::make_context(r);
+    ASSERT_EQ(ctx.freedom[6], Freedom::Free);
+    const double before = test::worst_angle(r.mesh);
+    std::vector<TetId> changed;
+    ASSERT_TRUE(improve_detail::smooth_vertex(ctx, 6, changed));
+    const double after = test::worst_angle(r.mesh);
+    EXPECT_GT(after, before);
+    EXPECT_GT(after, kOctahedronBest - 0.05) << "from shift " << shift[0];
+    EXPECT_LE(after, kOctahedronBest + 1e-9);
+    EXPECT_LT(distance_to_offset(r.mesh.point(6)), 1e-3);
+    EXPECT_EQ(changed.size(), 8u);
+    expect_valid(r.mesh);
+    // At the optimum nothing is gained any more.
+    changed.clear();
+    const std::vector<double> at = r.mesh.coords;
+    if (!improve_detail::smooth_vertex(ctx, 6, changed)) {
+      EXPECT_EQ(r.mesh.coords, at);
+    }
+    EXPECT_GE(test::worst_angle(r.mesh), after);
+  }
+}
+
+TEST(Smooth, FacetVertexStaysInItsPlane) {
+  // The upper half of the octahedron: the centre lies on the square's plane z = 0.7, a facet
+  // (its four triangles are surface triangles).
+  const double shift[3] = {0.3, -0.2, 0};
+  MeshResult r = test::octahedron_star(shift, true);
+  for (VertexId a : {0u, 1u})
+    for (VertexId b : {2u, 3u}) r.surface_triangles.insert(r.surface_triangles.end(), {6, a, b});
+  r.surface_facet.assign(4, 0);
+  improve_detail::Context ctx = improve_detail::make_context(r);
+  ASSERT_EQ(ctx.freedom[6], Freedom::Facet);
+  EXPECT_EQ(std::abs(ctx.axis[6][2]), 1.0);
+  const double z = r.mesh.point(6)[2];
+  const double before = test::worst_angle(r.mesh);
+  std::vector<TetId> changed;
+  ASSERT_TRUE(improve_detail::smooth_vertex(ctx, 6, changed));
+  EXPECT_EQ(r.mesh.point(6)[2], z);  // bit-identical
+  EXPECT_GT(test::worst_angle(r.mesh), before);
+  EXPECT_GT(test::worst_angle(r.mesh), kOctahedronBest - 0.05);
+  EXPECT_LT(distance_to_offset(r.mesh.point(6)), 1e-3);
+  expect_valid(r.mesh);
+}
+
+TEST(Smooth, TiltedFacetVertexStaysNearItsPlane) {
+  // The half octahedron rotated: the plane is no longer axis-aligned; the centre stays on it up
+  // to rounding.
+  const double shift[3] = {0.25, 0.3, 0};
+  MeshResult r = test::octahedron_star(shift, true);
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  for (std::size_t i = 0; i < r.mesh.coords.size(); i += 3) {
+    double* p = &r.mesh.coords[i];
+    const double y = p[1], zz = p[2];
+    p[1] = c * y - s * zz;
+    p[2] = s * y + c * zz;
+  }
+  for (VertexId a : {0u, 1u})
+    for (VertexId b : {2u, 3u}) r.surface_triangles.insert(r.surface_triangles.end(), {6, a, b});
+  r.surface_facet.assign(4, 0);
+  improve_detail::Context ctx = improve_detail::make_context(r);
+  ASSERT_EQ(ctx.freedom[6], Freedom::Facet);
+  const geom::Vec3 n = ctx.axis[6];
+  auto off_plane = [&](VertexId v) {
+    const geom::Vec3 d = geom::sub(r.mesh.point(v), r.mesh.point(0));
+    return std::abs(geom::dot(d, n));
+  };
+  EXPECT_LT(off_plane(6), 1e-15);
+  std::vector<TetId> changed;
+  ASSERT_TRUE(improve_detail::smooth_vertex(ctx, 6, changed));
+  EXPECT_LT(off_plane(6), 1e-14);
+  EXPECT_GT(test::worst_angle(r.mesh), kOctahedronBest - 0.05);
+  expect_valid(r.mesh);
+}
+
+TEST(Smooth, SegmentVertexStaysOnItsLine) {
+  // The centre on the subsegments (-x, centre) and (centre, +x): it moves along x only.
+  const double shift[3] = {0.4, 0, 0};
+  MeshResult r = test::octahedron_star(shift);
+  r.segments = {1, 6, 0, 6};
+  improve_detail::Context ctx = improve_detail::make_context(r);
+  ASSERT_EQ(ctx.freedom[6], Freedom::Segment);
+  const double y = r.mesh.point(6)[1], z = r.mesh.point(6)[2];
+  const double before = test::worst_angle(r.mesh);
+  std::vector<TetId> changed;
+  ASSERT_TRUE(improve_detail::smooth_vertex(ctx, 6, changed));
+  EXPECT_EQ(r.mesh.point(6)[1], y);
+  EXPECT_EQ(r.mesh.point(6)[2], z);
+  EXPECT_GT(test::worst_angle(r.mesh), before);
+  EXPECT_GT(test::worst_angle(r.mesh), kOctahedronBest - 0.05);
+  EXPECT_LT(distance_to_offset(r.mesh.point(6)), 1e-3);
+  expect_valid(r.mesh);
+}
+
+TEST(Smooth, SegmentVertexOffTheOptimumLine) {
+  // Displaced off the x axis too: along its line the best point is the foot of the centre,
+  // reached without leaving the line (y and z unchanged) and strictly inside the segment.
+  const double shift[3] = {-0.5, 0.2, 0.1};
+  MeshResult r = test::octahedron_star(shift);
+  // the segment neighbours sit on the line through the centre parallel to x
+  r.mesh.coords[0 * 3 + 1] = r.mesh.coords[1 * 3 + 1] = r.mesh.point(6)[1];
+  r.mesh.coords[0 * 3 + 2] = r.mesh.coords[1 * 3 + 2] = r.mesh.point(6)[2];
+  r.segments = {0, 6, 1, 6};
+  improve_detail::Context ctx = improve_detail::make_context(r);
+  ASSERT_EQ(ctx.freedom[6], Freedom::Segment);
+  const double y = r.mesh.point(6)[1], z = r.mesh.point(6)[2];
+  const double before = test::worst_angle(r.mesh);
+  std::vector<TetId> changed;
+  ASSERT_TRUE(improve_detail::smooth_vertex(ctx, 6, changed));
+  EXPECT_EQ(r.mesh.point(6)[1], y);
+  EXPECT_EQ(r.mesh.point(6)[2], z);
+  EXPECT_GT(r.mesh.point(6)[0], r.mesh.point(1)[0]);
+  EXPECT_LT(r.mesh.point(6)[0], r.mesh.point(0)[0]);
+  EXPECT_GT(test::worst_angle(r.mesh), before);
+  expect_valid(r.mesh);
+}
+
+TEST(Smooth, FixedVertexNeverMoves) {
+  const double shift[3] = {0.3, 0.2, -0.1};
+  MeshResult r = test::octahedron_star(shift);
+  r.input_vertex.push_back(6);
+  improve_detail::Context ctx = improve_detail::make_context(r);
+  ASSERT_EQ(ctx.freedom[6], Freedom::Fixed);
+  const std::vector<double> coords = r.mesh.coords;
+  std::vector<TetId> changed;
+  for (VertexId v = 0; v < 7; ++v) EXPECT_FALSE(improve_detail::smooth_vertex(ctx, v, changed));
+  EXPECT_EQ(r.mesh.coords, coords);
+  EXPECT_TRUE(changed.empty());
+  // A vertex on two subsegments that are not collinear is Fixed too.
+  MeshResult k = test::octahedron_star(shift);
+  k.segments = {0, 6, 2, 6};
+  improve_detail::Context kc = improve_detail::make_context(k);
+  EXPECT_EQ(kc.freedom[6], Freedom::Fixed);
+  EXPECT_FALSE(improve_detail::smooth_vertex(kc, 6, changed));
+}
+
+TEST(Smooth, RandomStarsNeverGetWorse) {
+  // Random positions of the centre, some of them near the hull: the worst angle never drops
+  // and no tet inverts.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.55, 0.55);
+  int moved = 0;
+  for (int i = 0; i < 200; ++i) {
+    const double shift[3] = {u(rng), u(rng), u(rng)};
+    if (std::abs(shift[0]) + std::abs(shift[1]) + std::abs(shift[2]) >= 0.98) continue;
+    MeshResult r = test::octahedron_star(shift);
+    improve_detail::Context ctx = improve_detail::make_context(r);
+    const double before = test::worst_angle(r.mesh);
+    std::vector<TetId> changed;
+    const bool ok = improve_detail::smooth_vertex(ctx, 6, changed);
+    moved += ok;
+    const double after = test::worst_angle(r.mesh);
+    if (ok) {
+      EXPECT_GT(after, before);
+      EXPECT_GT(after, kOctahedronBest - 0.5);
+    } else {
+      EXPECT_EQ(after, before);
+    }
+    expect_valid(r.mesh);
+  }
+  EXPECT_GT(moved, 100);
+}
+
+struct SmoothOutcome {
+  double worst_before = 0, worst_after = 0;
+  std::size_t below10_before = 0, below10_after = 0, moved = 0, tried = 0;
+  double seconds = 0;
+};
+
+/// Smooth every vertex of the tets below 15 degrees, twice over, and check the result.
+SmoothOutcome smooth_bad_tets(const std::string& rel, double q) {
+  SmoothOutcome o;
+  Plc plc;
+  MeshResult r;
+  if (!test::refined_input(rel, q, plc, r)) return o;
+  o.worst_before = test::worst_angle(r.mesh);
+  o.below10_before = test::count_below(r.mesh, 10);
+  improve_detail::Context ctx = improve_detail::make_context(r);
+  std::vector<TetId> changed;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int round = 0; round < 2; ++round) {
+    for (VertexId v : test::vertices_of_bad_tets(r.mesh, 15)) {
+      ++o.tried;
+      o.moved += improve_detail::smooth_vertex(ctx, v, changed);
+    }
+  }
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.worst_after = test::worst_angle(r.mesh);
+  o.below10_after = test::count_below(r.mesh, 10);
+  EXPECT_TRUE(check(r.mesh, CheckLevel::Geometry).ok()) << rel;
+  ConformityCheckOptions co;
+  co.check_delaunay = false;
+  const CheckResult c = check_mesh_conformity(r, plc, co);
+  EXPECT_TRUE(c.ok()) << rel << ":\n" << c.message();
+  EXPECT_GE(o.worst_after, o.worst_before) << rel;
+  std::printf(
+      "%s q%.3f: %zu tets, worst %.4g -> %.4g deg, below 10: %zu -> %zu, moved %zu of %zu "
+      "(%.3f s)\n",
+      rel.c_str(), q, r.mesh.num_live_tets(), o.worst_before, o.worst_after, o.below10_before,
+      o.below10_after, o.moved, o.tried, o.seconds);
+  return o;
+}
+
+TEST(Smooth, RefinedMeshesStayConforming) {
+  for (const char* rel : {"tetgen-tests/tetgen/example.poly", "tetgen-tests/cgal/step.off", "multi-region-gmsh/multi_solid.stl"}) {
+    if (!std::filesystem::exists(test::shared_data(rel))) continue;
+    const SmoothOutcome o = smooth_bad_tets(rel, 1.414);
+    EXPECT_GT(o.moved, 0u) << rel;
+  }
+}
+
+}  // namespace
+}  // namespace delmesh

@@ -1,0 +1,140 @@
+#pragma once
+/// \file
+/// Shared helpers of the vertex-move tests (smooth_test.cpp, perturb_test.cpp): hand-made stars
+/// around one vertex whose optimal position is known, the worst angle of a star, and a refined
+/// mesh of a shared-data input.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "delmesh/geom/measures.hpp"
+#include "delmesh/geom/predicates.hpp"
+#include "delmesh/io/read_plc.hpp"
+#include "delmesh/mesh/check.hpp"
+#include "delmesh/refine/refine.hpp"
+#include "delmesh/volume/check_mesh.hpp"
+#include "delmesh/volume/mesh.hpp"
+#include "improve/improve_detail.hpp"
+
+namespace delmesh::test {
+
+/// A MeshResult holding the given tets (each reoriented to be positive), linked by their
+/// shared faces, one region, no face markers.
+inline MeshResult make_result(const std::vector<double>& points,
+                              const std::vector<std::array<VertexId, 4>>& tets) {
+  MeshResult r;
+  TetMesh& m = r.mesh;
+  for (std::size_t i = 0; i < points.size(); i += 3) m.add_vertex(&points[i]);
+  std::map<std::array<VertexId, 3>, FaceId> open;
+  for (std::array<VertexId, 4> q : tets) {
+    if (geom::orient3d(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3])) ==
+        Sign::Negative)
+      std::swap(q[0], q[1]);
+    const TetId t = m.new_tet(q[0], q[1], q[2], q[3]);
+    for (int f = 0; f < 4; ++f) {
+      std::array<VertexId, 3> key{};
+      for (int k = 0; k < 3; ++k) key[k] = q[kFaceVertex[f][k]];
+      std::sort(key.begin(), key.end());
+      const auto it = open.find(key);
+      if (it == open.end()) {
+        open[key] = 4 * t + static_cast<FaceId>(f);
+      } else {
+        m.link(t, f, it->second >> 2, static_cast<int>(it->second & 3));
+        open.erase(it);
+      }
+    }
+  }
+  m.vertex_tet.assign(m.num_vertices(), kNone);
+  for (TetId t = 0; t < m.num_tet_slots(); ++t)
+    for (int i = 0; i < 4; ++i) m.vertex_tet[m.vertex(t, i)] = t;
+  m.tet_region.assign(m.num_tet_slots(), 1);
+  r.face_marker.assign(4 * m.num_tet_slots(), kNoFaceMarker);
+  return r;
+}
+
+/// Offset of the hand-made stars, so that no coordinate is a trivial 0.
+inline constexpr double kStarOffset[3] = {0.1, 0.25, 0.7};
+
+/// The octahedron with vertices offset ± e_k (ids 0..5: +x, -x, +y, -y, +z, -z) and a centre
+/// vertex 6 at offset + shift, split into the 8 tets around the centre (only the 4 with z >= 0
+/// when `upper_half`). The centre's best position is the offset: there the worst dihedral angle
+/// is acos(1/sqrt(3)) = 54.7356 degrees (at the square's edges), and any move lowers it.
+/// The outer vertices are input vertices (Fixed); the centre is Free unless the caller adds
+/// surface triangles or segments.
+inline MeshResult octahedron_star(const double shift[3], bool upper_half = false) {
+  std::vector<double> p;
+  for (int k = 0; k < 3; ++k)
+    for (double s : {1.0, -1.0}) {
+      double q[3] = {kStarOffset[0], kStarOffset[1], kStarOffset[2]};
+      q[k] += s;
+      p.insert(p.end(), q, q + 3);
+    }
+  for (int k = 0; k < 3; ++k) p.push_back(kStarOffset[k] + shift[k]);
+  std::vector<std::array<VertexId, 4>> tets;
+  for (VertexId sx = 0; sx < 2; ++sx)
+    for (VertexId sy = 0; sy < 2; ++sy)
+      for (VertexId sz = 0; sz < (upper_half ? 1u : 2u); ++sz) tets.push_back({6, sx, 2 + sy, 4 + sz});
+  MeshResult r = make_result(p, tets);
+  r.input_vertex = {0, 1, 2, 3, 4, 5};
+  return r;
+}
+
+inline constexpr double kOctahedronBest = 54.735610317245346;  // acos(1/sqrt(3)), degrees
+
+/// Smallest dihedral angle over the live tets of `mesh` (0 when one is not positive).
+inline double worst_angle(const TetMesh& mesh) {
+  double w = 180;
+  for (TetId t = 0; t < mesh.num_tet_slots(); ++t)
+    if (!mesh.is_deleted(t)) w = std::min(w, improve_detail::min_dihedral(mesh, t));
+  return w;
+}
+
+/// Tets of `mesh` whose smallest dihedral angle is below `degrees`.
+inline std::size_t count_below(const TetMesh& mesh, double degrees) {
+  std::size_t n = 0;
+  for (TetId t = 0; t < mesh.num_tet_slots(); ++t)
+    if (!mesh.is_deleted(t) && improve_detail::min_dihedral(mesh, t) < degrees) ++n;
+  return n;
+}
+
+/// The vertices of the tets below `degrees`, each once, in increasing id.
+inline std::vector<VertexId> vertices_of_bad_tets(const TetMesh& mesh, double degrees) {
+  std::vector<VertexId> out;
+  for (TetId t = 0; t < mesh.num_tet_slots(); ++t)
+    if (!mesh.is_deleted(t) && improve_detail::min_dihedral(mesh, t) < degrees)
+      for (int i = 0; i < 4; ++i) out.push_back(mesh.vertex(t, i));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+inline std::string shared_data(const std::string& rel) {
+  return std::string(DELMESH_SHARED_DATA) + "/" + rel;
+}
+
+/// mesh() + refine(q) of a shared-data input, checked. Empty optional-like flag via `ok`.
+inline bool refined_input(const std::string& rel, double q, Plc& plc, MeshResult& out) {
+  const std::string path = shared_data(rel);
+  if (!std::filesystem::exists(path)) return false;
+  plc = io::read_plc(path);
+  out = mesh(plc);
+  RefineOptions ro;
+  ro.radius_edge_bound = q;
+  ro.region_max_volume = false;
+  refine(out, ro);
+  ConformityCheckOptions co;
+  co.check_delaunay = false;
+  const CheckResult c = check_mesh_conformity(out, plc, co);
+  EXPECT_TRUE(c.ok()) << rel << ":\n" << c.message();
+  return true;
+}
+
+}  // namespace delmesh::test
