@@ -32,3 +32,9 @@ if(TARGET delmesh_refine)
   target_link_libraries(delmesh PRIVATE delmesh::refine)
   target_compile_definitions(delmesh PRIVATE DELMESH_HAVE_REFINE=1)
 endif()
+# Mesh improvement after refinement (`--min-dihedral`, `--no-improve`) when the improve layer
+# is built.
+if(TARGET delmesh_improve)
+  target_link_libraries(delmesh PRIVATE delmesh::improve)
+  target_compile_definitions(delmesh PRIVATE DELMESH_HAVE_IMPROVE=1)
+endif()

@@ -31,6 +31,10 @@ struct MeshCommand {
   bool check_input_intersections = true;  ///< PlcCheckOptions::check_intersections
   double radius_edge = 0;                 ///< refinement bound (RefineOptions); 0: no refinement
   double max_volume = -1;                 ///< refinement volume bound; negative: none
+  bool improve = true;                    ///< improvement after refinement (--no-improve)
+  bool delaunay = false;                  ///< keep the Delaunay property: no improvement
+  double min_dihedral = 15;               ///< improvement target, degrees (--min-dihedral)
+  double improve_time = -1;               ///< improvement budget, seconds; negative: none
 };
 int run_mesh(const MeshCommand& command);
 
@@ -65,5 +69,7 @@ bool have_front();
 bool have_volume();
 /// Whether `--radius-edge` / `--max-volume` are available (the refine layer is built).
 bool have_refine();
+/// Whether refinement is followed by improvement (the improve layer is built).
+bool have_improve();
 
 }  // namespace delmesh::cli

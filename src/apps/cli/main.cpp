@@ -6,6 +6,7 @@
 #include <exception>
 #include <new>
 #include <string>
+#include <vector>
 
 #include "apps/cli/commands.hpp"
 #include "apps/cli/report.hpp"
@@ -18,6 +19,35 @@ int fail(int code, const std::string& message) {
   std::fflush(stdout);
   std::fprintf(stderr, "delmesh: error: %s\n", message.c_str());
   return code;
+}
+
+/// `-q [RATIO]`: the ratio, or 2.0 without one. CLI11 gives an optional value the next word,
+/// so `-q IN` reads the input file as the value: with no other input, that word is taken as
+/// the input and the default ratio applies.
+void apply_q(delmesh::cli::MeshCommand& mesh, const std::vector<std::string>& values) {
+  double ratio = 2.0;
+  const std::string v = values.empty() ? std::string() : values.front();
+  if (!v.empty()) {
+    std::size_t used = 0;
+    try {
+      ratio = std::stod(v, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != v.size()) {
+      if (!mesh.inputs.empty()) {
+        throw CLI::ValidationError("-q", "expected a radius-edge ratio, got '" + v +
+                                             "' (write -q1.414, or put -q after the input files)");
+      }
+      mesh.inputs.push_back(v);
+      ratio = 2.0;
+    }
+  }
+  if (mesh.radius_edge > 0 && mesh.radius_edge != ratio) {
+    throw CLI::ValidationError("-q", "-q and --radius-edge give different ratios; give one");
+  }
+  if (!(ratio > 0)) throw CLI::ValidationError("-q", "the ratio must be positive");
+  mesh.radius_edge = ratio;
 }
 
 }  // namespace
@@ -70,7 +100,8 @@ int main(int argc, char** argv) {
       "mesh",
       "boundary-conforming Delaunay tetrahedral mesh of a boundary description (.poly .smesh .off "
       ".stl .ply .obj .mesh); several files are meshed together");
-  mesh_cmd->add_option("IN", mesh.inputs, "boundary description file(s)")->required();
+  // IN is required, checked after parsing: `-q IN` gives IN to -q (see apply_q).
+  mesh_cmd->add_option("IN", mesh.inputs, "boundary description file(s)");
   mesh_cmd->add_option(
       "-o,--output", mesh.outputs,
       "write the mesh (may be repeated): OUT.vtu (with the boundary triangles), "
@@ -101,8 +132,29 @@ int main(int argc, char** argv) {
                    "Delaunay refinement until every tet's radius-edge ratio is at most R (TetGen "
                    "-q; R >= 1.1; default: no refinement)")
       ->check(CLI::NonNegativeNumber);
+  std::vector<std::string> mesh_q;
+  CLI::Option* q_opt =
+      mesh_cmd
+          ->add_option("-q", mesh_q,
+                       "TetGen's -q: the same as --radius-edge RATIO (default 2.0 when no RATIO "
+                       "is given: -q, -q1.414, -q 1.414)")
+          ->expected(0, 1)
+          ->type_name("[RATIO]");
   mesh_cmd->add_option("--max-volume", mesh.max_volume,
                        "Delaunay refinement until no tet is larger than V (TetGen -a)");
+  mesh_cmd
+      ->add_option("--min-dihedral", mesh.min_dihedral,
+                   "target of the improvement after refinement: smallest dihedral angle, "
+                   "degrees (default 15)")
+      ->check(CLI::Range(0.0, 70.5));
+  mesh_cmd->add_option("--improve-time", mesh.improve_time,
+                       "time budget of the improvement, seconds (default: none)");
+  bool mesh_no_improve = false;
+  mesh_cmd->add_flag("--no-improve", mesh_no_improve,
+                     "skip the improvement (flips, edge removal, smoothing, perturbation) that "
+                     "follows refinement");
+  mesh_cmd->add_flag("--delaunay", mesh.delaunay,
+                     "keep the Delaunay property: refine, but do not improve");
   mesh_cmd->add_flag("--no-check-input", mesh_no_check_input,
                      "skip the facet intersection test of the input check (faster; an input "
                      "whose facets cross then fails later, in the surface stage)");
@@ -151,6 +203,10 @@ int main(int argc, char** argv) {
     if (app.get_subcommands().empty()) {
       throw CLI::RequiredError("A command (mesh, demo, delaunay, quality or convert)");
     }
+    if (*mesh_cmd) {
+      if (q_opt->count() > 0) apply_q(mesh, mesh_q);
+      if (mesh.inputs.empty()) throw CLI::RequiredError("IN");
+    }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
@@ -159,6 +215,7 @@ int main(int argc, char** argv) {
     if (*del_cmd) return run_delaunay(del);
     if (*mesh_cmd) {
       mesh.check_input_intersections = !mesh_no_check_input;
+      mesh.improve = !mesh_no_improve && !mesh.delaunay;
       return run_mesh(mesh);
     }
     if (*demo_cmd) {

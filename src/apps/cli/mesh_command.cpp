@@ -1,6 +1,8 @@
 /// `delmesh mesh IN... [-o OUT]... [--fill insert|front] [--feature-angle DEG] [--extra NODE]
-/// [--radius-edge R] [--max-volume V] [--json] [--check] [--quiet] [--no-check-input]`: the meshing
-/// pipeline (volume/mesh.hpp) on boundary descriptions read with io::read_plc.
+/// [-q [R] | --radius-edge R] [--max-volume V] [--min-dihedral DEG] [--improve-time S]
+/// [--no-improve | --delaunay] [--json] [--check] [--quiet] [--no-check-input]`: the meshing
+/// pipeline (volume/mesh.hpp) on boundary descriptions read with io::read_plc, then
+/// refinement (refine/refine.hpp) and improvement (improve/improve.hpp).
 
 #include <algorithm>
 #include <climits>
@@ -76,7 +78,10 @@ int run_mesh(const MeshCommand& command) {
   options.max_steiner_points = command.max_steiner;
   options.plc_check.check_intersections = command.check_input_intersections;
   const std::string source = join(command.inputs, " + ");
-  const RefineRequest refinement{command.radius_edge, command.max_volume};
+  RefineRequest refinement{command.radius_edge, command.max_volume};
+  refinement.improve = command.improve && !command.delaunay;
+  refinement.min_dihedral = command.min_dihedral;
+  refinement.improve_time = command.improve_time;
   run_pipeline(plc, options, refinement, command.check, source, ranges, log, run);
 
   if (!command.outputs.empty()) {
@@ -96,7 +101,9 @@ int run_mesh(const MeshCommand& command) {
         .add("fill", command.fill)
         .add("feature_angle", command.feature_angle)
         .add("radius_edge", command.radius_edge)
-        .add("max_volume", command.max_volume);
+        .add("max_volume", command.max_volume)
+        .add_bool("improve", refinement.improve && have_improve())
+        .add("min_dihedral", command.min_dihedral);
     add_mesh_json(json, plc, run);
     std::printf("%s\n", json.str().c_str());
   } else {

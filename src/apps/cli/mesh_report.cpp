@@ -1,7 +1,9 @@
 #include "apps/cli/mesh_report.hpp"
 
+#include <array>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -63,6 +65,14 @@ bool have_refine() {
 #endif
 }
 
+bool have_improve() {
+#ifdef DELMESH_HAVE_IMPROVE
+  return true;
+#else
+  return false;
+#endif
+}
+
 void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineRequest& refine_request,
                   bool check, const std::string& source, const std::vector<InputRange>& ranges,
                   StageLog& log, MeshRun& run) {
@@ -117,6 +127,26 @@ void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineReques
     run.phases.add("refine", refine_watch.seconds());
   }
 #endif
+#ifdef DELMESH_HAVE_IMPROVE
+  if (run.refined && refine_request.improve) {
+    log.stage("improve");
+    ImproveOptions io;
+    io.min_dihedral_degrees = refine_request.min_dihedral;
+    io.time_budget_seconds = refine_request.improve_time;
+    Stopwatch improve_watch;
+    try {
+      run.improve_stats = improve(run.result, io);
+    } catch (const std::invalid_argument& e) {
+      throw Failure{kExitBadInput, source + ": improvement: " + e.what()};
+    }
+    run.improved = true;
+    const ImproveStats& is = run.improve_stats;
+    run.delaunay = is.flips23 + is.flips32 + is.flips44 + is.edge_removals +
+                       is.multi_face_removals + is.smoothed + is.perturbed ==
+                   0;
+    run.phases.add("improve", improve_watch.seconds());
+  }
+#endif
 
   log.stage("quality");
   Stopwatch quality_watch;
@@ -126,7 +156,9 @@ void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineReques
   if (check) {
     log.stage("verify");
     Stopwatch check_watch;
-    const CheckResult r = check_mesh_conformity(run.result, plc);
+    ConformityCheckOptions co;
+    co.check_delaunay = run.delaunay;
+    const CheckResult r = check_mesh_conformity(run.result, plc, co);
     run.checked = true;
     run.problems = r.ok() ? "" : r.message();
     run.phases.add("verify", check_watch.seconds());
@@ -189,6 +221,28 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run, const R
     table.row("", count_of(rs.remaining_bad, "tets left above the bound") +
                       (rs.steiner_limit_reached ? " (Steiner point limit reached)" : ""));
   }
+  if (run.improved) {
+    const ImproveStats& is = run.improve_stats;
+    auto below = [](const std::array<std::size_t, 3>& b) {
+      std::string text;
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        if (i) text += " / ";
+        text += std::to_string(b[i]);
+      }
+      return text;
+    };
+    table.row("improvement", "min dihedral " + number(is.min_dihedral_before, "%.2f") + " -> " +
+                                 number(is.min_dihedral_after, "%.2f") + " degrees");
+    table.row("", "tets below 5 / 10 / 15 degrees: " + below(is.below_before) + " -> " +
+                      below(is.below_after));
+    table.row("", count_of(is.flips23, "2-3, ") + count_of(is.flips32, "3-2, ") +
+                      count_of(is.flips44, "4-4 flips, ") +
+                      count_of(is.edge_removals, "edge removals, ") +
+                      count_of(is.multi_face_removals, "multi-face removals"));
+    table.row("", count_of(is.smoothed, "smoothed, ") + count_of(is.perturbed, "perturbed; ") +
+                      count_of(static_cast<std::size_t>(is.passes), "passes") +
+                      (is.time_budget_reached ? " (time budget reached)" : ""));
+  }
   table.row("vertices", std::to_string(st.vertices));
   table.row("tetrahedra", std::to_string(st.tets));
   for (const RegionSummary& reg : r.regions) {
@@ -216,6 +270,8 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run, const R
   }
   for (const std::string& w : r.warnings) table.row("warning", w);
   for (const std::string& f : run.written) table.row("wrote", f);
+  if (!run.delaunay)
+    table.row("Delaunay", "no: improvement changed the mesh (--delaunay keeps it)");
   if (run.checked) table.row("valid", run.problems.empty() ? "yes" : "NO");
 }
 
@@ -250,6 +306,38 @@ void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run, const R
         .add_bool("steiner_limit_reached", rs.steiner_limit_reached);
     json.add_raw("refine", o.str());
   }
+  if (run.improved) {
+    const ImproveStats& is = run.improve_stats;
+    auto counts = [](const std::array<std::size_t, 3>& b) {
+      std::string text = "[";
+      for (std::size_t i = 0; i < b.size(); ++i) {
+        if (i) text += ',';
+        text += std::to_string(b[i]);
+      }
+      text += ']';
+      return text;
+    };
+    JsonObject o;
+    o.add("min_dihedral_before", is.min_dihedral_before)
+        .add("min_dihedral_after", is.min_dihedral_after)
+        .add_raw("below_5_10_15_before", counts(is.below_before))
+        .add_raw("below_5_10_15_after", counts(is.below_after))
+        .add("bad_before", std::uint64_t{is.bad_before})
+        .add("bad_after", std::uint64_t{is.bad_after})
+        .add("flips23", std::uint64_t{is.flips23})
+        .add("flips32", std::uint64_t{is.flips32})
+        .add("flips44", std::uint64_t{is.flips44})
+        .add("edge_removals", std::uint64_t{is.edge_removals})
+        .add("multi_face_removals", std::uint64_t{is.multi_face_removals})
+        .add("smoothed", std::uint64_t{is.smoothed})
+        .add("perturbed", std::uint64_t{is.perturbed})
+        .add("passes", std::uint64_t(is.passes))
+        .add_bool("time_budget_reached", is.time_budget_reached)
+        .add("tets_before", std::uint64_t{is.tets_before})
+        .add("seconds", is.seconds);
+    json.add_raw("improve", o.str());
+  }
+  json.add_bool("delaunay", run.delaunay);
   std::string regions = "[";
   for (const RegionSummary& reg : r.regions) {
     JsonObject o;

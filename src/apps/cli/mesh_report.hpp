@@ -11,6 +11,7 @@
 
 #include "apps/cli/report.hpp"
 #include "apps/cli/triangulate.hpp"
+#include "delmesh/improve/improve.hpp"
 #include "delmesh/mesh/quality.hpp"
 #include "delmesh/refine/refine.hpp"
 #include "delmesh/surface/plc.hpp"
@@ -40,6 +41,11 @@ struct MeshRun {
   Phases phases;         ///< read (when given), check, surface, classify, fill, quality, ...
   bool refined = false;  ///< refinement ran (refine_stats is filled)
   RefineStats refine_stats;
+  bool improved = false;  ///< improvement ran (improve_stats is filled)
+  ImproveStats improve_stats;
+  /// The mesh is still Delaunay: false once improvement changed it (then the conformity check
+  /// skips the Delaunay test).
+  bool delaunay = true;
   bool checked = false;  ///< the conformity check ran
   std::string problems;  ///< its errors, "" when valid
   std::vector<std::string> written;
@@ -51,20 +57,24 @@ struct InputRange {
   std::size_t first_facet = 0;
 };
 
-/// What to refine after meshing: no refinement unless a bound is set.
+/// What to refine after meshing: no refinement unless a bound is set. Improvement follows
+/// refinement unless switched off.
 struct RefineRequest {
-  double radius_edge = 0;  ///< 0: no ratio bound
-  double max_volume = -1;  ///< negative: no volume bound
+  double radius_edge = 0;    ///< 0: no ratio bound
+  double max_volume = -1;    ///< negative: no volume bound
+  bool improve = true;       ///< run improve() after refine() (when the improve layer is built)
+  double min_dihedral = 15;  ///< ImproveOptions::min_dihedral_degrees
+  double improve_time = -1;  ///< ImproveOptions::time_budget_seconds
   bool any() const { return radius_edge > 0 || max_volume > 0; }
 };
 
-/// mesh(plc, options), then (when `refine.any()`) refine(), then the quality report, then
-/// (with `check`) check_mesh_conformity. Refinement in a build without the refine layer, or
-/// with a bound refine() rejects, is a Failure with exit code 2.
-/// MeshError becomes a Failure whose message starts with `source` (exit code 2 for an invalid
-/// or empty input or a failed surface, 5 for a failed fill) and, for invalid input, lists the
-/// PlcCheckReport summary and which file each facet range came from (`ranges`, when more than
-/// one).
+/// mesh(plc, options), then (when `refine.any()`) refine() and (when `refine.improve`)
+/// improve(), then the quality report, then (with `check`) check_mesh_conformity, without the
+/// Delaunay test when improvement changed the mesh. Refinement in a build without the refine layer,
+/// or with a bound refine() rejects, is a Failure with exit code 2. MeshError becomes a Failure
+/// whose message starts with `source` (exit code 2 for an invalid or empty input or a failed
+/// surface, 5 for a failed fill) and, for invalid input, lists the PlcCheckReport summary and which
+/// file each facet range came from (`ranges`, when more than one).
 void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineRequest& refine,
                   bool check, const std::string& source, const std::vector<InputRange>& ranges,
                   StageLog& log, MeshRun& run);

@@ -1,0 +1,254 @@
+/// \file
+/// The pass driver of the improve layer (improve.hpp, DESIGN.md §10).
+///
+/// A pass serves a priority queue of the tets whose smallest dihedral angle is below the
+/// target, worst first. For each tet the operations are tried in a fixed order, and the first
+/// one accepted ends the tet's turn:
+///   1. edge removal of each of its six edges (rings of 3 and 4 are the 3-2 and 4-4 flips);
+///   2. multi-face removal from each of its four faces (one face is the 2-3 flip);
+///   3. smoothing of each of its vertices (the star's worst angle maximised);
+///   4. random perturbation of each of its vertices.
+/// Every operation accepts only a change that raises the worst angle of the tets it replaces,
+/// so the mesh's worst angle never drops. The new tets still below the target join the queue
+/// of the same pass; a slot is served at most kVisitsPerPass times a pass so a vertex that
+/// keeps gaining a little cannot hold the pass. Passes repeat until no tet is below the
+/// target, a pass gains nothing (no fewer bad tets and no better worst angle), the time budget
+/// is spent or max_passes is reached. The schedule is one function, run_pass, so a more
+/// aggressive one (Klingner & Shewchuk 2007: vertex insertion, compound operations, a
+/// schedule by worst tets first across operation kinds) can be added as another mode.
+#include "delmesh/improve/improve.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "delmesh/geom/measures.hpp"
+#include "improve/improve_detail.hpp"
+#include "improve/topology.hpp"
+
+namespace delmesh {
+
+namespace {
+
+using namespace improve_detail;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kVisitsPerPass = 4;
+
+struct Summary {
+  double worst = 180;
+  std::array<std::size_t, 3> below{};
+  std::size_t bad = 0;
+};
+
+Summary summarize(const TetMesh& m, double target) {
+  Summary s;
+  bool any = false;
+  for (TetId t = 0; t < m.num_tet_slots(); ++t) {
+    if (m.is_deleted(t) || m.is_ghost(t)) continue;
+    const double a = min_dihedral(m, t);
+    any = true;
+    s.worst = std::min(s.worst, a);
+    for (std::size_t i = 0; i < s.below.size(); ++i)
+      s.below[i] += a < std::array<double, 3>{5, 10, 15}[i];
+    s.bad += a < target;
+  }
+  if (!any) s.worst = 0;
+  return s;
+}
+
+class Driver {
+ public:
+  Driver(MeshResult& result, const ImproveOptions& options, ImproveStats& stats)
+      : options_(options),
+        stats_(stats),
+        ctx_(make_context(result, options.seed)),
+        start_(Clock::now()) {
+    grow_face_marker(ctx_);
+  }
+
+  void run() {
+    const double target = options_.min_dihedral_degrees;
+    Summary s = summarize(ctx_.mesh(), target);
+    stats_.min_dihedral_before = s.worst;
+    stats_.below_before = s.below;
+    stats_.bad_before = s.bad;
+    stats_.tets_before = ctx_.mesh().num_live_tets();
+    while (s.bad > 0 && stats_.passes < options_.max_passes && !out_of_time()) {
+      const std::size_t accepted = run_pass();
+      ++stats_.passes;
+      const Summary after = summarize(ctx_.mesh(), target);
+      if (options_.progress) options_.progress(stats_.passes, after.bad, after.worst);
+      const bool gained = after.bad < s.bad || after.worst > s.worst;
+      s = after;
+      if (accepted == 0 || !gained) break;
+    }
+    if (out_of_time()) stats_.time_budget_reached = stats_.bad_before > 0 && s.bad > 0;
+    stats_.min_dihedral_after = s.worst;
+    stats_.below_after = s.below;
+    stats_.bad_after = s.bad;
+  }
+
+ private:
+  bool out_of_time() const {
+    return options_.time_budget_seconds >= 0 &&
+           std::chrono::duration<double>(Clock::now() - start_).count() >=
+               options_.time_budget_seconds;
+  }
+
+  void push_bad(TetId t) {
+    const TetMesh& m = ctx_.mesh();
+    if (m.is_deleted(t) || m.is_ghost(t)) return;
+    const double a = min_dihedral(m, t);
+    if (a < options_.min_dihedral_degrees) queue_.push({a, t});
+  }
+
+  /// One pass; returns the number of accepted operations.
+  std::size_t run_pass() {
+    const TetMesh& m = ctx_.mesh();
+    queue_ = {};
+    visits_.assign(m.num_tet_slots(), 0);
+    for (TetId t = 0; t < m.num_tet_slots(); ++t) push_bad(t);
+    std::size_t accepted = 0;
+    while (!queue_.empty()) {
+      if (out_of_time()) break;
+      const auto [a, t] = queue_.top();
+      queue_.pop();
+      if (m.is_deleted(t)) continue;
+      const double now = min_dihedral(m, t);
+      if (now >= options_.min_dihedral_degrees) continue;
+      if (now != a) {  // the slot was reused or its tet changed: queue it at its angle
+        queue_.push({now, t});
+        continue;
+      }
+      if (visits_.size() < m.num_tet_slots()) visits_.resize(m.num_tet_slots(), 0);
+      if (visits_[t] >= kVisitsPerPass) continue;
+      ++visits_[t];
+      changed_.clear();
+      if (!improve_tet(t)) continue;
+      ++accepted;
+      if (visits_.size() < m.num_tet_slots()) visits_.resize(m.num_tet_slots(), 0);
+      for (const TetId c : changed_) push_bad(c);
+    }
+    return accepted;
+  }
+
+  /// The operations on tet t, in order; true when one was accepted.
+  bool improve_tet(TetId t) {
+    const TetMesh& m = ctx_.mesh();
+    const bool flips = options_.flips;
+    if (flips || options_.edge_removal) {
+      // Edges by their dihedral angle in t, smallest first.
+      const auto angles =
+          geom::tet_dihedral_angles(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
+                                    m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3)));
+      std::array<int, 6> order = {0, 1, 2, 3, 4, 5};
+      std::sort(order.begin(), order.end(), [&](int x, int y) { return angles[x] < angles[y]; });
+      const std::size_t min_n = flips ? 3 : 5;
+      const std::size_t max_n = options_.edge_removal ? kMaxEdgeRing : 4;
+      for (const int e : order) {
+        const std::size_t before = changed_.size();
+        if (remove_edge_of(ctx_, t, geom::kTetEdges[e][0], geom::kTetEdges[e][1], min_n, max_n,
+                           changed_)) {
+          const std::size_t made = changed_.size() - before;  // 2(n-2) tets for a ring of n
+          (made == 2 ? stats_.flips32 : made == 4 ? stats_.flips44 : stats_.edge_removals)++;
+          return true;
+        }
+      }
+    }
+    if (flips || options_.multi_face_removal) {
+      const std::size_t min_ring = flips ? 3 : 4;
+      const std::size_t max_faces = options_.multi_face_removal ? kMaxRemovedFaces : 1;
+      for (int f = 0; f < 4; ++f) {
+        const std::size_t before = changed_.size();
+        if (multi_face_of(ctx_, t, f, min_ring, max_faces, changed_)) {
+          const std::size_t made = changed_.size() - before;  // one tet per ring edge
+          (made == 3 ? stats_.flips23 : stats_.multi_face_removals)++;
+          return true;
+        }
+      }
+    }
+    std::array<VertexId, 4> vs;
+    for (int i = 0; i < 4; ++i) vs[i] = m.vertex(t, i);
+    if (options_.smoothing)
+      for (const VertexId v : vs)
+        if (ctx_.freedom_of(v) != Freedom::Fixed && smooth_vertex(ctx_, v, changed_)) {
+          ++stats_.smoothed;
+          return true;
+        }
+    if (options_.perturbation)
+      for (const VertexId v : vs)
+        if (ctx_.freedom_of(v) != Freedom::Fixed && perturb_vertex(ctx_, v, changed_)) {
+          ++stats_.perturbed;
+          return true;
+        }
+    return false;
+  }
+
+  const ImproveOptions& options_;
+  ImproveStats& stats_;
+  Context ctx_;
+  Clock::time_point start_;
+  using Entry = std::pair<double, TetId>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue_;
+  std::vector<std::uint8_t> visits_;
+  std::vector<TetId> changed_;
+};
+
+/// Drop deleted slots (face markers follow their tets) and recount the regions.
+void finish(MeshResult& result) {
+  TetMesh& m = result.mesh;
+  std::vector<int> fm;
+  fm.reserve(4 * m.num_live_tets());
+  for (TetId t = 0; t < m.num_tet_slots(); ++t)
+    if (!m.is_deleted(t))
+      for (int f = 0; f < 4; ++f) fm.push_back(result.face_marker[4 * std::size_t(t) + f]);
+  m.compact();
+  result.face_marker.swap(fm);
+  for (RegionSummary& g : result.regions) {
+    g.tets = 0;
+    g.volume = 0;
+  }
+  for (TetId t = 0; t < m.num_tet_slots(); ++t) {
+    const auto it =
+        std::lower_bound(result.regions.begin(), result.regions.end(), m.tet_region[t],
+                         [](const RegionSummary& g, std::int32_t id) { return g.id < id; });
+    if (it == result.regions.end() || it->id != m.tet_region[t]) continue;
+    ++it->tets;
+    it->volume += geom::tet_signed_volume(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
+                                          m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3)));
+  }
+  result.stats.tets = m.num_live_tets();
+}
+
+}  // namespace
+
+ImproveStats improve(MeshResult& result, const ImproveOptions& options) {
+  const double target = options.min_dihedral_degrees;
+  if (!(target > 0 && target <= 70.5))
+    throw std::invalid_argument(
+        "improve: the target smallest dihedral angle must be in (0, 70.5] "
+        "degrees, got " +
+        std::to_string(target));
+  const auto start = Clock::now();
+  ImproveStats stats;
+  if (result.face_marker.size() < 4 * result.mesh.num_tet_slots())
+    throw std::invalid_argument("improve: face_marker has fewer than 4 entries per tet slot");
+  if (result.mesh.tet_region.size() != result.mesh.num_tet_slots())
+    throw std::invalid_argument("improve: tet_region must hold one region tag per tet slot");
+  {
+    Driver driver(result, options, stats);
+    driver.run();
+  }
+  finish(result);
+  stats.tets_after = result.mesh.num_live_tets();
+  stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return stats;
+}
+
+}  // namespace delmesh
