@@ -5,8 +5,8 @@
 // Plassmann ("An efficient parallel algorithm for mesh smoothing", 1995) and Freitag and
 // Ollivier-Gooch ("Tetrahedral mesh improvement using swapping and smoothing", 1997), each step
 //   1. collects the active set: the angles within a small margin of the current worst;
-//   2. takes their gradients with respect to the vertex's frame coordinates (central finite
-//      differences; each angle is smooth where the tet is non-degenerate);
+//   2. takes their gradients with respect to the vertex's frame coordinates (analytic:
+//      vertex_move.hpp, dihedral_gradients; each angle is smooth where the tet is not flat);
 //   3. searches along the smallest vector of the convex hull of those gradients, the steepest
 //      direction that raises every active angle (zero: the point is optimal, stop);
 //   4. predicts the step at which a non-active angle's linear model meets the active ones,
@@ -36,6 +36,8 @@ constexpr double kActiveMarginDegrees = 0.05;
 constexpr double kActiveMarginRelative = 0.01;
 /// At most this many active angles (the smallest) enter the direction search.
 constexpr std::size_t kMaxActive = 10;
+/// Iterations stop when a step gains less than this (degrees).
+constexpr double kMinGainDegrees = 1e-4;
 /// A step moves the vertex by at most this fraction of its shortest incident edge.
 constexpr double kMaxStepFraction = 0.3;
 
@@ -115,7 +117,6 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
   Vec3 x = move.origin;
   const double start = move.worst_at(x);
   double current = start;
-  const double h = 1e-7 * move.shortest_edge;
 
   std::vector<std::array<double, 6>> angles(nt);
   std::vector<std::array<Vec3, 6>> grads(nt);
@@ -126,33 +127,30 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
   for (int iter = 0; iter < kMaxIterations; ++iter) {
     // 1. the angles at x, and the active set
     double worst = std::numeric_limits<double>::infinity();
-    order.clear();
     for (std::size_t i = 0; i < nt; ++i) {
       angles[i] = move.angles_at(i, x);
-      for (int e = 0; e < 6; ++e) {
-        order.push_back({angles[i][e], std::uint32_t(i), e});
-        worst = std::min(worst, angles[i][e]);
-      }
+      for (int e = 0; e < 6; ++e) worst = std::min(worst, angles[i][e]);
     }
+    // only the angles within reach of the worst matter below (the step is capped anyway)
+    const double reach = worst + std::max(10.0, worst);
+    order.clear();
+    for (std::size_t i = 0; i < nt; ++i)
+      for (int e = 0; e < 6; ++e)
+        if (angles[i][e] <= reach) order.push_back({angles[i][e], std::uint32_t(i), e});
     std::sort(order.begin(), order.end(),
               [](const Angle& a, const Angle& b) { return a.value < b.value; });
 
-    // 2. gradients, by central differences in the frame, for the tets that can limit the step
-    //    (those with an angle within reach of the worst: the step below is capped anyway)
+    // 2. gradients in the frame, for the tets that can limit the step
     std::fill(have_grad.begin(), have_grad.end(), 0);
-    const double reach = worst + std::max(10.0, worst);
     for (const Angle& a : order) {
-      if (a.value > reach) break;
       if (have_grad[a.tet]) continue;
       have_grad[a.tet] = 1;
-      for (int e = 0; e < 6; ++e) grads[a.tet][e] = Vec3{0, 0, 0};
-      for (int k = 0; k < dim; ++k) {
-        double yp[3] = {y[0], y[1], y[2]}, ym[3] = {y[0], y[1], y[2]};
-        yp[k] += h;
-        ym[k] -= h;
-        const std::array<double, 6> ap = move.angles_at(a.tet, move.position(yp));
-        const std::array<double, 6> am = move.angles_at(a.tet, move.position(ym));
-        for (int e = 0; e < 6; ++e) grads[a.tet][e][k] = (ap[e] - am[e]) / (2 * h);
+      std::array<const double*, 4> p = move.tets[a.tet];
+      p[move.slot[a.tet]] = x.data();
+      const std::array<Vec3, 6> g = dihedral_gradients(p, move.slot[a.tet]);
+      for (int e = 0; e < 6; ++e) {
+        grads[a.tet][e] = Vec3{0, 0, 0};
+        for (int k = 0; k < dim; ++k) grads[a.tet][e][k] = geom::dot(g[e], move.basis[k]);
       }
     }
     // 3. the direction: the smallest element of the hull of the active gradients. A zero one
@@ -178,7 +176,6 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
     // 4. the step: where a non-active angle's linear model meets worst + alpha |d|^2
     double alpha = kMaxStepFraction * move.shortest_edge / std::sqrt(dd);
     for (const Angle& a : order) {
-      if (a.value > reach) break;
       if (a.value <= worst + margin) continue;
       const double slope = geom::dot(grads[a.tet][a.edge], d);
       if (slope < dd) alpha = std::min(alpha, (a.value - worst) / (dd - slope));
@@ -193,7 +190,7 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
       if (value > current) {
         std::copy(yt, yt + 3, y);
         x = xt;
-        stepped = value > current + 1e-9;
+        stepped = value > current + kMinGainDegrees;
         current = value;
         break;
       }

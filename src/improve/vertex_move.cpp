@@ -69,6 +69,47 @@ std::array<double, 6> VertexMove::angles_at(std::size_t i, const Vec3& x) const 
   return geom::tet_dihedral_angles(p[0], p[1], p[2], p[3]);
 }
 
+std::array<Vec3, 6> dihedral_gradients(const std::array<const double*, 4>& p, int s) {
+  constexpr double kDegrees = 180 / 3.14159265358979323846;
+  // outward unit normals of the four faces
+  std::array<Vec3, 4> normal;
+  for (int f = 0; f < 4; ++f) {
+    const auto& fv = kFaceVertex[f];
+    const Vec3 n = geom::cross(geom::sub(p[fv[1]], p[fv[0]]), geom::sub(p[fv[2]], p[fv[0]]));
+    const double len = geom::norm(n);
+    normal[f] = len > 0 ? geom::scale(n, 1 / len) : Vec3{0, 0, 0};
+  }
+  std::array<Vec3, 6> grad{};
+  for (int e = 0; e < 6; ++e) {
+    const int i = geom::kTetEdges[e][0], j = geom::kTetEdges[e][1];
+    const int k = geom::kTetEdgeFaces[e][0], l = geom::kTetEdgeFaces[e][1];
+    const Vec3 edge = geom::sub(p[j], p[i]);
+    const double ee = geom::norm2(edge);
+    if (!(ee > 0)) continue;
+    // d theta / d p_w for w = k, l: the normal of the face through w (opposite the other)
+    // over w's distance from the edge line.
+    auto off_edge = [&](int w, int other, double& foot) {
+      const Vec3 r = geom::sub(p[w], p[i]);
+      foot = geom::dot(r, edge) / ee;
+      const double dist = geom::norm(geom::sub(r, geom::scale(edge, foot)));
+      return dist > 0 ? geom::scale(normal[other], kDegrees / dist) : Vec3{0, 0, 0};
+    };
+    double sk = 0, sl = 0;
+    const Vec3 gk = off_edge(k, l, sk);
+    const Vec3 gl = off_edge(l, k, sl);
+    if (s == k) {
+      grad[e] = gk;
+    } else if (s == l) {
+      grad[e] = gl;
+    } else if (s == i) {
+      grad[e] = geom::add(geom::scale(gk, -(1 - sk)), geom::scale(gl, -(1 - sl)));
+    } else {
+      grad[e] = geom::add(geom::scale(gk, -sk), geom::scale(gl, -sl));
+    }
+  }
+  return grad;
+}
+
 bool setup_move(const Context& ctx, VertexId v, const std::vector<TetId>& star, VertexMove& move) {
   const TetMesh& mesh = ctx.mesh();
   move.v = v;

@@ -38,6 +38,16 @@ struct VertexMove {
   std::array<double, 6> angles_at(std::size_t i, const geom::Vec3& x) const;
 };
 
+/// Gradients, in degrees per unit length, of the six dihedral angles of the positively
+/// oriented tet p (geom::tet_dihedral_angles order) with respect to the position of its vertex
+/// s. For edge (i,j) between the faces through k and through l: moving k rotates its face about
+/// the edge, d theta / d p_k = n_k / dist(p_k, line ij) with n_k the outward unit normal of the
+/// face (i,j,k); likewise for l; the edge's own vertices follow from translation and rotation
+/// invariance, d theta / d p_i = -(1 - s_k) d theta / d p_k - (1 - s_l) d theta / d p_l and
+/// d theta / d p_j = -s_k d theta / d p_k - s_l d theta / d p_l, where s_k is the parameter of
+/// k's foot on the edge (0 at i, 1 at j).
+std::array<geom::Vec3, 6> dihedral_gradients(const std::array<const double*, 4>& p, int s);
+
 /// Fill `move` for vertex v with the star `star` (vertex_star). False when v may not move
 /// (Fixed, no star, a ghost in the star or a degenerate frame).
 bool setup_move(const Context& ctx, VertexId v, const std::vector<TetId>& star, VertexMove& move);

@@ -13,6 +13,7 @@
 #include "delmesh/mesh/check.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/star_test_util.hpp"
+#include "improve/vertex_move.hpp"
 
 namespace delmesh {
 namespace {
@@ -30,6 +31,38 @@ double distance_to_offset(const double* p) {
 void expect_valid(const TetMesh& m) {
   const CheckResult c = check(m, CheckLevel::Geometry);
   EXPECT_TRUE(c.ok()) << c.message();
+}
+
+TEST(Smooth, DihedralGradientsMatchFiniteDifferences) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int tested = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    double q[4][3];
+    for (auto& p : q)
+      for (double& c : p) c = u(rng);
+    if (improve_detail::min_dihedral(q[0], q[1], q[2], q[3]) < 5) continue;
+    ++tested;
+    for (int s = 0; s < 4; ++s) {
+      const std::array<const double*, 4> p{q[0], q[1], q[2], q[3]};
+      const std::array<geom::Vec3, 6> g = improve_detail::dihedral_gradients(p, s);
+      for (int k = 0; k < 3; ++k) {
+        const double h = 1e-6;
+        double plus[4][3], minus[4][3];
+        std::copy(&q[0][0], &q[0][0] + 12, &plus[0][0]);
+        std::copy(&q[0][0], &q[0][0] + 12, &minus[0][0]);
+        plus[s][k] += h;
+        minus[s][k] -= h;
+        const auto ap = geom::tet_dihedral_angles(plus[0], plus[1], plus[2], plus[3]);
+        const auto am = geom::tet_dihedral_angles(minus[0], minus[1], minus[2], minus[3]);
+        for (int e = 0; e < 6; ++e) {
+          const double fd = (ap[e] - am[e]) / (2 * h);
+          EXPECT_NEAR(g[e][k], fd, 1e-4 * (1 + std::abs(fd))) << trial << " " << s << " " << e;
+        }
+      }
+    }
+  }
+  EXPECT_GT(tested, 20);
 }
 
 TEST(Smooth, FreeVertexReturnsToTheCentre) {
@@ -242,7 +275,10 @@ SmoothOutcome smooth_bad_tets(const std::string& rel, double q) {
 
 TEST(Smooth, RefinedMeshesStayConforming) {
   for (const char* rel : {"tetgen-tests/tetgen/example.poly", "tetgen-tests/cgal/step.off", "multi-region-gmsh/multi_solid.stl"}) {
-    if (!std::filesystem::exists(test::shared_data(rel))) continue;
+    if (!std::filesystem::exists(test::shared_data(rel))) {
+      std::printf("%s absent, skipped\n", rel);
+      continue;
+    }
     const SmoothOutcome o = smooth_bad_tets(rel, 1.414);
     EXPECT_GT(o.moved, 0u) << rel;
   }
