@@ -79,10 +79,10 @@ Context make_context(MeshResult& result, unsigned seed) {
       const double len = geom::norm(ab);
       const double t = geom::dot(ap, ab);
       const double dist = geom::norm(geom::cross(ab, ap)) / (len > 0 ? len : 1);
-      const double scale = std::max({magnitude(p), magnitude(mesh.point(a)),
-                                     magnitude(mesh.point(b))});
-      collinear = len > 0 && t > 0 && t < len * len &&
-                  dist <= kFlatTolerance * len + 64 * 0x1p-53 * scale;
+      const double scale =
+          std::max({magnitude(p), magnitude(mesh.point(a)), magnitude(mesh.point(b))});
+      collinear =
+          len > 0 && t > 0 && t < len * len && dist <= kFlatTolerance * len + 64 * 0x1p-53 * scale;
       if (collinear) ctx.axis[v] = snap_axis(unit(ab));
     }
     ctx.freedom[v] = collinear ? Freedom::Segment : Freedom::Fixed;

@@ -116,10 +116,18 @@ bool setup_move(const Context& ctx, VertexId v, const std::vector<TetId>& star, 
   move.tets.clear();
   move.slot.clear();
   switch (ctx.freedom_of(v)) {
-    case Freedom::Free: move.dim = 3; break;
-    case Freedom::Facet: move.dim = 2; break;
-    case Freedom::Segment: move.dim = 1; break;
-    case Freedom::Fixed: move.dim = 0; return false;
+    case Freedom::Free:
+      move.dim = 3;
+      break;
+    case Freedom::Facet:
+      move.dim = 2;
+      break;
+    case Freedom::Segment:
+      move.dim = 1;
+      break;
+    case Freedom::Fixed:
+      move.dim = 0;
+      return false;
   }
   if (star.empty()) return false;
   const double* p = mesh.point(v);
@@ -164,8 +172,8 @@ bool setup_move(const Context& ctx, VertexId v, const std::vector<TetId>& star, 
   return true;
 }
 
-void apply_move(Context& ctx, const VertexMove& move, const Vec3& x,
-                const std::vector<TetId>& star, std::vector<TetId>& changed) {
+void apply_move(Context& ctx, const VertexMove& move, const Vec3& x, const std::vector<TetId>& star,
+                std::vector<TetId>& changed) {
   double* p = ctx.mesh().coords.data() + 3 * std::size_t(move.v);
   p[0] = x[0], p[1] = x[1], p[2] = x[2];
   changed.insert(changed.end(), star.begin(), star.end());

@@ -45,14 +45,17 @@ TEST(ImproveContext, FreedomOfARefinedCube) {
     const double* p = m.point(v);
     int on_wall = 0;  // coordinates exactly 0 or 1
     for (int k = 0; k < 3; ++k) on_wall += p[k] == 0 || p[k] == 1;
-    const bool input = std::find(r.input_vertex.begin(), r.input_vertex.end(), v) !=
-                       r.input_vertex.end();
+    const bool input =
+        std::find(r.input_vertex.begin(), r.input_vertex.end(), v) != r.input_vertex.end();
     Freedom expect = Freedom::Free;
-    if (input || on_wall == 3) expect = Freedom::Fixed;
-    else if (on_wall == 2) expect = Freedom::Segment;
-    else if (on_wall == 1) expect = Freedom::Facet;
-    ASSERT_EQ(ctx.freedom[v], expect) << "vertex " << v << " at " << p[0] << " " << p[1] << " "
-                                      << p[2];
+    if (input || on_wall == 3)
+      expect = Freedom::Fixed;
+    else if (on_wall == 2)
+      expect = Freedom::Segment;
+    else if (on_wall == 1)
+      expect = Freedom::Facet;
+    ASSERT_EQ(ctx.freedom[v], expect)
+        << "vertex " << v << " at " << p[0] << " " << p[1] << " " << p[2];
     ++count[static_cast<int>(expect)];
     if (expect == Freedom::Facet || expect == Freedom::Segment) {
       // Axis-aligned: the normal (facet) or direction (segment) is exactly a coordinate axis.

@@ -66,10 +66,9 @@ TEST(Smooth, DihedralGradientsMatchFiniteDifferences) {
 }
 
 TEST(Smooth, FreeVertexReturnsToTheCentre) {
-  for (const auto& shift : {std::array<double, 3>{0.3, 0.2, -0.1},
-                            std::array<double, 3>{-0.45, 0.05, 0.4},
-                            std::array<double, 3>{0.01, -0.02, 0.015},
-                            std::array<double, 3>{0.6, 0.1, 0.1}}) {
+  for (const auto& shift :
+       {std::array<double, 3>{0.3, 0.2, -0.1}, std::array<double, 3>{-0.45, 0.05, 0.4},
+        std::array<double, 3>{0.01, -0.02, 0.015}, std::array<double, 3>{0.6, 0.1, 0.1}}) {
     MeshResult r = test::octahedron_star(shift.data());
     improve_detail::Context ctx = improve_detail::make_context(r);
     ASSERT_EQ(ctx.freedom[6], Freedom::Free);
@@ -274,7 +273,8 @@ SmoothOutcome smooth_bad_tets(const std::string& rel, double q) {
 }
 
 TEST(Smooth, RefinedMeshesStayConforming) {
-  for (const char* rel : {"tetgen-tests/tetgen/example.poly", "tetgen-tests/cgal/step.off", "multi-region-gmsh/multi_solid.stl"}) {
+  for (const char* rel : {"tetgen-tests/tetgen/example.poly", "tetgen-tests/cgal/step.off",
+                          "multi-region-gmsh/multi_solid.stl"}) {
     if (!std::filesystem::exists(test::shared_data(rel))) {
       std::printf("%s absent, skipped\n", rel);
       continue;

@@ -81,7 +81,8 @@ inline MeshResult octahedron_star(const double shift[3], bool upper_half = false
   std::vector<std::array<VertexId, 4>> tets;
   for (VertexId sx = 0; sx < 2; ++sx)
     for (VertexId sy = 0; sy < 2; ++sy)
-      for (VertexId sz = 0; sz < (upper_half ? 1u : 2u); ++sz) tets.push_back({6, sx, 2 + sy, 4 + sz});
+      for (VertexId sz = 0; sz < (upper_half ? 1u : 2u); ++sz)
+        tets.push_back({6, sx, 2 + sy, 4 + sz});
   MeshResult r = make_result(p, tets);
   r.input_vertex = {0, 1, 2, 3, 4, 5};
   return r;
