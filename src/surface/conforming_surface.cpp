@@ -1041,31 +1041,67 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
   // folds, whose empty spheres are large. The constraints of the points seen bound the
   // interval over all t: when that is already empty, no sphere can be empty (Unsafe); when it
   // is not but misses [-kR, kR], only the exact tetrahedralization can tell (Unknown).
-  bool empty_everywhere = false;
-  for (double k : {1.0, kWideSearch}) {
-    double tmin = -std::numeric_limits<double>::infinity();
-    double tmax = std::numeric_limits<double>::infinity();
-    grid_.visit(cc.data(), (k + std::sqrt(1 + k * k)) * r * 1.001, [&](u32 i) {
-      if (i == a || i == b || i == c) return true;
-      const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
-      const double q = geom::norm2(d) - r2;
-      const double h = geom::dot(n, d);
-      if (std::abs(h) <= 1e-12 * r) {
-        if (q < -tol) tmin = std::numeric_limits<double>::infinity();
-      } else if (h > 0) {
-        tmax = std::min(tmax, q / (2 * h));
-      } else {
-        tmin = std::max(tmin, q / (2 * h));
-      }
-      return tmax - tmin > 1e-9 * r;
-    });
-    if (!(tmax - tmin > 1e-9 * r)) {
-      empty_everywhere = true;
-      break;
+  const double eps = 1e-9 * r;
+  double tmin = -std::numeric_limits<double>::infinity();
+  double tmax = std::numeric_limits<double>::infinity();
+  grid_.visit(cc.data(), (1 + std::sqrt(2.0)) * r * 1.001, [&](u32 i) {
+    if (i == a || i == b || i == c) return true;
+    const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
+    const double q = geom::norm2(d) - r2;
+    const double h = geom::dot(n, d);
+    if (std::abs(h) <= 1e-12 * r) {
+      if (q < -tol) tmin = std::numeric_limits<double>::infinity();
+    } else if (h > 0) {
+      tmax = std::min(tmax, q / (2 * h));
+    } else {
+      tmin = std::max(tmin, q / (2 * h));
     }
-    if (std::min(tmax, k * r) - std::max(tmin, -k * r) > 1e-9 * r) return Local::Safe;
+    return tmax - tmin > eps;
+  });
+  if (!(tmax - tmin > eps)) return Local::Unsafe;
+  if (std::min(tmax, r) - std::max(tmin, -r) > eps) return Local::Safe;
+  // The wide search, k = 8: the points within (k + sqrt(1 + k^2)) R (1.001) of the circumcentre
+  // further bound the interval. It lies on one side, t > R (or t < -R), and only its far end
+  // can move: a point that raises the near end lies below the plane (above, for t < -R) and
+  // inside the circumsphere, and was seen. When the near end is within [-kR, kR], only whether
+  // the far end comes within eps of it decides (Safe or Unsafe), and a point moves it that far
+  // only when it lies inside the sphere centred at the near end (plus eps), which lies inside
+  // the wide ball; so the search is that sphere (widened by 1e-3 relative, far above rounding).
+  // Otherwise (Unsafe or Unknown) every point of the wide ball's cells is looked at.
+  const double k = kWideSearch;
+  const double wide = (k + std::sqrt(1 + k * k)) * r * 1.001;
+  const bool up = tmin > 0;  // else tmax < 0: the interval is not empty and misses [-R, R]
+  auto bound = [&](u32 i) {
+    if (i == a || i == b || i == c) return true;
+    const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
+    const double q = geom::norm2(d) - r2;
+    const double h = geom::dot(n, d);
+    if (std::abs(h) <= 1e-12 * r) {
+      if (q < -tol) tmin = std::numeric_limits<double>::infinity();
+    } else if (h > 0) {
+      tmax = std::min(tmax, q / (2 * h));
+    } else {
+      tmin = std::max(tmin, q / (2 * h));
+    }
+    return tmax - tmin > eps;
+  };
+  if (up ? tmin < k * r : tmax > -k * r) {
+    const double s = (std::abs(up ? tmin : tmax) + eps) * 1.001 + 1e-6 * r;
+    const double sr = std::sqrt(r2 + s * s) * 1.001;
+    const double sign = up ? 1 : -1;
+    double lo[3], hi[3];
+    for (int m = 0; m < 3; ++m) {
+      const double centre = cc[m] + sign * s * n[m];
+      lo[m] = std::max(centre - sr, cc[m] - wide);
+      hi[m] = std::min(centre + sr, cc[m] + wide);
+    }
+    grid_.visit_box(lo, hi, bound);
+  } else {
+    grid_.visit(cc.data(), wide, bound);
   }
-  return empty_everywhere ? Local::Unsafe : Local::Unknown;
+  if (!(tmax - tmin > eps)) return Local::Unsafe;
+  if (std::min(tmax, k * r) - std::max(tmin, -k * r) > eps) return Local::Safe;
+  return Local::Unknown;
 }
 
 /// Walks from triangle t of patch p towards `target` (2D); returns the triangle containing it,

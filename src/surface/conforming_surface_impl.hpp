@@ -86,6 +86,9 @@ class PointGrid {
   /// returns false. Returns false when stopped early.
   template <class F>
   bool visit(const double* c, double radius, F&& f) const;
+  /// The same for the points possibly in the box [lo, hi].
+  template <class F>
+  bool visit_box(const double lo[3], const double hi[3], F&& f) const;
 
  private:
   int cell_coord(double x, int axis) const;
@@ -105,11 +108,19 @@ inline int PointGrid::cell_coord(double x, int axis) const {
 
 template <class F>
 bool PointGrid::visit(const double* c, double radius, F&& f) const {
+  const double lo[3] = {c[0] - radius, c[1] - radius, c[2] - radius};
+  const double hi[3] = {c[0] + radius, c[1] + radius, c[2] + radius};
+  return visit_box(lo, hi, f);
+}
+
+template <class F>
+bool PointGrid::visit_box(const double lo[3], const double hi[3], F&& f) const {
   int a[3], b[3];
   std::size_t cells = 1;
   for (int k = 0; k < 3; ++k) {
-    a[k] = cell_coord(c[k] - radius, k);
-    b[k] = cell_coord(c[k] + radius, k);
+    a[k] = cell_coord(lo[k], k);
+    b[k] = cell_coord(hi[k], k);
+    if (b[k] < a[k]) return true;  // an empty box
     cells *= std::size_t(b[k] - a[k] + 1);
   }
   if (cells > n_) {
