@@ -1,13 +1,20 @@
 // Delaunay refinement of a boundary-conforming mesh (refine.hpp, DESIGN.md §9, docs/refine.md).
 //
 // Shewchuk 1998 ("Tetrahedral mesh generation by Delaunay refinement"), Si 2015 (TetGen):
-// queues of encroached subsegments, encroached subfacets and bad tets, served in that order.
-// Every insertion is a Bowyer–Watson cavity dug with the exact SoS insphere (vertex ids as
-// indices, like the kernel and the checker), so the mesh stays Delaunay: the cavity crosses a
-// surface face only when the new point is inserted on that face's facet, and a point whose
-// cavity would have to cross any other surface face is not inserted (that face is split first).
-// Every cavity is validated before the mesh is touched (new tets positively oriented, no
-// subsegment or vertex swallowed), so a rejected point leaves the mesh as it was.
+// queues of encroached subsegments, lost subfacets, encroached subfacets and bad tets, served in
+// that order. Refinement works on the Delaunay tetrahedralization of all vertices (the domain's
+// tets and the tets outside it, up to the convex hull), so every insertion is a plain
+// Bowyer–Watson cavity dug with the exact SoS insphere (vertex ids as indices, like the kernel
+// and the checker) and the mesh stays Delaunay. The surface is kept apart from the tets: every
+// facet is its own two-dimensional Delaunay triangulation (constrained by its subsegments),
+// updated by two-dimensional Bowyer–Watson when a point is inserted on it. A tet circumcentre is
+// never inserted if its cavity would cross a surface face (that subfacet is split instead); a
+// point on a facet or subsegment may remove faces of other facets from the tetrahedralization —
+// those subfacets are *lost* and are split in turn until every one is a face again (Shewchuk's
+// recovery of missing subfacets), before any tet is split. Regions are read again, by flood fill
+// bounded by the surface, over the tets made while a subfacet was lost. If a lost subfacet
+// cannot be split (size floor), the run starts over in the conservative mode, where no cavity
+// crosses a surface face of another facet and the mesh conforms after every insertion.
 
 #include "delmesh/refine/refine.hpp"
 
@@ -23,6 +30,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "delmesh/delaunay/delaunay.hpp"
 #include "delmesh/geom/constructions.hpp"
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/geom/predicates.hpp"
@@ -59,12 +67,39 @@ struct Key3Hash {
   }
 };
 
+/// An edge within one facet (the facet's own triangulation has at most two triangles there).
+struct EdgeFacet {
+  std::uint64_t edge;
+  std::uint32_t facet;
+  bool operator==(const EdgeFacet& o) const { return edge == o.edge && facet == o.facet; }
+};
+struct EdgeFacetHash {
+  std::size_t operator()(const EdgeFacet& k) const {
+    std::uint64_t h = k.edge * 0x9E3779B97F4A7C15ull;
+    h ^= (k.facet + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2));
+    return static_cast<std::size_t>(h);
+  }
+};
+
+struct TetKeyHash {
+  std::size_t operator()(const std::array<VertexId, 4>& k) const {
+    std::uint64_t h = 0x243F6A8885A308D3ull;
+    for (VertexId v : k) h = (h ^ v) * 0x100000001B3ull + (h >> 29);
+    return static_cast<std::size_t>(h);
+  }
+};
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Region tag of the tets outside the domain (outside the surface, or in a volume hole) while
+/// refining; they are dropped at the end.
+constexpr std::int32_t kOutsideRegion = std::numeric_limits<std::int32_t>::min();
 /// Fraction of the local size floor (see Refiner::floor_) below which no point is inserted.
 constexpr double kFloorFraction = 1.0 / 32;
+/// A lost subfacet or subsegment is split down to this fraction of the usual floor.
+constexpr double kRecoveryFloorFactor = 1.0 / 16;
 /// A point closer than this fraction of its expected insertion radius to a vertex is rejected
 /// (a numerical accident: SoS ties, a circumcentre rounded onto a vertex).
 constexpr double kTooClose = 1e-3;
@@ -82,12 +117,22 @@ enum class Kind { Volume, Facet, Segment };
 struct Cavity {
   std::vector<TetId> tets;
   std::vector<FaceId> boundary;  ///< cavity tet faces whose other side stays
-  std::vector<FaceId> crossed;   ///< surface faces removed (the point lies on their facet)
-  FaceId blocked = kNone;        ///< a surface face the cavity may not cross but would have to
+  /// Cavity faces without a neighbour that get no new tet: subfacets being replaced on the
+  /// outer boundary, and (on the full tetrahedralization) hull faces whose plane holds the point.
+  std::vector<FaceId> open;
+  /// Surface faces inside the cavity that are not being replaced: their subfacets are lost.
+  std::vector<FaceId> lost;
+  /// Subsegments inside the cavity (not on its boundary): lost (subsegment points only).
+  std::vector<std::uint64_t> lost_segments;
+  std::size_t replaced_faces = 0;  ///< faces of subfacets being replaced found in the cavity
+  FaceId blocked = kNone;          ///< a surface face the cavity may not cross but would have to
   std::uint64_t encroached_segment = 0;  ///< a subsegment p encroaches (or would swallow)
   bool has_encroached_segment = false;
   FaceId encroached_face = kNone;  ///< a boundary surface face p encroaches
   const char* failure = nullptr;
+  /// The point is in no tet's circumsphere where it was looked for: beyond the hull by
+  /// rounding (another point of the same subsegment or subfacet may do).
+  bool not_located = false;
   double nearest = 0;  ///< distance from p to the nearest cavity vertex
 };
 
@@ -117,22 +162,39 @@ struct QueueItem {
   bool operator<(const QueueItem& o) const { return priority < o.priority; }
 };
 
+/// A surface triangle to be created: directed edge (u,v) of the triangle it replaces, so the
+/// fan keeps the facet's orientation and the regions on its sides.
+struct FanEdge {
+  std::uint32_t facet;
+  VertexId u, v;
+  std::uint32_t source;  ///< the replaced triangle
+};
+
 class Refiner {
  public:
-  Refiner(MeshResult& r, const RefineOptions& opt, RefineStats& st)
-      : r_(r), m_(r.mesh), opt_(opt), st_(st) {}
+  /// `crossing`: points on facets and subsegments may remove faces of other facets from the
+  /// tetrahedralization (recovered afterwards); false: the conservative mode.
+  Refiner(MeshResult& r, const RefineOptions& opt, RefineStats& st, bool crossing)
+      : r_(r), m_(r.mesh), opt_(opt), st_(st), crossing_(crossing) {}
 
-  void run();
+  /// False when a lost subfacet or subsegment could not be recovered (the result is then
+  /// unusable and refinement must start over in the conservative mode).
+  bool run();
 
  private:
   // --- setup -------------------------------------------------------------------------------
   void build_maps();
   void compute_floors();
   void compute_input_angles();
+  /// Replace the domain mesh by the Delaunay tetrahedralization of its vertices, outside tets
+  /// tagged kOutsideRegion. False (mesh untouched) when the domain's tets are not all in it.
+  bool build_full_triangulation();
+  void build_surface();
 
   // --- geometry helpers ----------------------------------------------------------------------
   const double* pt(VertexId v) const { return m_.point(v); }
   bool is_surface(FaceId f) const { return r_.face_marker[f] != kNoFaceMarker; }
+  bool is_outside(TetId t) const { return m_.tet_region[t] == kOutsideRegion; }
   Key3 face_key(FaceId f) const {
     const TetId t = f >> 2;
     const auto& fv = kFaceVertex[f & 3];
@@ -145,6 +207,16 @@ class Refiner {
   std::uint32_t face_facet(FaceId f) const {
     const std::uint32_t ti = face_triangle(f);
     return ti == kNone ? kNone : r_.surface_facet[ti];
+  }
+  /// 0 when face f lists the vertices of surface triangle ti in the same cyclic order, else 1.
+  int face_side(FaceId f, std::uint32_t ti) const {
+    const TetId t = f >> 2;
+    const auto& fv = kFaceVertex[f & 3];
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    const VertexId x = m_.vertex(t, fv[0]), y = m_.vertex(t, fv[1]);
+    for (int k = 0; k < 3; ++k)
+      if (v[k] == x) return v[(k + 1) % 3] == y ? 0 : 1;
+    return 1;
   }
   bool conflict(TetId t, const double* p, VertexId pid) const {
     const VertexId a = m_.vertex(t, 0), b = m_.vertex(t, 1), c = m_.vertex(t, 2),
@@ -172,6 +244,26 @@ class Refiner {
     return geom::norm2(d) < s.radius * s.radius * (1 - 1e-12);
   }
 
+  // --- the surface record (each facet its own 2D triangulation) ------------------------------
+  std::uint32_t add_triangle(VertexId u, VertexId v, VertexId w, std::uint32_t facet,
+                             std::array<std::int32_t, 2> sides);
+  void kill_triangle(std::uint32_t ti);
+  /// The other triangle of ti's facet at its edge (u,v), or kNone.
+  std::uint32_t tri_neighbor(std::uint32_t ti, VertexId u, VertexId v) const;
+  /// p strictly inside the circumcircle of ti, in its facet's projection.
+  bool in_circumcircle(std::uint32_t ti, const double* p) const;
+  /// p exactly on the circumcircle of ti, in its facet's projection.
+  bool on_circumcircle(std::uint32_t ti, const double* p) const;
+  /// A tet on either side of ti conflicts with p (SoS, as the cavity decides): a cocircular
+  /// triangle joins the facet's cavity exactly when the tetrahedralization's cavity takes it.
+  bool conflicts_across(std::uint32_t ti, const double* p) const;
+  /// The triangles of `facet` replaced by inserting p: the seeds and every triangle reached
+  /// from them without crossing a subsegment whose circumcircle holds p (appended to `out`).
+  void facet_cavity(const double* p, const std::vector<std::uint32_t>& seeds,
+                    std::vector<std::uint32_t>& out) const;
+  void mark_missing(std::uint32_t ti);
+  void mark_segment_missing(std::uint64_t s);
+
   // --- operations ----------------------------------------------------------------------------
   /// What a search does at face f of tet t.
   enum class Step { Skip, Cross, Stop };
@@ -185,24 +277,30 @@ class Refiner {
   TetId find_edge_tet(VertexId a, VertexId b) const;
   /// A live tet with the three vertices of surface triangle ti, or kNone.
   TetId find_triangle_tet(std::uint32_t ti) const;
-  /// The triangle of ti's facet across its edge (u,v), or kNone.
-  std::uint32_t facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) const;
   /// Walk in ti's facet (projected on its dominant plane) towards p. Returns the triangle
   /// whose closure holds p, or kNone with *crossed = the subsegment the walk would cross.
   std::uint32_t facet_walk(std::uint32_t ti, const double* p, std::uint64_t* crossed) const;
-  /// Walk from tet t towards p without crossing surface faces except those of `allowed`.
-  /// Returns the tet reached, or kNone with *hit = the surface face that stopped it.
-  TetId walk(TetId t, const double* p, const std::vector<std::uint32_t>& allowed,
-             FaceId* hit) const;
+  /// Walk from tet t towards p. `free`: across any face, stopping at the hull (the tet there
+  /// is returned); else not across surface faces (kNone with *hit = the face that stopped it).
+  TetId walk(TetId t, const double* p, bool free, FaceId* hit) const;
+  /// A live tet near surface triangle ti (one of its vertices' tets).
+  TetId tet_near(std::uint32_t ti) const;
   /// The cavity of p from `start`. `forced` tets join it whatever their insphere test says:
-  /// the tets around a subsegment being split, the two tets of the subfacet holding a facet
-  /// point (a rounded split point can fall outside a huge circumsphere through the edge).
-  void dig(const double* p, VertexId pid, TetId start, Kind kind,
-           const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg, Cavity& cav,
-           const std::vector<TetId>& forced = {});
-  VertexId commit(const double* p, Kind kind, const Cavity& cav, std::uint64_t split_seg,
+  /// the tets around a subsegment being split, the tets on both sides of the subfacets being
+  /// replaced (a rounded split point can fall outside a huge circumsphere through the edge).
+  /// removed_keys_ must hold the keys of the subfacets being replaced.
+  void dig(const double* p, VertexId pid, TetId start, Kind kind, std::uint64_t split_seg,
+           Cavity& cav, const std::vector<TetId>& forced);
+  VertexId commit(const double* p, Kind kind, const Cavity& cav,
+                  const std::vector<std::uint32_t>& removed, std::uint64_t split_seg,
                   double floor_h);
-  void after_insert(VertexId p);
+  /// Tets on both sides of the replaced subfacets that are faces now (appended to forced).
+  void force_replaced(const std::vector<std::uint32_t>& removed, std::vector<TetId>& forced);
+  void set_removed_keys(const std::vector<std::uint32_t>& removed);
+  bool in_removed(FaceId f) const {
+    return !removed_keys_.empty() &&
+           std::binary_search(removed_keys_.begin(), removed_keys_.end(), face_key(f));
+  }
 
   /// Results of split attempts: a point was inserted, or not (with a reason).
   bool split_tet(TetId t, std::string* why);
@@ -211,6 +309,9 @@ class Refiner {
 
   void push_tet(TetId t);
   void push_encroachments_of_new_tets();
+  /// Regions again over the tets made while the surface was incomplete (flood fill bounded by
+  /// surface faces; labels from the clean tets around and the sides of surface triangles).
+  void relabel();
   std::string angle_note(const double* p) const;
   void finish();
 
@@ -218,11 +319,30 @@ class Refiner {
   TetMesh& m_;
   const RefineOptions& opt_;
   RefineStats& st_;
+  bool crossing_ = true;
+  bool full_ = false;  ///< the outside tets are present (the full tetrahedralization)
 
   std::unordered_map<Key3, std::uint32_t, Key3Hash> tri_index_;
   std::vector<std::uint8_t> tri_dead_;
+  std::vector<std::uint8_t> tri_missing_;  ///< alive but not a face of the tetrahedralization
+  /// Per triangle: the region on the side where a tet lists it in the triangle's own cyclic
+  /// order ([0]) and on the other side ([1]).
+  std::vector<std::array<std::int32_t, 2>> tri_side_;
+  std::unordered_map<EdgeFacet, std::array<std::uint32_t, 2>, EdgeFacetHash> edge_tris_;
+  std::vector<int> facet_axis_;  ///< per facet: the coordinate dropped by its projection
   std::unordered_map<std::uint64_t, std::uint32_t> seg_index_;
   std::vector<std::uint8_t> seg_dead_;
+  std::vector<std::uint8_t> seg_missing_;
+  std::vector<std::vector<std::uint32_t>> seg_facets_;  ///< per subsegment: facets around it
+  std::size_t pending_missing_ = 0;  ///< alive triangles and subsegments that are lost
+  std::vector<std::uint32_t> miss_queue_;
+  std::vector<std::uint8_t> tet_dirty_;  ///< per slot: region inherited while something was lost
+  std::vector<TetId> dirty_list_;
+  bool failed_ = false;
+  void fail(const std::string& reason) {
+    if (!failed_) st_.restart_reason = reason;
+    failed_ = true;
+  }
   std::vector<int> facet_marker_;    ///< marker per facet index
   std::vector<double> h_;            ///< per vertex: inherited initial local spacing
   std::vector<double> input_angle_;  ///< per vertex: smallest input angle (initial vertices)
@@ -256,13 +376,13 @@ class Refiner {
     if (ti != kNone && level_ < kMaxDeferrals) tri_queue_.push_back({ti, level_ + 1});
   }
   std::vector<TetId> new_tets_;
+  std::vector<Key3> removed_keys_;
   // Scratch buffers of dig(), kept to avoid reallocating per insertion.
   std::vector<std::uint64_t> scratch_edges_;
   std::vector<VertexId> scratch_verts_;
   std::vector<EdgeUse> scratch_uses_;
   std::map<std::array<VertexId, 4>, std::string> reasons_;
   std::size_t inserted_ = 0;
-  std::uint64_t walk_seed_ = 0x2545F4914F6CDD1Dull;
 };
 
 // --- setup ---------------------------------------------------------------------------------
@@ -314,6 +434,7 @@ void Refiner::build_maps() {
   }
   const std::size_t ns = r_.segments.size() / 2;
   seg_dead_.assign(ns, 0);
+  seg_missing_.assign(ns, 0);
   for (std::uint32_t i = 0; i < ns; ++i)
     seg_index_.emplace(edge_key(r_.segments[2 * i], r_.segments[2 * i + 1]), i);
   if (opt_.region_max_volume)
@@ -385,6 +506,111 @@ void Refiner::compute_input_angles() {
   }
 }
 
+bool Refiner::build_full_triangulation() {
+  DelaunayResult dr;
+  try {
+    dr = delaunay(std::span<const double>(m_.coords));
+  } catch (const std::exception&) {
+    return false;
+  }
+  if (dr.stats.num_duplicates != 0) return false;
+  TetMesh& f = dr.mesh;
+  std::unordered_map<std::array<VertexId, 4>, std::int32_t, TetKeyHash> region_of;
+  region_of.reserve(2 * m_.num_live_tets());
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    if (m_.is_deleted(t)) continue;
+    std::array<VertexId, 4> k{m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)};
+    std::sort(k.begin(), k.end());
+    region_of.emplace(k, m_.tet_region[t]);
+  }
+  f.tet_region.assign(f.num_tet_slots(), kOutsideRegion);
+  std::size_t matched = 0;
+  for (TetId t = 0; t < f.num_tet_slots(); ++t) {
+    if (f.is_deleted(t) || f.is_ghost(t)) continue;
+    std::array<VertexId, 4> k{f.vertex(t, 0), f.vertex(t, 1), f.vertex(t, 2), f.vertex(t, 3)};
+    std::sort(k.begin(), k.end());
+    const auto it = region_of.find(k);
+    if (it == region_of.end()) continue;
+    f.tet_region[t] = it->second;
+    ++matched;
+  }
+  if (matched != region_of.size()) return false;
+  // The hull is closed by nothing: ghost tets go, their real neighbours see kNone.
+  for (TetId t = 0; t < f.num_tet_slots(); ++t) {
+    if (f.is_deleted(t) || !f.is_ghost(t)) continue;
+    const FaceId adj = f.adjacent(t, 3);
+    if (adj != kNone) f.tet_adjacent[adj] = kNone;
+    f.delete_tet(t);
+  }
+  f.compact();
+  r_.mesh = std::move(dr.mesh);
+  r_.face_marker.assign(4 * m_.num_tet_slots(), kNoFaceMarker);
+  return true;
+}
+
+void Refiner::build_surface() {
+  const std::size_t nt = r_.surface_facet.size();
+  tri_missing_.assign(nt, 0);
+  tri_side_.assign(nt, {kOutsideRegion, kOutsideRegion});
+  edge_tris_.clear();
+  edge_tris_.reserve(3 * nt);
+  std::vector<Vec3> normal(facet_marker_.size(), Vec3{0, 0, 0});
+  for (std::uint32_t i = 0; i < nt; ++i) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
+    const std::uint32_t facet = r_.surface_facet[i];
+    normal[facet] = geom::add(normal[facet], geom::cross(geom::sub(pt(v[1]), pt(v[0])),
+                                                         geom::sub(pt(v[2]), pt(v[0]))));
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = edge_tris_.try_emplace(EdgeFacet{edge_key(v[k], v[(k + 1) % 3]), facet},
+                                                std::array<std::uint32_t, 2>{kNone, kNone});
+      (void)fresh;
+      if (it->second[0] == kNone)
+        it->second[0] = i;
+      else if (it->second[1] == kNone)
+        it->second[1] = i;
+      else
+        throw std::logic_error("refine: a facet's triangulation has an edge of three triangles");
+    }
+  }
+  facet_axis_.assign(normal.size(), 2);
+  for (std::size_t f = 0; f < normal.size(); ++f) {
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::fabs(normal[f][i]) > std::fabs(normal[f][k])) k = i;
+    facet_axis_[f] = k;
+  }
+  // Face markers of every tet face, and the regions on the sides of every surface triangle.
+  std::vector<std::uint8_t> found(nt, 0);
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    if (m_.is_deleted(t)) continue;
+    for (int f = 0; f < 4; ++f) {
+      const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      const std::uint32_t ti = face_triangle(fid);
+      if (ti == kNone) {
+        r_.face_marker[fid] = kNoFaceMarker;
+        continue;
+      }
+      r_.face_marker[fid] = facet_marker_[r_.surface_facet[ti]];
+      tri_side_[ti][face_side(fid, ti)] = m_.tet_region[t];
+      found[ti] = 1;
+    }
+  }
+  for (std::uint32_t i = 0; i < nt; ++i)
+    if (!found[i]) mark_missing(i);
+  // Facets around each subsegment.
+  seg_facets_.assign(r_.segments.size() / 2, {});
+  for (std::uint32_t i = 0; i < nt; ++i) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
+    for (int k = 0; k < 3; ++k) {
+      const auto it = seg_index_.find(edge_key(v[k], v[(k + 1) % 3]));
+      if (it == seg_index_.end()) continue;
+      auto& list = seg_facets_[it->second];
+      if (std::find(list.begin(), list.end(), r_.surface_facet[i]) == list.end())
+        list.push_back(r_.surface_facet[i]);
+    }
+  }
+}
+
 double Refiner::max_volume_of(TetId t) const {
   double mv = opt_.max_volume > 0 ? opt_.max_volume : -1;
   if (!region_max_volume_.empty() && !m_.tet_region.empty()) {
@@ -422,6 +648,138 @@ double Refiner::point_floor(std::initializer_list<VertexId> vs, std::int32_t reg
 double Refiner::tet_floor(TetId t) const {
   const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[t];
   return point_floor({m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}, region);
+}
+
+// --- the surface record ------------------------------------------------------------------------
+
+std::uint32_t Refiner::add_triangle(VertexId u, VertexId v, VertexId w, std::uint32_t facet,
+                                    std::array<std::int32_t, 2> sides) {
+  const auto ti = static_cast<std::uint32_t>(r_.surface_facet.size());
+  r_.surface_triangles.insert(r_.surface_triangles.end(), {u, v, w});
+  r_.surface_facet.push_back(facet);
+  tri_dead_.push_back(0);
+  tri_missing_.push_back(0);
+  tri_side_.push_back(sides);
+  tri_index_.emplace(tri_key(u, v, w), ti);
+  const VertexId vs[3] = {u, v, w};
+  for (int k = 0; k < 3; ++k) {
+    auto [it, fresh] = edge_tris_.try_emplace(EdgeFacet{edge_key(vs[k], vs[(k + 1) % 3]), facet},
+                                              std::array<std::uint32_t, 2>{kNone, kNone});
+    (void)fresh;
+    if (it->second[0] == kNone)
+      it->second[0] = ti;
+    else if (it->second[1] == kNone)
+      it->second[1] = ti;
+    else
+      throw std::logic_error("refine: a facet's triangulation has an edge of three triangles");
+  }
+  return ti;
+}
+
+void Refiner::kill_triangle(std::uint32_t ti) {
+  if (tri_dead_[ti]) return;
+  tri_dead_[ti] = 1;
+  if (tri_missing_[ti]) {
+    tri_missing_[ti] = 0;
+    --pending_missing_;
+  }
+  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+  tri_index_.erase(tri_key(v[0], v[1], v[2]));
+  const std::uint32_t facet = r_.surface_facet[ti];
+  for (int k = 0; k < 3; ++k) {
+    const auto it = edge_tris_.find(EdgeFacet{edge_key(v[k], v[(k + 1) % 3]), facet});
+    if (it == edge_tris_.end()) continue;
+    if (it->second[0] == ti) it->second[0] = kNone;
+    if (it->second[1] == ti) it->second[1] = kNone;
+    if (it->second[0] == kNone && it->second[1] == kNone) edge_tris_.erase(it);
+  }
+}
+
+std::uint32_t Refiner::tri_neighbor(std::uint32_t ti, VertexId u, VertexId v) const {
+  const auto it = edge_tris_.find(EdgeFacet{edge_key(u, v), r_.surface_facet[ti]});
+  if (it == edge_tris_.end()) return kNone;
+  if (it->second[0] == ti) return it->second[1];
+  if (it->second[1] == ti) return it->second[0];
+  return kNone;
+}
+
+bool Refiner::conflicts_across(std::uint32_t ti, const double* p) const {
+  if (tri_missing_[ti]) return true;
+  const TetId t = find_triangle_tet(ti);
+  if (t == kNone) return true;
+  const VertexId pid = static_cast<VertexId>(m_.num_vertices());
+  if (conflict(t, p, pid)) return true;
+  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+  for (int f = 0; f < 4; ++f) {
+    const VertexId o = m_.vertex(t, f);
+    if (o == v[0] || o == v[1] || o == v[2]) continue;
+    const FaceId adj = m_.adjacent(t, f);
+    return adj != kNone && conflict(adj >> 2, p, pid);
+  }
+  return false;
+}
+
+/// The circumcircle test of a point against a surface triangle, in the triangle's plane: the
+/// sign of insphere on the sphere through the triangle and a point off its plane (any sphere
+/// through the circle meets the plane in it), oriented so that Positive means inside.
+Sign circle_side(const double* a, const double* b, const double* c, const double* p) {
+  const Vec3 n = geom::cross(geom::sub(b, a), geom::sub(c, a));
+  const double len = std::sqrt(std::sqrt(geom::norm2(n)));
+  if (!(len > 0)) return Sign::Zero;
+  const Vec3 d = geom::add(Vec3{a[0], a[1], a[2]}, geom::scale(n, 1 / len));
+  const Sign o = geom::orient3d(a, b, c, d.data());
+  if (o == Sign::Zero) return Sign::Zero;
+  const Sign s = geom::insphere(a, b, c, d.data(), p);
+  return o == Sign::Positive ? s : static_cast<Sign>(-static_cast<int>(s));
+}
+
+bool Refiner::on_circumcircle(std::uint32_t ti, const double* p) const {
+  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+  return circle_side(pt(v[0]), pt(v[1]), pt(v[2]), p) == Sign::Zero;
+}
+
+bool Refiner::in_circumcircle(std::uint32_t ti, const double* p) const {
+  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+  return circle_side(pt(v[0]), pt(v[1]), pt(v[2]), p) == Sign::Positive;
+}
+
+void Refiner::facet_cavity(const double* p, const std::vector<std::uint32_t>& seeds,
+                           std::vector<std::uint32_t>& out) const {
+  const std::size_t first = out.size();
+  for (std::uint32_t s : seeds)
+    if (s != kNone && !tri_dead_[s] && std::find(out.begin(), out.end(), s) == out.end())
+      out.push_back(s);
+  for (std::size_t i = first; i < out.size(); ++i) {
+    const std::uint32_t ti = out[i];
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    for (int k = 0; k < 3; ++k) {
+      const VertexId u = v[k], w = v[(k + 1) % 3];
+      if (seg_index_.count(edge_key(u, w))) continue;
+      const std::uint32_t nb = tri_neighbor(ti, u, w);
+      if (nb == kNone || std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                                   nb) != out.end())
+        continue;
+      if (in_circumcircle(nb, p) || (on_circumcircle(nb, p) && conflicts_across(nb, p)))
+        out.push_back(nb);
+    }
+  }
+}
+
+void Refiner::mark_missing(std::uint32_t ti) {
+  if (tri_dead_[ti] || tri_missing_[ti]) return;
+  tri_missing_[ti] = 1;
+  ++pending_missing_;
+  ++st_.lost_subfacets;
+  miss_queue_.push_back(ti);
+}
+
+void Refiner::mark_segment_missing(std::uint64_t s) {
+  const auto it = seg_index_.find(s);
+  if (it == seg_index_.end() || seg_missing_[it->second]) return;
+  seg_missing_[it->second] = 1;
+  ++pending_missing_;
+  ++st_.lost_subsegments;
+  seg_queue_.push_back({s, key_lo(s), 0});
 }
 
 // --- location ----------------------------------------------------------------------------------
@@ -489,38 +847,10 @@ TetId Refiner::find_triangle_tet(std::uint32_t ti) const {
       });
 }
 
-std::uint32_t Refiner::facet_neighbor(std::uint32_t ti, VertexId u, VertexId v) const {
-  const std::uint32_t facet = r_.surface_facet[ti];
-  const TetId t0 = find_edge_tet(u, v);
-  if (t0 == kNone) return kNone;
-  std::uint32_t found = kNone;
-  search(
-      t0, [](TetId) { return false; },
-      [&](TetId t, int f) {
-        const VertexId opp = m_.vertex(t, f);
-        if (opp == u || opp == v) return Step::Skip;
-        const FaceId fid = 4 * t + static_cast<FaceId>(f);
-        if (is_surface(fid)) {
-          const std::uint32_t tj = face_triangle(fid);
-          if (tj != kNone && tj != ti && r_.surface_facet[tj] == facet) {
-            found = tj;
-            return Step::Stop;
-          }
-        }
-        return Step::Cross;
-      });
-  return found;
-}
-
 std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64_t* crossed) const {
   *crossed = 0;
-  const std::uint32_t* tv = &r_.surface_triangles[3 * std::size_t(ti)];
-  const Vec3 n = geom::cross(geom::sub(pt(tv[1]), pt(tv[0])), geom::sub(pt(tv[2]), pt(tv[0])));
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::fabs(n[i]) > std::fabs(n[k])) k = i;
+  const int k = facet_axis_[r_.surface_facet[ti]];
   const int i0 = (k + 1) % 3, i1 = (k + 2) % 3;
-  const int sign = n[k] > 0 ? 1 : -1;
   auto proj = [&](const double* q, double out[2]) {
     out[0] = q[i0];
     out[1] = q[i1];
@@ -530,13 +860,13 @@ std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64
   std::uint32_t cur = ti;
   for (std::size_t steps = 0; steps < 100000; ++steps) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(cur)];
+    double q[3][2];
+    for (int j = 0; j < 3; ++j) proj(pt(v[j]), q[j]);
+    const int sign = static_cast<int>(geom::orient2d(q[0], q[1], q[2]));
+    if (sign == 0) return kNone;
     int out = -1;
-    for (int e = 0; e < 3 && out < 0; ++e) {
-      double a[2], b[2];
-      proj(pt(v[e]), a);
-      proj(pt(v[(e + 1) % 3]), b);
-      if (sign * static_cast<int>(geom::orient2d(a, b, pp)) < 0) out = e;
-    }
+    for (int e = 0; e < 3 && out < 0; ++e)
+      if (sign * static_cast<int>(geom::orient2d(q[e], q[(e + 1) % 3], pp)) < 0) out = e;
     if (out < 0) return cur;
     const VertexId u = v[out], w = v[(out + 1) % 3];
     const std::uint64_t key = edge_key(u, w);
@@ -544,18 +874,17 @@ std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64
       *crossed = key;
       return kNone;
     }
-    const std::uint32_t nb = facet_neighbor(cur, u, w);
+    const std::uint32_t nb = tri_neighbor(cur, u, w);
     if (nb == kNone) return kNone;
     cur = nb;
   }
   return kNone;
 }
 
-TetId Refiner::walk(TetId t, const double* p, const std::vector<std::uint32_t>& allowed,
-                    FaceId* hit) const {
+TetId Refiner::walk(TetId t, const double* p, bool free, FaceId* hit) const {
   *hit = kNone;
   std::uint64_t seed = 0x9E3779B97F4A7C15ull ^ t;
-  for (std::size_t steps = 0; steps < 100000; ++steps) {
+  for (std::size_t steps = 0; steps < 1000000; ++steps) {
     seed = seed * 6364136223846793005ull + 1442695040888963407ull;
     const int first = static_cast<int>(seed >> 62);
     int next = -1;
@@ -569,36 +898,80 @@ TetId Refiner::walk(TetId t, const double* p, const std::vector<std::uint32_t>& 
     if (next < 0) return t;
     const FaceId fid = 4 * t + static_cast<FaceId>(next);
     const FaceId adj = m_.adjacent(t, next);
-    if (adj == kNone || is_surface(fid)) {
-      const std::uint32_t facet = adj == kNone && !is_surface(fid) ? kNone : face_facet(fid);
-      if (adj == kNone || facet == kNone ||
-          std::find(allowed.begin(), allowed.end(), facet) == allowed.end()) {
-        *hit = fid;
-        return kNone;
-      }
+    if (adj == kNone || (!free && is_surface(fid))) {
+      *hit = fid;
+      // A free walk that leaves the hull stops at the hull face: the point lies beyond it by
+      // rounding (a split point on the outer surface), inside that tet's circumsphere.
+      return free && adj == kNone ? t : kNone;
     }
     t = adj >> 2;
   }
   return kNone;
 }
 
+TetId Refiner::tet_near(std::uint32_t ti) const {
+  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+  for (int k = 0; k < 3; ++k) {
+    const TetId t = m_.vertex_tet[v[k]];
+    if (t != kNone && t < m_.num_tet_slots() && !m_.is_deleted(t)) return t;
+  }
+  return kNone;
+}
+
+void Refiner::set_removed_keys(const std::vector<std::uint32_t>& removed) {
+  removed_keys_.clear();
+  for (std::uint32_t ti : removed) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    removed_keys_.push_back(tri_key(v[0], v[1], v[2]));
+  }
+  std::sort(removed_keys_.begin(), removed_keys_.end());
+}
+
+void Refiner::force_replaced(const std::vector<std::uint32_t>& removed,
+                             std::vector<TetId>& forced) {
+  if (crossing_) return;  // dig() takes no forced tets then
+  for (std::uint32_t ti : removed) {
+    if (tri_missing_[ti]) continue;
+    const TetId t = find_triangle_tet(ti);
+    if (t == kNone) continue;
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    forced.push_back(t);
+    for (int f = 0; f < 4; ++f) {
+      const VertexId o = m_.vertex(t, f);
+      if (o == v[0] || o == v[1] || o == v[2]) continue;
+      const FaceId adj = m_.adjacent(t, f);
+      if (adj != kNone) forced.push_back(adj >> 2);
+    }
+  }
+}
+
 // --- cavity ------------------------------------------------------------------------------------
 
-void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
-                  const std::vector<std::uint32_t>& allowed, std::uint64_t split_seg, Cavity& cav,
-                  const std::vector<TetId>& forced) {
+void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::uint64_t split_seg,
+                  Cavity& cav, const std::vector<TetId>& forced) {
   cav = Cavity{};
-  const bool start_forced = std::find(forced.begin(), forced.end(), start) != forced.end();
+  // Points on the surface may take faces of other facets with them (crossing mode); a tet
+  // circumcentre never does. With crossing, the cavity is exactly the conflict region (no
+  // tets forced in): whatever the rounded point leaves of the subfacets being replaced is
+  // recovered like any lost subfacet, and the mesh stays Delaunay.
+  const bool may_cross = crossing_ && kind != Kind::Volume;
+  const std::vector<TetId> none;
+  const std::vector<TetId>& joined = may_cross ? none : forced;
+  const bool start_forced = std::find(joined.begin(), joined.end(), start) != joined.end();
+  if (may_cross && !conflict(start, p, pid)) {
+    // The tet at the subsegment or subfacet need not hold the rounded point: locate it.
+    FaceId hit = kNone;
+    const TetId at = walk(start, p, true, &hit);
+    if (at != kNone) start = at;
+  }
   if (!start_forced && !conflict(start, p, pid)) {
+    cav.not_located = true;
     cav.failure = "the point is not in conflict with its own tet";
     return;
   }
-  auto is_allowed = [&](std::uint32_t facet) {
-    return facet != kNone && std::find(allowed.begin(), allowed.end(), facet) != allowed.end();
-  };
   cav.tets.push_back(start);
   m_.tet_flags[start] |= kTetMarked;
-  for (TetId t : forced) {
+  for (TetId t : joined) {
     if (m_.tet_flags[t] & kTetMarked) continue;
     m_.tet_flags[t] |= kTetMarked;
     cav.tets.push_back(t);
@@ -612,7 +985,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
       const TetId n = adj >> 2;
       if (m_.tet_flags[n] & kTetMarked) continue;
       if (!conflict(n, p, pid)) continue;
-      if (is_surface(fid) && !is_allowed(face_facet(fid))) {
+      if (is_surface(fid) && !may_cross && !in_removed(fid)) {
         cav.blocked = fid;  // no need to dig further: the point is not inserted
         break;
       }
@@ -626,18 +999,33 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
     cav.failure = "the cavity would cross a surface face";
     return;
   }
-  // Classify the faces of the cavity tets: boundary, crossed (a surface face of an allowed
-  // facet with the cavity on both sides, or on the outer boundary), interior.
+  // Classify the faces of the cavity tets: boundary (a new tet on it), open (no neighbour and
+  // no new tet: a subfacet being replaced on the outer boundary, or a hull face whose plane
+  // holds p), interior (removed; a surface face there is replaced, lost, or blocks).
   for (TetId t : cav.tets) {
     for (int f = 0; f < 4; ++f) {
       const FaceId fid = 4 * t + static_cast<FaceId>(f);
       const FaceId adj = m_.adjacent(t, f);
       const bool surf = is_surface(fid);
       if (adj == kNone) {
-        if (surf && is_allowed(face_facet(fid)))
-          cav.crossed.push_back(fid);
-        else
+        if (surf && in_removed(fid)) {
+          cav.open.push_back(fid);
+          ++cav.replaced_faces;
+        } else if (may_cross) {
+          // On the full tetrahedralization a surface point can lie on the hull, or beyond it
+          // by rounding: the hull faces whose plane holds it get no tet (a subfacet among them
+          // is lost).
+          const auto& fv = kFaceVertex[f];
+          if (geom::orient3d(pt(m_.vertex(t, fv[0])), pt(m_.vertex(t, fv[1])),
+                             pt(m_.vertex(t, fv[2])), p) != Sign::Negative) {
+            cav.open.push_back(fid);
+            if (surf) cav.lost.push_back(fid);
+          } else {
+            cav.boundary.push_back(fid);
+          }
+        } else {
           cav.boundary.push_back(fid);
+        }
         continue;
       }
       const TetId n = adj >> 2;
@@ -645,11 +1033,13 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
         cav.boundary.push_back(fid);
         continue;
       }
-      if (!surf) continue;
-      if (!is_allowed(face_facet(fid))) {
-        if (cav.blocked == kNone) cav.blocked = fid;
-      } else if (t < n) {
-        cav.crossed.push_back(fid);
+      if (!surf || t > n) continue;
+      if (in_removed(fid)) {
+        ++cav.replaced_faces;
+      } else if (may_cross) {
+        cav.lost.push_back(fid);
+      } else if (cav.blocked == kNone) {
+        cav.blocked = fid;
       }
     }
   }
@@ -657,6 +1047,17 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
   if (cav.blocked != kNone) {
     cav.failure = "the cavity would cross a surface face";
     return;
+  }
+  {
+    std::size_t present = 0;
+    for (const Key3& k : removed_keys_) {
+      const auto it = tri_index_.find(k);
+      if (it != tri_index_.end() && !tri_missing_[it->second]) ++present;
+    }
+    if (cav.replaced_faces != present && !may_cross) {
+      cav.failure = "a subfacet being replaced is not inside the cavity";
+      return;
+    }
   }
 
   // Edges and vertices on the cavity boundary (sorted vectors: cavities are small).
@@ -695,8 +1096,13 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
         return;
       }
       if (!kept) {
-        cav.failure = "the cavity would swallow a subsegment";
-        return;
+        if (!may_cross) {
+          cav.failure = "the cavity would swallow a subsegment";
+          return;
+        }
+        if (std::find(cav.lost_segments.begin(), cav.lost_segments.end(), k) ==
+            cav.lost_segments.end())
+          cav.lost_segments.push_back(k);
       }
     }
   }
@@ -713,16 +1119,15 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
     }
   }
   // The star must be Delaunay across its own faces too. That holds by itself where both
-  // boundary faces at an edge have a neighbour outside the cavity (not in conflict); at a
-  // surface face with nothing behind it (the domain is not convex there) it must be tested:
+  // boundary faces at an edge have a neighbour outside the cavity (not in conflict); at a face
+  // with nothing behind it (a non-convex domain without its outside tets) it must be tested:
   // the new tets on two boundary faces that share an edge, apex of one against the sphere of
   // the other (exact, SoS). A failure there means p encroaches that surface face.
   {
-    // Edges where the boundary may be open: the rim of the crossed faces with nothing behind
-    // them (the fan of p closes it there).
+    // Edges where the boundary may be open: the rim of the open faces (the fan of p closes
+    // it there).
     std::vector<std::uint64_t> fan_edges;
-    for (FaceId x : cav.crossed) {
-      if (m_.adjacent(x >> 2, x & 3) != kNone) continue;
+    for (FaceId x : cav.open) {
       const TetId t = x >> 2;
       const auto& fv = kFaceVertex[x & 3];
       const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
@@ -797,49 +1202,82 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind,
   }
 }
 
-VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav, std::uint64_t split_seg,
+VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
+                         const std::vector<std::uint32_t>& removed, std::uint64_t split_seg,
                          double floor_h) {
   const VertexId pid = m_.add_vertex(p);
   h_.push_back(floor_h);
   input_angle_.push_back(180.0);
 
-  // The fans of the crossed surface triangles: their boundary edges (directed as in the
-  // triangle, so the new triangles keep the facet's orientation), less the split subsegment.
-  struct DirEdge {
-    std::uint32_t facet;
-    VertexId u, v;
-  };
-  std::vector<DirEdge> dedges;
-  for (FaceId x : cav.crossed) {
+  // Subfacets lost from the tetrahedralization (faces of other facets inside the cavity).
+  std::vector<std::uint32_t> lost;
+  for (FaceId x : cav.lost) {
     const std::uint32_t ti = face_triangle(x);
-    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
-    for (int k = 0; k < 3; ++k) dedges.push_back({r_.surface_facet[ti], v[k], v[(k + 1) % 3]});
-    tri_dead_[ti] = 1;
-    tri_index_.erase(tri_key(v[0], v[1], v[2]));
+    if (ti != kNone) lost.push_back(ti);
   }
+  // The fans of the replaced subfacets: their boundary edges (directed as in the triangle, so
+  // the new triangles keep the facet's orientation and sides), less the split subsegment.
+  std::vector<FanEdge> dedges;
+  for (std::uint32_t ti : removed) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    for (int k = 0; k < 3; ++k) dedges.push_back({r_.surface_facet[ti], v[k], v[(k + 1) % 3], ti});
+  }
+  // Replaced subfacets the cavity did not take (crossing mode: a rounded point missed their
+  // tets) stay faces of the tetrahedralization but no longer of the surface.
+  if (cav.replaced_faces < removed.size()) {
+    std::vector<Key3> taken;
+    for (FaceId b : cav.open) taken.push_back(face_key(b));
+    for (TetId t : cav.tets)
+      for (int f = 0; f < 4; ++f) {
+        const FaceId fid = 4 * t + static_cast<FaceId>(f);
+        if (is_surface(fid)) taken.push_back(face_key(fid));
+      }
+    std::sort(taken.begin(), taken.end());
+    for (std::uint32_t ti : removed) {
+      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+      if (tri_missing_[ti] ||
+          std::binary_search(taken.begin(), taken.end(), tri_key(v[0], v[1], v[2])))
+        continue;
+      const TetId t = find_triangle_tet(ti);
+      if (t == kNone) continue;
+      for (int f = 0; f < 4; ++f) {
+        const VertexId o = m_.vertex(t, f);
+        if (o == v[0] || o == v[1] || o == v[2]) continue;
+        r_.face_marker[4 * std::size_t(t) + f] = kNoFaceMarker;
+        const FaceId adj = m_.adjacent(t, f);
+        if (adj != kNone) r_.face_marker[adj] = kNoFaceMarker;
+      }
+    }
+  }
+  for (std::uint32_t ti : removed) kill_triangle(ti);
   std::vector<std::uint32_t> new_tris;
-  for (const DirEdge& e : dedges) {
+  for (const FanEdge& e : dedges) {
     if (edge_key(e.u, e.v) == split_seg) continue;
     bool inner = false;
-    for (const DirEdge& o : dedges)
+    for (const FanEdge& o : dedges)
       if (o.facet == e.facet && o.u == e.v && o.v == e.u) inner = true;
     if (inner) continue;
-    const auto ti = static_cast<std::uint32_t>(r_.surface_facet.size());
-    r_.surface_triangles.insert(r_.surface_triangles.end(), {e.u, e.v, pid});
-    r_.surface_facet.push_back(e.facet);
-    tri_dead_.push_back(0);
-    tri_index_.emplace(tri_key(e.u, e.v, pid), ti);
-    new_tris.push_back(ti);
+    new_tris.push_back(add_triangle(e.u, e.v, pid, e.facet, tri_side_[e.source]));
   }
+  std::uint32_t new_segs[2] = {kNone, kNone};
   if (kind == Kind::Segment) {
-    seg_dead_[seg_index_.at(split_seg)] = 1;
+    const std::uint32_t old = seg_index_.at(split_seg);
+    seg_dead_[old] = 1;
+    if (seg_missing_[old]) {
+      seg_missing_[old] = 0;
+      --pending_missing_;
+    }
     seg_index_.erase(split_seg);
+    int k = 0;
     for (VertexId end : {key_lo(split_seg), key_hi(split_seg)}) {
       const auto si = static_cast<std::uint32_t>(r_.segments.size() / 2);
       r_.segments.push_back(std::min(end, pid));
       r_.segments.push_back(std::max(end, pid));
       seg_dead_.push_back(0);
+      seg_missing_.push_back(0);
+      seg_facets_.push_back(seg_facets_[old]);
       seg_index_.emplace(edge_key(end, pid), si);
+      new_segs[k++] = si;
     }
   }
 
@@ -848,11 +1286,13 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav, std::uin
     std::array<VertexId, 4> v;
     int f;
     FaceId outside;
-    int marker;
     std::int32_t region;
   };
   std::vector<Saved> saved;
   saved.reserve(cav.boundary.size());
+  bool inherited_dirty = false;
+  for (TetId t : cav.tets)
+    if (t < tet_dirty_.size() && tet_dirty_[t]) inherited_dirty = true;
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
     Saved s;
@@ -860,33 +1300,41 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav, std::uin
     s.f = static_cast<int>(b & 3);
     s.v[s.f] = pid;
     s.outside = m_.adjacent(t, s.f);
-    s.marker = r_.face_marker[b];
-    s.region = m_.tet_region.empty() ? 0 : m_.tet_region[t];
+    s.region = m_.tet_region[t];
     saved.push_back(s);
   }
-  for (TetId t : cav.tets) m_.delete_tet(t);
+  for (TetId t : cav.tets) {
+    m_.delete_tet(t);
+    if (t < tet_dirty_.size()) tet_dirty_[t] = 0;
+  }
+  for (std::uint32_t ti : lost) mark_missing(ti);
+  for (std::uint64_t s : cav.lost_segments) mark_segment_missing(s);
+
   new_tets_.clear();
   std::vector<std::pair<std::uint64_t, FaceId>> pfaces;
+  std::vector<std::uint64_t> new_edges;
   for (const Saved& s : saved) {
     const TetId nt = m_.new_tet(s.v[0], s.v[1], s.v[2], s.v[3]);
     if (r_.face_marker.size() < 4 * m_.num_tet_slots())
       r_.face_marker.resize(4 * m_.num_tet_slots(), kNoFaceMarker);
-    if (!m_.tet_region.empty()) m_.tet_region[nt] = s.region;
+    if (tet_dirty_.size() < m_.num_tet_slots()) tet_dirty_.resize(m_.num_tet_slots(), 0);
+    m_.tet_region[nt] = s.region;
     if (s.outside != kNone) m_.link(nt, s.f, s.outside >> 2, static_cast<int>(s.outside & 3));
     for (int g = 0; g < 4; ++g) {
       const FaceId fid = 4 * nt + static_cast<FaceId>(g);
+      const std::uint32_t ti = face_triangle(fid);
+      r_.face_marker[fid] = ti == kNone ? kNoFaceMarker : facet_marker_[r_.surface_facet[ti]];
       if (g == s.f) {
-        r_.face_marker[fid] = s.marker;
+        if (s.outside != kNone) r_.face_marker[s.outside] = r_.face_marker[fid];
         continue;
       }
-      r_.face_marker[fid] = kNoFaceMarker;
       VertexId uv[2];
       int k = 0;
       for (int j : kFaceVertex[g])
         if (s.v[j] != pid) uv[k++] = s.v[j];
       pfaces.push_back({edge_key(uv[0], uv[1]), fid});
-      const auto it = tri_index_.find(tri_key(uv[0], uv[1], pid));
-      if (it != tri_index_.end()) r_.face_marker[fid] = facet_marker_[r_.surface_facet[it->second]];
+      new_edges.push_back(edge_key(uv[0], pid));
+      new_edges.push_back(edge_key(uv[1], pid));
     }
     for (int i = 0; i < 4; ++i) m_.vertex_tet[s.v[i]] = nt;
     new_tets_.push_back(nt);
@@ -899,6 +1347,29 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav, std::uin
       i += 2;
     } else {
       ++i;  // a new boundary face (a fan triangle on the outer surface): no neighbour
+    }
+  }
+  // The new subfacets and subsegments must be faces and edges of the star.
+  {
+    std::vector<Key3> star_faces;
+    for (const auto& pf : pfaces) star_faces.push_back(face_key(pf.second));
+    std::sort(star_faces.begin(), star_faces.end());
+    for (std::uint32_t ti : new_tris) {
+      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+      if (!std::binary_search(star_faces.begin(), star_faces.end(), tri_key(v[0], v[1], v[2])))
+        mark_missing(ti);
+    }
+    std::sort(new_edges.begin(), new_edges.end());
+    for (std::uint32_t si : new_segs) {
+      if (si == kNone) continue;
+      const std::uint64_t k = edge_key(r_.segments[2 * si], r_.segments[2 * si + 1]);
+      if (!std::binary_search(new_edges.begin(), new_edges.end(), k)) mark_segment_missing(k);
+    }
+  }
+  if (pending_missing_ > 0 || inherited_dirty) {
+    for (TetId t : new_tets_) {
+      tet_dirty_[t] = 1;
+      dirty_list_.push_back(t);
     }
   }
   ++inserted_;
@@ -917,15 +1388,17 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav, std::uin
 }
 
 void Refiner::push_tet(TetId t) {
+  if (is_outside(t)) return;
   const double b = badness(t);
   if (b > 1)
     tets_.push({b, t, {m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}});
 }
 
-/// Queue the new tets that are bad, and the subsegments and subfacets of the new tets that a
-/// vertex of those tets encroaches.
+/// Queue the new tets that are bad, and the subsegments and subfacets of the new domain tets
+/// that a vertex of those tets encroaches.
 void Refiner::push_encroachments_of_new_tets() {
   for (TetId t : new_tets_) {
+    if (is_outside(t)) continue;
     push_tet(t);
     for (int e = 0; e < 6; ++e) {
       const auto& ed = geom::kTetEdges[e];
@@ -949,9 +1422,68 @@ void Refiner::push_encroachments_of_new_tets() {
   }
 }
 
+void Refiner::relabel() {
+  std::vector<TetId> comp, seeds;
+  std::vector<TetId> visited;
+  std::map<std::int32_t, std::size_t> votes;
+  for (TetId s : dirty_list_) {
+    if (s >= m_.num_tet_slots() || m_.is_deleted(s) || !tet_dirty_[s]) continue;
+    if (m_.tet_flags[s] & kTetMarked) continue;
+    comp.assign(1, s);
+    m_.tet_flags[s] |= kTetMarked;
+    votes.clear();
+    for (std::size_t i = 0; i < comp.size(); ++i) {
+      const TetId t = comp[i];
+      for (int f = 0; f < 4; ++f) {
+        const FaceId fid = 4 * t + static_cast<FaceId>(f);
+        const FaceId adj = m_.adjacent(t, f);
+        if (is_surface(fid)) {
+          const std::uint32_t ti = face_triangle(fid);
+          if (ti != kNone) ++votes[tri_side_[ti][face_side(fid, ti)]];
+          continue;
+        }
+        if (adj == kNone) {
+          ++votes[kOutsideRegion];
+          continue;
+        }
+        const TetId n = adj >> 2;
+        if (!tet_dirty_[n]) {
+          ++votes[m_.tet_region[n]];
+          continue;
+        }
+        if (m_.tet_flags[n] & kTetMarked) continue;
+        m_.tet_flags[n] |= kTetMarked;
+        comp.push_back(n);
+      }
+    }
+    if (votes.size() > 1) ++st_.label_conflicts;
+    if (!votes.empty()) {
+      std::int32_t best = votes.begin()->first;
+      std::size_t most = 0;
+      for (const auto& [region, count] : votes)
+        if (count > most) {
+          most = count;
+          best = region;
+        }
+      for (TetId t : comp) m_.tet_region[t] = best;
+    }
+    visited.insert(visited.end(), comp.begin(), comp.end());
+  }
+  for (TetId t : visited) {
+    m_.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
+    tet_dirty_[t] = 0;
+    push_tet(t);
+  }
+  dirty_list_.clear();
+}
+
 // --- splits ------------------------------------------------------------------------------------
 
 bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::string* why) {
+  const auto sit = seg_index_.find(s);
+  if (sit == seg_index_.end()) return false;
+  const std::uint32_t si = sit->second;
+  const bool lost = seg_missing_[si] != 0;
   const VertexId a = key_lo(s), b = key_hi(s);
   const double len = geom::distance(pt(a), pt(b));
   // Concentric shells (Ruppert 1995, Shewchuk 1998): next to an input vertex where features
@@ -969,129 +1501,155 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
       m = geom::add(Vec3{pt(apex)[0], pt(apex)[1], pt(apex)[2]}, geom::scale(dir, t));
     }
   }
+  if (lost) floor *= kRecoveryFloorFactor;
+  auto give_up = [&](const std::string& reason) {
+    if (lost) fail(reason);
+    if (why && why->empty()) *why = reason;
+    return false;
+  };
   const double r_new = std::min(geom::distance(m.data(), pt(a)), geom::distance(m.data(), pt(b)));
   if (r_new < floor) {
-    if (why) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "subsegment (%u,%u) of length %.3g is at the size floor %.3g",
-                    a, b, len, floor);
-      *why = buf;
-    }
-    return false;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "subsegment (%u,%u) of length %.3g is at the size floor %.3g",
+                  a, b, len, floor);
+    return give_up(buf);
   }
-  const TetId start = find_edge_tet(a, b);
-  if (start == kNone) {
-    if (why) *why = "subsegment not found in the mesh";
-    return false;
+  TetId start = lost ? kNone : find_edge_tet(a, b);
+  std::vector<TetId> forced;  // the tets around the subsegment, then those of its subfacets
+  if (start != kNone) {
+    search(
+        start, [](TetId) { return false; },
+        [&](TetId t, int f) {
+          // face f contains the edge only if the opposite vertex is neither end
+          const VertexId opp = m_.vertex(t, f);
+          return opp == a || opp == b ? Step::Skip : Step::Cross;
+        },
+        &forced);
+  } else {
+    const TetId near = m_.vertex_tet[a];
+    FaceId hit = kNone;
+    if (near != kNone && !m_.is_deleted(near)) start = walk(near, m.data(), true, &hit);
+    if (start == kNone) return give_up("subsegment split point not located");
   }
-  // The facets around the subsegment: every surface face with both ends.
-  std::vector<std::uint32_t> allowed;
-  std::vector<TetId> around;  // the tets around the subsegment
-  search(
-      start, [](TetId) { return false; },
-      [&](TetId t, int f) {
-        // face f contains the edge only if the opposite vertex is neither end
-        const VertexId opp = m_.vertex(t, f);
-        if (opp == a || opp == b) return Step::Skip;
-        const FaceId fid = 4 * t + static_cast<FaceId>(f);
-        if (is_surface(fid)) {
-          const std::uint32_t facet = face_facet(fid);
-          if (facet != kNone && std::find(allowed.begin(), allowed.end(), facet) == allowed.end())
-            allowed.push_back(facet);
-        }
-        return Step::Cross;
-      },
-      &around);
+  // The subfacets replaced: on every facet around the subsegment, the triangles at it and
+  // those whose circumcircle holds the split point.
+  std::vector<std::uint32_t> removed, seeds;
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
   Cavity cav;
-  dig(m.data(), pid, start, Kind::Segment, allowed, s, cav, around);
+  const double t0 = geom::distance(m.data(), pt(a)) / len;
+  for (int attempt = 0;; ++attempt) {
+    removed.clear();
+    for (std::uint32_t facet : seg_facets_[si]) {
+      seeds.clear();
+      const auto it = edge_tris_.find(EdgeFacet{s, facet});
+      if (it == edge_tris_.end()) continue;
+      for (std::uint32_t ti : it->second)
+        if (ti != kNone) seeds.push_back(ti);
+      facet_cavity(m.data(), seeds, removed);
+    }
+    set_removed_keys(removed);
+    force_replaced(removed, forced);
+    dig(m.data(), pid, start, Kind::Segment, s, cav, forced);
+    removed_keys_.clear();
+    if (!cav.not_located || !crossing_ || attempt >= 6) break;
+    // The rounded point lies beyond the hull, in no circumsphere: try nearby points of the
+    // subsegment (each rounds differently).
+    const double t = t0 + (attempt % 2 ? -1.0 : 1.0) * std::ldexp(1.0, -7 + attempt / 2);
+    m = geom::add(Vec3{pt(a)[0], pt(a)[1], pt(a)[2]}, geom::scale(geom::sub(pt(b), pt(a)), t));
+  }
   if (cav.failure) {
-    if (cav.blocked != kNone) {
+    if (cav.blocked != kNone && !lost) {
       const std::uint32_t ti = face_triangle(cav.blocked);
       if (depth < 2 && ti != kNone && split_facet(ti, floor, depth + 1, why)) return true;
       if (level_ < kMaxDeferrals) seg_queue_.push_back({s, a, level_ + 1});
       defer_facet(ti);
     }
-    if (why && why->empty()) *why = std::string("subsegment split rejected: ") + cav.failure;
-    return false;
+    return give_up(std::string("subsegment split rejected: ") + cav.failure);
   }
   if (cav.nearest < std::max(floor, kTooClose * r_new)) {
     ++st_.rejected;
-    if (why) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "subsegment (%u,%u) split point within %.3g of a vertex (size floor %.3g)", a,
-                    b, cav.nearest, floor);
-      *why = buf;
-    }
-    return false;
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "subsegment (%u,%u) split point within %.3g of a vertex (size floor %.3g)", a, b,
+                  cav.nearest, floor);
+    return give_up(buf);
   }
-  const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[start];
-  commit(m.data(), Kind::Segment, cav, s, point_floor({a, b}, region) / kFloorFraction);
+  const std::int32_t region = m_.tet_region[start] == kOutsideRegion ? 0 : m_.tet_region[start];
+  commit(m.data(), Kind::Segment, cav, removed, s,
+         point_floor({a, b}, region) / kFloorFraction);
   push_encroachments_of_new_tets();
   return true;
 }
 
 bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string* why) {
   if (tri_dead_[ti]) return false;
+  const bool lost = tri_missing_[ti] != 0;
   const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
   const VertexId a = v[0], b = v[1], c = v[2];
-  const std::uint32_t facet = r_.surface_facet[ti];
-  const Vec3 cc = geom::triangle_circumcenter(pt(a), pt(b), pt(c));
+  Vec3 cc = geom::triangle_circumcenter(pt(a), pt(b), pt(c));
   const double rad = geom::triangle_circumradius(pt(a), pt(b), pt(c));
-  if (!std::isfinite(rad)) {
-    if (why) *why = "degenerate subfacet";
+  auto give_up = [&](const std::string& reason) {
+    if (lost) fail(reason);
+    if (why && why->empty()) *why = reason;
     return false;
-  }
+  };
+  if (!std::isfinite(rad)) return give_up("degenerate subfacet");
   // A subsegment of the triangle that the centre encroaches is split instead.
   for (int k = 0; k < 3; ++k) {
     const std::uint64_t e = edge_key(v[k], v[(k + 1) % 3]);
     if (seg_index_.count(e) && seg_encroached_by(e, cc.data(), true))
       return depth < 3 && split_segment(e, floor, depth + 1, why);
   }
+  if (lost) floor *= kRecoveryFloorFactor;
   if (rad < floor) {
-    if (why) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "subfacet (%u,%u,%u) of circumradius %.3g is at the size floor %.3g", a, b, c,
-                    rad, floor);
-      *why = buf;
-    }
-    return false;
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "subfacet (%u,%u,%u) of circumradius %.3g is at the size floor %.3g", a, b, c,
+                  rad, floor);
+    return give_up(buf);
   }
   // Walk in the facet to the triangle that holds the centre; a subsegment on the way is
   // encroached (the centre lies beyond it) and is split instead (Shewchuk 1998).
-  std::uint64_t crossed = 0;
-  const std::uint32_t home = facet_walk(ti, cc.data(), &crossed);
-  if (home == kNone) {
-    if (crossed != 0) return depth < 3 && split_segment(crossed, floor, depth + 1, why);
-    if (why) *why = "subfacet circumcentre lies outside its facet";
-    return false;
-  }
-  const TetId start = find_triangle_tet(home);
-  if (start == kNone) {
-    if (why) *why = "subfacet not found in the mesh";
-    return false;
-  }
-  const std::vector<std::uint32_t> allowed{facet};
-  std::vector<TetId> home_tets{start};
-  {
-    const std::uint32_t* hv = &r_.surface_triangles[3 * std::size_t(home)];
-    for (int f = 0; f < 4; ++f) {
-      const VertexId o = m_.vertex(start, f);
-      if (o == hv[0] || o == hv[1] || o == hv[2]) continue;
-      const FaceId adj = m_.adjacent(start, f);
-      if (adj != kNone) home_tets.push_back(adj >> 2);
-    }
-  }
-  const TetId loc = start;
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
   Cavity cav;
-  dig(cc.data(), pid, loc, Kind::Facet, allowed, ~std::uint64_t{0}, cav, home_tets);
+  std::vector<std::uint32_t> removed;
+  std::vector<TetId> forced;
+  TetId start = kNone;
+  const Vec3 centroid = geom::scale(geom::add(geom::add(Vec3{pt(a)[0], pt(a)[1], pt(a)[2]},
+                                                        Vec3{pt(b)[0], pt(b)[1], pt(b)[2]}),
+                                              Vec3{pt(c)[0], pt(c)[1], pt(c)[2]}),
+                                    1.0 / 3);
+  const Vec3 centre = cc;
+  for (int attempt = 0;; ++attempt) {
+    std::uint64_t crossed = 0;
+    const std::uint32_t home = facet_walk(ti, cc.data(), &crossed);
+    if (home == kNone) {
+      if (crossed != 0) return depth < 3 && split_segment(crossed, floor, depth + 1, why);
+      return give_up("subfacet circumcentre lies outside its facet");
+    }
+    start = tri_missing_[home] ? kNone : find_triangle_tet(home);
+    if (start == kNone) {
+      const TetId near = tet_near(home);
+      FaceId hit = kNone;
+      if (near != kNone) start = walk(near, cc.data(), true, &hit);
+      if (start == kNone) return give_up("subfacet circumcentre not located");
+    }
+    removed.clear();
+    forced.clear();
+    facet_cavity(cc.data(), {home}, removed);
+    set_removed_keys(removed);
+    force_replaced(removed, forced);
+    dig(cc.data(), pid, start, Kind::Facet, ~std::uint64_t{0}, cav, forced);
+    removed_keys_.clear();
+    if (!cav.not_located || !crossing_ || attempt >= 4) break;
+    // The rounded centre lies beyond the hull, in no circumsphere: try points a little
+    // towards the centroid (still in the facet, still well inside the circumcircle).
+    cc = geom::add(centre, geom::scale(geom::sub(centroid, centre), std::ldexp(1.0, attempt - 7)));
+  }
   if (cav.has_encroached_segment)
     return depth < 3 && split_segment(cav.encroached_segment, floor, depth + 1, why);
   if (cav.failure) {
-    if (cav.blocked != kNone) {
+    if (cav.blocked != kNone && !lost) {
       const std::uint32_t tj = face_triangle(cav.blocked);
       if (depth < 2 && tj != kNone && tj != ti && split_facet(tj, floor, depth + 1, why))
         return true;
@@ -1100,26 +1658,18 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
         defer_facet(tj);
       }
     }
-    if (why && why->empty()) *why = std::string("subfacet split rejected: ") + cav.failure;
-    return false;
-  }
-  if (cav.crossed.empty()) {
-    if (why) *why = "subfacet split rejected: the centre is off its facet";
-    return false;
+    return give_up(std::string("subfacet split rejected: ") + cav.failure);
   }
   if (cav.nearest < std::max(floor, kTooClose * rad)) {
     ++st_.rejected;
-    if (why) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf,
-                    "subfacet (%u,%u,%u) split point within %.3g of a vertex (size floor %.3g)", a,
-                    b, c, cav.nearest, floor);
-      *why = buf;
-    }
-    return false;
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "subfacet (%u,%u,%u) split point within %.3g of a vertex (size floor %.3g)", a,
+                  b, c, cav.nearest, floor);
+    return give_up(buf);
   }
-  const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[loc];
-  commit(cc.data(), Kind::Facet, cav, ~std::uint64_t{0},
+  const std::int32_t region = m_.tet_region[start] == kOutsideRegion ? 0 : m_.tet_region[start];
+  commit(cc.data(), Kind::Facet, cav, removed, ~std::uint64_t{0},
          point_floor({a, b, c}, region) / kFloorFraction);
   push_encroachments_of_new_tets();
   return true;
@@ -1133,9 +1683,8 @@ bool Refiner::split_tet(TetId t, std::string* why) {
     *why = "flat tet";
     return false;
   }
-  const std::vector<std::uint32_t> none;
   FaceId hit = kNone;
-  const TetId loc = walk(t, s.center.data(), none, &hit);
+  const TetId loc = walk(t, s.center.data(), false, &hit);
   if (loc == kNone) {
     ++st_.rejected;
     const std::uint32_t ti = hit == kNone ? kNone : face_triangle(hit);
@@ -1147,7 +1696,8 @@ bool Refiner::split_tet(TetId t, std::string* why) {
   }
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
   Cavity cav;
-  dig(s.center.data(), pid, loc, Kind::Volume, none, ~std::uint64_t{0}, cav);
+  removed_keys_.clear();
+  dig(s.center.data(), pid, loc, Kind::Volume, ~std::uint64_t{0}, cav, {});
   if (cav.has_encroached_segment) {
     ++st_.rejected;
     return split_segment(cav.encroached_segment, floor, 0, why);
@@ -1173,8 +1723,8 @@ bool Refiner::split_tet(TetId t, std::string* why) {
     *why = buf;
     return false;
   }
-  const std::int32_t region = m_.tet_region.empty() ? 0 : m_.tet_region[t];
-  commit(s.center.data(), Kind::Volume, cav, ~std::uint64_t{0},
+  const std::int32_t region = m_.tet_region[t];
+  commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
          point_floor({a, b, c, d}, region) / kFloorFraction);
   push_encroachments_of_new_tets();
   return true;
@@ -1211,7 +1761,7 @@ std::string Refiner::angle_note(const double* p) const {
   return buf;
 }
 
-void Refiner::run() {
+bool Refiner::run() {
   const auto t0 = std::chrono::steady_clock::now();
   if (opt_.radius_edge_bound != 0 && !(opt_.radius_edge_bound >= 1.1))
     throw std::invalid_argument("refine: radius_edge_bound must be 0 or at least 1.1 (got " +
@@ -1224,10 +1774,15 @@ void Refiner::run() {
   build_maps();
   compute_floors();
   compute_input_angles();
-  if (m_.vertex_tet.size() < m_.num_vertices()) m_.vertex_tet.resize(m_.num_vertices(), kNone);
+  full_ = crossing_ && build_full_triangulation();
+  if (!full_) crossing_ = false;  // lost faces are recovered only with the outside present
+  st_.crossing = crossing_;
+  build_surface();
+  m_.vertex_tet.assign(m_.num_vertices(), kNone);
   for (TetId t = 0; t < m_.num_tet_slots(); ++t)
     if (!m_.is_deleted(t))
       for (int i = 0; i < 4; ++i) m_.vertex_tet[m_.vertex(t, i)] = t;
+  tet_dirty_.assign(m_.num_tet_slots(), 0);
 
   // Initial queues: encroached subsegments and subfacets, then bad tets.
   new_tets_.clear();
@@ -1236,9 +1791,12 @@ void Refiner::run() {
   push_encroachments_of_new_tets();
   new_tets_.clear();
 
+  std::unordered_map<std::uint32_t, int> attempts;  // splits tried per lost subfacet
   std::size_t last_report = 0;
-  while (true) {
-    if (inserted_ >= opt_.max_steiner_points) {
+  while (!failed_) {
+    const bool limit = inserted_ >= opt_.max_steiner_points;
+    if (limit && pending_missing_ == 0) {
+      if (!dirty_list_.empty()) relabel();
       st_.steiner_limit_reached = true;
       break;
     }
@@ -1249,12 +1807,37 @@ void Refiner::run() {
     if (!seg_queue_.empty()) {
       const SegItem it = seg_queue_.back();
       seg_queue_.pop_back();
-      if (!seg_index_.count(it.key)) continue;
+      const auto si = seg_index_.find(it.key);
+      if (si == seg_index_.end()) continue;
+      if (limit && !seg_missing_[si->second]) continue;
       level_ = it.level;
       split_segment(it.key, point_floor({key_lo(it.key), key_hi(it.key), it.v}, 0), 0, nullptr);
       level_ = 0;
       continue;
     }
+    if (!miss_queue_.empty()) {
+      const std::uint32_t ti = miss_queue_.back();
+      miss_queue_.pop_back();
+      if (tri_dead_[ti] || !tri_missing_[ti]) continue;
+      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+      split_facet(ti, point_floor({v[0], v[1], v[2]}, 0), 0, nullptr);
+      if (!failed_ && !tri_dead_[ti] && tri_missing_[ti]) {
+        if (++attempts[ti] > 8)
+          fail("lost subfacet " + std::to_string(ti) + " still lost after 8 attempts");
+        else
+          miss_queue_.insert(miss_queue_.begin(), ti);  // after the splits it queued
+      }
+      continue;
+    }
+    if (pending_missing_ > 0) {
+      fail("a lost subfacet is queued nowhere");  // cannot happen, but never go on unsure
+      break;
+    }
+    if (!dirty_list_.empty()) {
+      relabel();
+      continue;
+    }
+    if (limit) continue;
     if (!tri_queue_.empty()) {
       const TriItem it = tri_queue_.back();
       tri_queue_.pop_back();
@@ -1269,19 +1852,20 @@ void Refiner::run() {
     const QueueItem item = tets_.top();
     tets_.pop();
     const TetId t = item.tet;
-    if (t >= m_.num_tet_slots() || m_.is_deleted(t)) continue;
+    if (t >= m_.num_tet_slots() || m_.is_deleted(t) || is_outside(t)) continue;
     bool same = true;
     for (int i = 0; i < 4; ++i) same &= m_.vertex(t, i) == item.v[i];
-    if (!same) continue;
+    if (!same || badness(t) <= 1) continue;
     std::string why;
-    const std::size_t queued = seg_queue_.size() + tri_queue_.size();
+    const std::size_t queued = seg_queue_.size() + tri_queue_.size() + miss_queue_.size();
     if (split_tet(t, &why)) {
       if (!m_.is_deleted(t)) {
         bool still = true;
         for (int i = 0; i < 4; ++i) still &= m_.vertex(t, i) == item.v[i];
         if (still) push_tet(t);
       }
-    } else if (seg_queue_.size() + tri_queue_.size() > queued && item.retries < kMaxDeferrals) {
+    } else if (seg_queue_.size() + tri_queue_.size() + miss_queue_.size() > queued &&
+               item.retries < kMaxDeferrals) {
       QueueItem again = item;  // its split waits for the subfacets queued in front of it
       ++again.retries;
       tets_.push(again);
@@ -1291,15 +1875,17 @@ void Refiner::run() {
       reasons_[q] = why;
     }
   }
+  if (failed_) return false;
   if (opt_.progress) opt_.progress(inserted_, tets_.size());
   finish();
   st_.seconds = seconds_since(t0);
+  return true;
 }
 
 void Refiner::finish() {
   // Remaining bad tets, with reasons.
   for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
-    if (m_.is_deleted(t)) continue;
+    if (m_.is_deleted(t) || is_outside(t)) continue;
     double ratio = 0;
     if (badness(t, &ratio) <= 1) continue;
     ++st_.remaining_bad;
@@ -1322,6 +1908,15 @@ void Refiner::finish() {
     st_.remaining.push_back(std::move(rb));
   }
 
+  // The outside tets go; their domain neighbours see kNone.
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    if (m_.is_deleted(t) || !is_outside(t)) continue;
+    for (int f = 0; f < 4; ++f) {
+      const FaceId adj = m_.adjacent(t, f);
+      if (adj != kNone && !is_outside(adj >> 2)) m_.tet_adjacent[adj] = kNone;
+    }
+    m_.delete_tet(t);
+  }
   // Compact: tets (face markers follow), surface triangles, subsegments.
   {
     std::vector<int> fm;
@@ -1332,10 +1927,23 @@ void Refiner::finish() {
     m_.compact();
     r_.face_marker.swap(fm);
   }
+  for (VertexId v = 0; v < m_.num_vertices(); ++v)
+    if (m_.vertex_tet[v] != kNone && m_.vertex_tet[v] >= m_.num_tet_slots())
+      m_.vertex_tet[v] = kNone;
   {
+    // Only the surface triangles that bound a region stay (those between two outside tets, in
+    // a volume hole or outside the domain, are dropped as mesh() drops them).
+    std::vector<std::uint8_t> bounds(r_.surface_facet.size(), 0);
+    for (TetId t = 0; t < m_.num_tet_slots(); ++t)
+      for (int f = 0; f < 4; ++f) {
+        const FaceId fid = 4 * t + static_cast<FaceId>(f);
+        if (!is_surface(fid)) continue;
+        const std::uint32_t ti = face_triangle(fid);
+        if (ti != kNone) bounds[ti] = 1;
+      }
     std::vector<std::uint32_t> tris, facets;
     for (std::size_t i = 0; i < r_.surface_facet.size(); ++i) {
-      if (tri_dead_[i]) continue;
+      if (tri_dead_[i] || !bounds[i]) continue;
       tris.insert(tris.end(), r_.surface_triangles.begin() + 3 * i,
                   r_.surface_triangles.begin() + 3 * i + 3);
       facets.push_back(r_.surface_facet[i]);
@@ -1372,9 +1980,35 @@ void Refiner::finish() {
 }  // namespace
 
 RefineStats refine(MeshResult& result, const RefineOptions& options) {
+  const MeshResult original = result;
   RefineStats stats;
-  Refiner refiner(result, options, stats);
-  refiner.run();
+  {
+    Refiner refiner(result, options, stats, /*crossing=*/true);
+    if (refiner.run()) return stats;
+  }
+  // A lost subfacet could not be recovered: start over, no cavity crossing another facet.
+  const std::size_t lost = stats.lost_subfacets + stats.lost_subsegments;
+  const std::string reason = stats.restart_reason;
+  result = original;
+  stats = RefineStats{};
+  stats.restart_reason = reason;
+  Refiner conservative(result, options, stats, /*crossing=*/false);
+  if (!conservative.run()) {
+    // Not even so (a numerical accident kept a subfacet out of the mesh): leave the mesh as
+    // it was, every bad tet reported.
+    result = original;
+    RefineStats none;
+    none.remaining_bad = 0;
+    Refiner report(result, RefineOptions{options.radius_edge_bound, options.max_volume,
+                                         options.region_max_volume, 0, {}},
+                   none, false);
+    report.run();
+    none.restarted = true;
+    none.restart_reason = reason;
+    return none;
+  }
+  stats.restarted = true;
+  stats.lost_before_restart = lost;
   return stats;
 }
 

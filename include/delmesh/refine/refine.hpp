@@ -56,6 +56,20 @@ struct RefineStats {
   std::size_t remaining_bad = 0;   ///< tets still above a bound at the end
   std::vector<RemainingBadTet> remaining;  ///< the first of them, with reasons
   bool steiner_limit_reached = false;
+  /// Subfacets and subsegments removed from the tetrahedralization by a point inserted on
+  /// another facet or subsegment, and recovered by splitting them.
+  std::size_t lost_subfacets = 0, lost_subsegments = 0;
+  /// Cells of tets made while the surface was incomplete whose region the flood fill read
+  /// ambiguously (0 unless something is wrong; the majority was taken).
+  std::size_t label_conflicts = 0;
+  /// Cavities of surface points could cross other facets (the outside tets were present).
+  bool crossing = false;
+  /// A lost subfacet could not be recovered and refinement started over in the conservative
+  /// mode (no cavity crosses another facet); lost_before_restart counts the first run's losses.
+  bool restarted = false;
+  std::size_t lost_before_restart = 0;
+  /// Why the first run gave up (empty unless restarted).
+  std::string restart_reason;
   double seconds = 0;
 };
 
