@@ -17,6 +17,10 @@
 #include "delmesh/volume/check_mesh.hpp"
 #include "delmesh/volume/mesh.hpp"
 #endif
+#ifdef DELMESH_HAVE_REFINE
+#include "delmesh/geom/measures.hpp"
+#include "delmesh/refine/refine.hpp"
+#endif
 
 namespace {
 
@@ -130,6 +134,36 @@ TEST(Mosfet, MeshedRegionsHaveTheirVolumes) {
   EXPECT_EQ(front.stats.tets, insert.stats.tets);
   EXPECT_EQ(front.stats.vertices, insert.stats.vertices);
 }
+
+#ifdef DELMESH_HAVE_REFINE
+// The thin gate oxide refines like everything else: a point on one of its faces removes faces
+// of the other side from the tetrahedralization, which are split in turn (lost subfacets), so
+// every tet meets the bound and the regions keep their volumes.
+TEST(Mosfet, RefinesThinOxideToTheBound) {
+  const Plc plc = mosfet_plc();
+  MeshResult r = mesh(plc);
+  RefineOptions options;
+  options.radius_edge_bound = 2.0;
+  const RefineStats stats = refine(r, options);
+  EXPECT_FALSE(stats.restarted) << stats.restart_reason;
+  EXPECT_TRUE(stats.crossing);
+  EXPECT_GT(stats.lost_subfacets, 0u);
+  EXPECT_EQ(stats.label_conflicts, 0u);
+  EXPECT_EQ(stats.remaining_bad, 0u);
+  expect_mesh_matches_geometry(plc, r);
+  std::size_t bad = 0, oxide = 0;
+  for (TetId t = 0; t < r.mesh.num_tet_slots(); ++t) {
+    const double ratio = geom::tet_radius_edge_ratio(
+        r.mesh.point(r.mesh.vertex(t, 0)), r.mesh.point(r.mesh.vertex(t, 1)),
+        r.mesh.point(r.mesh.vertex(t, 2)), r.mesh.point(r.mesh.vertex(t, 3)));
+    bad += ratio > 2.0 * (1 + 1e-12);
+    oxide += r.mesh.tet_region[t] == kGateOxide;
+  }
+  EXPECT_EQ(bad, 0u);
+  // A tet of ratio <= 2 in a layer of thickness 1/50 has edges of that order: many of them.
+  EXPECT_GT(oxide, 1000u);
+}
+#endif
 
 #endif
 
