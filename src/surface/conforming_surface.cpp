@@ -127,13 +127,13 @@ class Conformer {
   void build_patches();
   bool facet_triple(u32 f, std::array<u32, 3>& t) const;
   bool exactly_coplanar(u32 f, u32 g) const;
-  void make_patch_projection(Patch& p);
-  void make_input_triangles(Patch& p);
+  std::array<double, 3> make_patch_projection(Patch& p);
+  void make_input_triangles(const Patch& p, FacetLocator& loc);
   // triangulation
   void triangulate(u32 pid);
   void triangulate_dirty();
   void assign_facets(Patch& p, std::size_t first_tri);
-  void build_locator(Patch& p);
+  void build_locator(const Patch& p, FacetLocator& loc);
   u32 locate_facet(const Patch& p, const double* xy) const;
   // points and splits
   u32 add_point(const double* p, SurfacePointKind kind);
@@ -167,6 +167,7 @@ class Conformer {
   std::vector<double>& xyz_;
 
   std::vector<Patch> patches_;
+  std::vector<FacetLocator> locators_;
   std::vector<u32> facet_patch_;
   std::vector<Subseg> subs_;
   // feature edges: endpoints and the patches using them (CSR, kToggleBit on patch ids)
@@ -290,7 +291,7 @@ bool Conformer::exactly_coplanar(u32 f, u32 g) const {
   return true;
 }
 
-void Conformer::make_patch_projection(Patch& p) {
+std::array<double, 3> Conformer::make_patch_projection(Patch& p) {
   std::array<double, 3> n{0, 0, 0};
   if (p.holes_mode) {
     // The loop of largest Newell area is the reference (facet_triangulation.hpp's rule).
@@ -308,7 +309,6 @@ void Conformer::make_patch_projection(Patch& p) {
       for (int k = 0; k < 3; ++k) n[k] += m[k];
     }
   }
-  p.normal = n;
   // Dropping a coordinate is exact but an isometry only for axis-aligned planes; elsewhere it
   // would stretch circles into ellipses, and the 2D Delaunay triangulation would not be the
   // Delaunay triangulation of the plane. Tilted patches use an orthonormal frame (rounded).
@@ -340,22 +340,23 @@ void Conformer::make_patch_projection(Patch& p) {
                      xyz_[3 * std::size_t(v0) + 2]};
     p.proj.flip = false;
   }
+  return n;
 }
 
-void Conformer::make_input_triangles(Patch& p) {
+void Conformer::make_input_triangles(const Patch& p, FacetLocator& loc) {
   for (u32 f : p.facets) {
     const std::size_t q = plc_.facet_first_polygon(f);
     const auto loop = plc_.polygon(q);
     if (loop.size() == 3) {
-      p.in_tri.insert(p.in_tri.end(), loop.begin(), loop.end());
-      p.in_tri_facet.push_back(f);
+      loc.in_tri.insert(loc.in_tri.end(), loop.begin(), loop.end());
+      loc.in_tri_facet.push_back(f);
       continue;
     }
     try {
       const auto ft = surface::triangulate_facet(
           xyz_, plc_.polygon_vertices, std::span<const u32>(plc_.polygon_offsets.data() + q, 2));
-      p.in_tri.insert(p.in_tri.end(), ft.triangles.begin(), ft.triangles.end());
-      p.in_tri_facet.insert(p.in_tri_facet.end(), ft.triangles.size() / 3, f);
+      loc.in_tri.insert(loc.in_tri.end(), ft.triangles.begin(), ft.triangles.end());
+      loc.in_tri_facet.insert(loc.in_tri_facet.end(), ft.triangles.size() / 3, f);
     } catch (const surface::FacetError& e) {
       throw ConformingError("conforming_surface: facet " + std::to_string(f) +
                             " cannot be triangulated: " + e.what());
@@ -454,13 +455,20 @@ void Conformer::build_patches() {
     p.proj.general = general;
     make_patch_projection(p);
     if (p.facets.size() > 1) {
-      make_input_triangles(p);
-      build_locator(p);
+      FacetLocator loc;
+      make_input_triangles(p, loc);
+      build_locator(p, loc);
+      p.locator = u32(locators_.size());
+      locators_.push_back(std::move(loc));
     }
     const u32 pid = u32(patches_.size());
     for (u32 f : p.facets) facet_patch_[f] = pid;
     patches_.push_back(std::move(p));
   };
+  // One allocation for the patches (fresh pages are expensive): one per component, more only
+  // when a near-flat component falls back to its exact parts.
+  patches_.reserve(std::size_t(std::count_if(comp.begin(), comp.end(),
+                                             [](const std::vector<u32>& c) { return !c.empty(); })));
   for (std::size_t r = 0; r < nf; ++r) {
     if (comp[r].empty()) continue;
     bool general = false;
@@ -478,20 +486,21 @@ void Conformer::build_patches() {
     Patch trial;
     trial.facets = comp[r];
     trial.proj.general = true;
-    make_patch_projection(trial);
-    make_input_triangles(trial);
+    const auto normal = make_patch_projection(trial);
+    FacetLocator trial_loc;
+    make_input_triangles(trial, trial_loc);
     bool ok = true;
     for (u32 f : trial.facets) {
       const auto& m = fnormal[f];
-      if (geom::dot(m, trial.normal) < cos_angle * geom::norm(m) * geom::norm(trial.normal)) {
+      if (geom::dot(m, normal) < cos_angle * geom::norm(m) * geom::norm(normal)) {
         ok = false;
       }
     }
-    for (std::size_t t = 0; ok && 3 * t < trial.in_tri.size(); ++t) {
+    for (std::size_t t = 0; ok && 3 * t < trial_loc.in_tri.size(); ++t) {
       double a[2], b[2], c[2];
-      xy_of(trial, trial.in_tri[3 * t], a);
-      xy_of(trial, trial.in_tri[3 * t + 1], b);
-      xy_of(trial, trial.in_tri[3 * t + 2], c);
+      xy_of(trial, trial_loc.in_tri[3 * t], a);
+      xy_of(trial, trial_loc.in_tri[3 * t + 1], b);
+      xy_of(trial, trial_loc.in_tri[3 * t + 2], c);
       if (geom::orient2d(a, b, c) != Sign::Positive) ok = false;
     }
     if (ok) {
@@ -721,15 +730,15 @@ void Conformer::triangulate(u32 pid) {
   p.checked = false;
 }
 
-void Conformer::build_locator(Patch& p) {
-  const std::size_t nt = p.in_tri.size() / 3;
+void Conformer::build_locator(const Patch& p, FacetLocator& loc) {
+  const std::size_t nt = loc.in_tri.size() / 3;
   double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   double hi[2] = {-lo[0], -lo[1]};
-  p.in_xy.resize(6 * nt);
+  loc.in_xy.resize(6 * nt);
   for (std::size_t t = 0; t < nt; ++t) {
     for (int k = 0; k < 3; ++k) {
-      double* xy = &p.in_xy[6 * t + 2 * k];
-      xy_of(p, p.in_tri[3 * t + k], xy);
+      double* xy = &loc.in_xy[6 * t + 2 * k];
+      xy_of(p, loc.in_tri[3 * t + k], xy);
       lo[0] = std::min(lo[0], xy[0]), lo[1] = std::min(lo[1], xy[1]);
       hi[0] = std::max(hi[0], xy[0]), hi[1] = std::max(hi[1], xy[1]);
     }
@@ -737,14 +746,14 @@ void Conformer::build_locator(Patch& p) {
   const double w = std::max(hi[0] - lo[0], hi[1] - lo[1]);
   const int side = std::max(1, int(std::sqrt(double(nt))));
   const double h = w > 0 ? w / side : 1;
-  p.loc_lo[0] = lo[0], p.loc_lo[1] = lo[1];
-  p.loc_inv = 1 / h;
+  loc.lo[0] = lo[0], loc.lo[1] = lo[1];
+  loc.inv = 1 / h;
   for (int k = 0; k < 2; ++k) {
-    p.loc_dims[k] = std::min(side, int(((k == 0 ? hi[0] : hi[1]) - lo[k]) * p.loc_inv) + 1);
+    loc.dims[k] = std::min(side, int(((k == 0 ? hi[0] : hi[1]) - lo[k]) * loc.inv) + 1);
   }
   auto cell = [&](double x, int k) {
-    const int c = int((x - p.loc_lo[k]) * p.loc_inv);
-    return std::clamp(c, 0, p.loc_dims[k] - 1);
+    const int c = int((x - loc.lo[k]) * loc.inv);
+    return std::clamp(c, 0, loc.dims[k] - 1);
   };
   // Each triangle goes into the cells of its bounding box that the triangle itself meets (a
   // box would put the long thin triangles of a fan into nearly every cell). The test is
@@ -754,10 +763,10 @@ void Conformer::build_locator(Patch& p) {
   const double scale =
       std::max({std::abs(lo[0]), std::abs(lo[1]), std::abs(hi[0]), std::abs(hi[1])});
   const double margin = 0.05 * h + 1e-12 * scale;
-  const std::size_t cells = std::size_t(p.loc_dims[0]) * p.loc_dims[1];
-  p.loc_start.assign(cells + 1, 0);
+  const std::size_t cells = std::size_t(loc.dims[0]) * loc.dims[1];
+  loc.start.assign(cells + 1, 0);
   auto row_range = [&](const double* v, int y, int bx0, int bx1, int& x0, int& x1) {
-    const double ya = p.loc_lo[1] + y * h - margin, yb = p.loc_lo[1] + (y + 1) * h + margin;
+    const double ya = loc.lo[1] + y * h - margin, yb = loc.lo[1] + (y + 1) * h + margin;
     double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
     for (int k = 0; k < 3; ++k) {
       const double* a = v + 2 * k;
@@ -780,12 +789,12 @@ void Conformer::build_locator(Patch& p) {
   for (int pass = 0; pass < 2; ++pass) {
     std::vector<u32> fill;
     if (pass == 1) {
-      for (std::size_t c = 0; c < cells; ++c) p.loc_start[c + 1] += p.loc_start[c];
-      p.loc_ids.resize(p.loc_start[cells]);
-      fill.assign(p.loc_start.begin(), p.loc_start.end() - 1);
+      for (std::size_t c = 0; c < cells; ++c) loc.start[c + 1] += loc.start[c];
+      loc.ids.resize(loc.start[cells]);
+      fill.assign(loc.start.begin(), loc.start.end() - 1);
     }
     for (std::size_t t = 0; t < nt; ++t) {
-      const double* v = &p.in_xy[6 * t];
+      const double* v = &loc.in_xy[6 * t];
       const int bx0 = cell(std::min({v[0], v[2], v[4]}), 0);
       const int bx1 = cell(std::max({v[0], v[2], v[4]}), 0);
       const int by0 = cell(std::min({v[1], v[3], v[5]}), 1);
@@ -794,11 +803,11 @@ void Conformer::build_locator(Patch& p) {
         int x0 = bx0, x1 = bx1;
         if (by0 != by1 && bx0 != bx1) row_range(v, y, bx0, bx1, x0, x1);
         for (int x = x0; x <= x1; ++x) {
-          const std::size_t c = std::size_t(y) * p.loc_dims[0] + x;
+          const std::size_t c = std::size_t(y) * loc.dims[0] + x;
           if (pass == 0) {
-            ++p.loc_start[c + 1];
+            ++loc.start[c + 1];
           } else {
-            p.loc_ids[fill[c]++] = u32(t);
+            loc.ids[fill[c]++] = u32(t);
           }
         }
       }
@@ -807,29 +816,30 @@ void Conformer::build_locator(Patch& p) {
 }
 
 u32 Conformer::locate_facet(const Patch& p, const double* q) const {
+  if (p.locator == kNo) return p.facets[0];
+  const FacetLocator& loc = locators_[p.locator];
   // The input triangle containing q (closed; the first in input order), from the cell of q in
   // the patch's grid, which lists every input triangle meeting it. When none contains q (a
   // centroid in a crack of rounding), the last input triangle whose box holds q.
-  if (p.loc_start.empty()) return p.facets[0];
-  const int cx = std::clamp(int((q[0] - p.loc_lo[0]) * p.loc_inv), 0, p.loc_dims[0] - 1);
-  const int cy = std::clamp(int((q[1] - p.loc_lo[1]) * p.loc_inv), 0, p.loc_dims[1] - 1);
-  const std::size_t cell = std::size_t(cy) * p.loc_dims[0] + cx;
+  const int cx = std::clamp(int((q[0] - loc.lo[0]) * loc.inv), 0, loc.dims[0] - 1);
+  const int cy = std::clamp(int((q[1] - loc.lo[1]) * loc.inv), 0, loc.dims[1] - 1);
+  const std::size_t cell = std::size_t(cy) * loc.dims[0] + cx;
   auto in_box = [&](const double* v) {
     return !(q[0] < std::min({v[0], v[2], v[4]}) || q[0] > std::max({v[0], v[2], v[4]}) ||
              q[1] < std::min({v[1], v[3], v[5]}) || q[1] > std::max({v[1], v[3], v[5]}));
   };
-  for (u32 k = p.loc_start[cell]; k < p.loc_start[cell + 1]; ++k) {
-    const u32 t = p.loc_ids[k];
-    const double* v = &p.in_xy[6 * std::size_t(t)];
+  for (u32 k = loc.start[cell]; k < loc.start[cell + 1]; ++k) {
+    const u32 t = loc.ids[k];
+    const double* v = &loc.in_xy[6 * std::size_t(t)];
     if (!in_box(v)) continue;
     const Sign s0 = geom::orient2d(v, v + 2, q), s1 = geom::orient2d(v + 2, v + 4, q),
                s2 = geom::orient2d(v + 4, v, q);
     const bool neg = s0 == Sign::Negative || s1 == Sign::Negative || s2 == Sign::Negative;
     const bool pos = s0 == Sign::Positive || s1 == Sign::Positive || s2 == Sign::Positive;
-    if (!(neg && pos)) return p.in_tri_facet[t];
+    if (!(neg && pos)) return loc.in_tri_facet[t];
   }
-  for (std::size_t t = p.in_tri_facet.size(); t-- > 0;) {
-    if (in_box(&p.in_xy[6 * t])) return p.in_tri_facet[t];
+  for (std::size_t t = loc.in_tri_facet.size(); t-- > 0;) {
+    if (in_box(&loc.in_xy[6 * t])) return loc.in_tri_facet[t];
   }
   return p.facets[0];
 }

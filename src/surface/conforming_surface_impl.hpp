@@ -20,11 +20,11 @@ inline constexpr u32 kToggleBit = 0x80000000u;
 
 /// How a patch maps 3D points to its 2D plane.
 struct Projection {
+  /// Near-flat or tilted patch: (p - origin)·e1, (p - origin)·e2, rounded.
+  std::array<double, 3> origin{0, 0, 0}, e1{1, 0, 0}, e2{0, 1, 0};
   /// Exact projection: drop coordinate `axis`, keep ((axis+1)%3, (axis+2)%3).
   int axis = 2;
-  /// Near-flat patch (feature angle > 0): (p - origin)·e1, (p - origin)·e2, rounded.
   bool general = false;
-  std::array<double, 3> origin{0, 0, 0}, e1{1, 0, 0}, e2{0, 1, 0};
   /// True when counterclockwise in 2D is clockwise around the patch's reference normal.
   bool flip = false;
 
@@ -40,36 +40,41 @@ struct Projection {
   }
 };
 
+/// The input triangles of a patch of several facets and a grid over them, to find the facet
+/// of each output triangle.
+struct FacetLocator {
+  std::vector<u32> in_tri, in_tri_facet;
+  std::vector<double> in_xy;  ///< the input triangles' projected corners, 6 per triangle
+  // Uniform 2D grid (CSR): per cell the input triangles meeting it.
+  double lo[2] = {0, 0}, inv = 1;
+  int dims[2] = {1, 1};
+  std::vector<u32> start, ids;
+};
+
 /// A planar patch: facets triangulated together. Triangles use cdt2d's local numbering
-/// (counterclockwise in the projection; edge e opposite vertex e; adjacency 3t'+e').
+/// (counterclockwise in the projection; edge e opposite vertex e; adjacency 3t'+e'). One per
+/// patch, so kept small (most patches are one input triangle).
 struct Patch {
   std::vector<u32> facets;
-  /// One facet with several polygons or hole points: cdt2d's hole seeds decide the region.
-  /// Otherwise the region is found by parity of patch-boundary crossings.
-  bool holes_mode = false;
   Projection proj;
-  std::array<double, 3> normal{0, 0, 0};  ///< reference normal (Newell), not normalised
-  std::vector<double> hole_xy;            ///< projected hole seeds (holes mode)
-  std::vector<u32> segs;    ///< subsegment ids, kToggleBit when crossing it flips parity
+  std::vector<double> hole_xy;  ///< projected hole seeds (holes mode)
+  std::vector<u32> segs;        ///< subsegment ids, kToggleBit when crossing it flips parity
   std::vector<u32> points;  ///< vertices of the facets and interior points (input, extra, Steiner)
   // Current triangulation.
   std::vector<u32> tri;   ///< 3 per triangle, global point ids
   std::vector<u32> adj;   ///< 3 per triangle, 3t'+e' or kNo
   std::vector<u32> tseg;  ///< 3 per triangle, subsegment id on that edge or kNo
   std::vector<u32> tri_facet;
-  // Input triangles of the facets (for the facet of each output triangle, > 1 facet only).
-  std::vector<u32> in_tri, in_tri_facet;
-  std::vector<double> in_xy;  ///< the input triangles' projected corners, 6 per triangle
-  // Uniform 2D grid (CSR): per cell the input triangles meeting it, for the facet lookup.
-  double loc_lo[2] = {0, 0}, loc_inv = 1;
-  int loc_dims[2] = {1, 1};
-  std::vector<u32> loc_start, loc_ids;
+  std::array<double, 3> reach_lo{0, 0, 0}, reach_hi{0, 0, 0};
+  std::size_t steiner = 0;  ///< facet Steiner points inserted into this patch
+  u32 locator = kNo;        ///< its FacetLocator (more than one facet), else kNo
+  /// One facet with several polygons or hole points: cdt2d's hole seeds decide the region.
+  /// Otherwise the region is found by parity of patch-boundary crossings.
+  bool holes_mode = false;
   bool dirty = true;
   /// Every triangle passed the local test and no point was added near it since: the local
   /// pass skips the patch. `reach` bounds the balls the test looked into.
   bool checked = false;
-  std::array<double, 3> reach_lo{0, 0, 0}, reach_hi{0, 0, 0};
-  std::size_t steiner = 0;  ///< facet Steiner points inserted into this patch
 };
 
 /// A piece of a feature edge between two consecutive points on it.
