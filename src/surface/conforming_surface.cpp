@@ -285,6 +285,7 @@ bool Conformer::exactly_coplanar(u32 f, u32 g) const {
     const u32 a = pass == 0 ? f : g, b = pass == 0 ? g : f;
     const auto& t = facet_triples_[a];
     for (u32 v : plc_.polygon(plc_.facet_first_polygon(b))) {
+      if (v == t[0] || v == t[1] || v == t[2]) continue;  // zero, and the exact stage is slow
       if (geom::orient3d(pt(t[0]), pt(t[1]), pt(t[2]), pt(v)) != Sign::Zero) return false;
     }
   }

@@ -87,10 +87,10 @@ bool triangles_2d(const P2* p, const P2* q) {
   return point_in_triangle_2d(p[0], q[0], q[1], q[2]) || point_in_triangle_2d(q[0], p[0], p[1], p[2]);
 }
 
-/// Closed segment st against closed triangle abc (non-degenerate), 3D.
+/// Closed segment st against closed triangle abc (non-degenerate), 3D, given the sides of s
+/// and t of the plane abc: os = orient3d(a, b, c, s), ot = orient3d(a, b, c, t).
 bool segment_triangle(const double* s, const double* t, const double* a, const double* b,
-                      const double* c) {
-  const Sign os = orient3d(a, b, c, s), ot = orient3d(a, b, c, t);
+                      const double* c, Sign os, Sign ot) {
   if (os == ot && os != Sign::Zero) return false;
   if (os == Sign::Zero && ot == Sign::Zero) {
     const int k = projection_axis(a, b, c);
@@ -102,6 +102,12 @@ bool segment_triangle(const double* s, const double* t, const double* a, const d
   const bool pos = x == Sign::Positive || y == Sign::Positive || z == Sign::Positive;
   const bool neg = x == Sign::Negative || y == Sign::Negative || z == Sign::Negative;
   return !(pos && neg);
+}
+
+/// Closed segment st against closed triangle abc (non-degenerate), 3D.
+bool segment_triangle(const double* s, const double* t, const double* a, const double* b,
+                      const double* c) {
+  return segment_triangle(s, t, a, b, c, orient3d(a, b, c, s), orient3d(a, b, c, t));
 }
 
 bool disjoint_triangles_meet(const double* const* p, const double* const* q) {
@@ -116,9 +122,11 @@ bool disjoint_triangles_meet(const double* const* p, const double* const* q) {
   }
   for (int i = 0; i < 3; ++i) sq[i] = orient3d(p[0], p[1], p[2], q[i]);
   if (sq[0] == sq[1] && sq[1] == sq[2] && sq[0] != Sign::Zero) return false;
+  // The sides of the edges' ends are known: no predicate twice (zeros need the exact stage).
   for (int i = 0; i < 3; ++i) {
-    if (segment_triangle(p[i], p[(i + 1) % 3], q[0], q[1], q[2])) return true;
-    if (segment_triangle(q[i], q[(i + 1) % 3], p[0], p[1], p[2])) return true;
+    const int j = (i + 1) % 3;
+    if (segment_triangle(p[i], p[j], q[0], q[1], q[2], sp[i], sp[j])) return true;
+    if (segment_triangle(q[i], q[j], p[0], p[1], p[2], sq[i], sq[j])) return true;
   }
   return false;
 }
@@ -150,7 +158,13 @@ bool triangles_intersect_improperly(const double* points, const std::uint32_t* p
     const double* c = pt(p[(i + 2) % 3]);
     const double* d = pt(q[(j + 1) % 3]);
     const double* e = pt(q[(j + 2) % 3]);
-    return segment_triangle(b, c, a, d, e) || segment_triangle(d, e, a, b, c);
+    const Sign ob = orient3d(a, d, e, b), oc = orient3d(a, d, e, c);
+    if (segment_triangle(b, c, a, d, e, ob, oc)) return true;
+    // b and c in the plane ade: the triangles are coplanar, and so are d and e with abc.
+    if (ob == Sign::Zero && oc == Sign::Zero) {
+      return segment_triangle(d, e, a, b, c, Sign::Zero, Sign::Zero);
+    }
+    return segment_triangle(d, e, a, b, c);
   }
   // shared == 2: the edge ab, apexes c (of p) and d (of q).
   int ic = match[0] < 0 ? 0 : (match[1] < 0 ? 1 : 2);
