@@ -285,8 +285,15 @@ bool Conformer::exactly_coplanar(u32 f, u32 g) const {
     const u32 a = pass == 0 ? f : g, b = pass == 0 ? g : f;
     const auto& t = facet_triples_[a];
     for (u32 v : plc_.polygon(plc_.facet_first_polygon(b))) {
-      if (v == t[0] || v == t[1] || v == t[2]) continue;  // zero, and the exact stage is slow
-      if (geom::orient3d(pt(t[0]), pt(t[1]), pt(t[2]), pt(v)) != Sign::Zero) return false;
+      // Zeros need the predicate's exact stage: the trivial ones (a vertex of the triple, or
+      // an axis-aligned plane) are skipped.
+      if (v == t[0] || v == t[1] || v == t[2]) continue;
+      const double *p0 = pt(t[0]), *p1 = pt(t[1]), *p2 = pt(t[2]), *q = pt(v);
+      bool flat = false;
+      for (int k = 0; k < 3; ++k) {
+        flat = flat || (p0[k] == p1[k] && p0[k] == p2[k] && p0[k] == q[k]);
+      }
+      if (!flat && geom::orient3d(p0, p1, p2, q) != Sign::Zero) return false;
     }
   }
   return true;
@@ -468,8 +475,8 @@ void Conformer::build_patches() {
   };
   // One allocation for the patches (fresh pages are expensive): one per component, more only
   // when a near-flat component falls back to its exact parts.
-  patches_.reserve(std::size_t(std::count_if(comp.begin(), comp.end(),
-                                             [](const std::vector<u32>& c) { return !c.empty(); })));
+  patches_.reserve(std::size_t(std::count_if(
+      comp.begin(), comp.end(), [](const std::vector<u32>& c) { return !c.empty(); })));
   for (std::size_t r = 0; r < nf; ++r) {
     if (comp[r].empty()) continue;
     bool general = false;

@@ -27,7 +27,15 @@ namespace delmesh::plc_check_detail {
 namespace {
 
 using geom::orient2d;
-using geom::orient3d;
+
+/// geom::orient3d, except that four points in one axis-aligned plane give zero at once (the
+/// predicate needs its exact stage to prove a zero; such planes are common in real inputs).
+Sign orient3d(const double* a, const double* b, const double* c, const double* d) {
+  for (int k = 0; k < 3; ++k) {
+    if (a[k] == b[k] && a[k] == c[k] && a[k] == d[k]) return Sign::Zero;
+  }
+  return geom::orient3d(a, b, c, d);
+}
 
 /// Projection dropping coordinate k: (x_{k+1}, x_{k+2}).
 struct P2 {
