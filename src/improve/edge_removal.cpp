@@ -87,7 +87,7 @@ bool edge_ring(const Context& ctx, TetId t, int ia, int ib, std::size_t max_n,
 }
 
 bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, std::size_t max_n,
-                    std::vector<TetId>& changed) {
+                    std::vector<TetId>& changed, double target) {
   static thread_local std::vector<TetId> tets;
   static thread_local std::vector<VertexId> ring;
   const TetMesh& m = ctx.mesh();
@@ -150,7 +150,7 @@ bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, st
     stack[top++] = {i, j};
     stack[top++] = {j, k};
   }
-  return replace_tets(ctx, tets, fresh, changed);
+  return replace_tets(ctx, tets, fresh, changed, target);
 }
 
 bool find_edge_tet(const TetMesh& m, VertexId a, VertexId b, TetId& t, int& ia, int& ib) {

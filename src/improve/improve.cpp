@@ -19,6 +19,7 @@
 #include "delmesh/improve/improve.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <queue>
@@ -38,7 +39,13 @@ namespace {
 using namespace improve_detail;
 using Clock = std::chrono::steady_clock;
 
+/// Times a tet slot is served per pass.
 constexpr int kVisitsPerPass = 4;
+/// Times a vertex is moved per pass: a vertex that keeps gaining a little (each move of it
+/// only raises its star's worst angle) waits for the next pass.
+constexpr int kMovesPerPass = 2;
+/// Smallest rise of the worst angle, degrees, that counts as the gain of a pass.
+constexpr double kMinAngleGain = 1e-3;
 
 struct Summary {
   double worst = 180;
@@ -84,7 +91,8 @@ class Driver {
       ++stats_.passes;
       const Summary after = summarize(ctx_.mesh(), target);
       if (options_.progress) options_.progress(stats_.passes, after.bad, after.worst);
-      const bool gained = after.bad < s.bad || after.worst > s.worst;
+      // A gain: fewer bad tets, or a worst angle up by more than a rounding-level wiggle.
+      const bool gained = after.bad < s.bad || after.worst > s.worst + kMinAngleGain;
       s = after;
       if (accepted == 0 || !gained) break;
     }
@@ -113,6 +121,7 @@ class Driver {
     const TetMesh& m = ctx_.mesh();
     queue_ = {};
     visits_.assign(m.num_tet_slots(), 0);
+    moves_.assign(m.num_vertices(), 0);
     for (TetId t = 0; t < m.num_tet_slots(); ++t) push_bad(t);
     std::size_t accepted = 0;
     while (!queue_.empty()) {
@@ -154,7 +163,7 @@ class Driver {
       for (const int e : order) {
         const std::size_t before = changed_.size();
         if (remove_edge_of(ctx_, t, geom::kTetEdges[e][0], geom::kTetEdges[e][1], min_n, max_n,
-                           changed_)) {
+                           changed_, options_.min_dihedral_degrees)) {
           const std::size_t made = changed_.size() - before;  // 2(n-2) tets for a ring of n
           (made == 2 ? stats_.flips32 : made == 4 ? stats_.flips44 : stats_.edge_removals)++;
           return true;
@@ -166,7 +175,8 @@ class Driver {
       const std::size_t max_faces = options_.multi_face_removal ? kMaxRemovedFaces : 1;
       for (int f = 0; f < 4; ++f) {
         const std::size_t before = changed_.size();
-        if (multi_face_of(ctx_, t, f, min_ring, max_faces, changed_)) {
+        if (multi_face_of(ctx_, t, f, min_ring, max_faces, changed_,
+                          options_.min_dihedral_degrees)) {
           const std::size_t made = changed_.size() - before;  // one tet per ring edge
           (made == 3 ? stats_.flips23 : stats_.multi_face_removals)++;
           return true;
@@ -175,18 +185,45 @@ class Driver {
     }
     std::array<VertexId, 4> vs;
     for (int i = 0; i < 4; ++i) vs[i] = m.vertex(t, i);
+    auto movable = [&](VertexId v) {
+      return ctx_.freedom_of(v) != Freedom::Fixed && moves_[v] < kMovesPerPass;
+    };
     if (options_.smoothing)
       for (const VertexId v : vs)
-        if (ctx_.freedom_of(v) != Freedom::Fixed && smooth_vertex(ctx_, v, changed_)) {
+        if (movable(v) && move_vertex(v, smooth_vertex)) {
           ++stats_.smoothed;
           return true;
         }
     if (options_.perturbation)
       for (const VertexId v : vs)
-        if (ctx_.freedom_of(v) != Freedom::Fixed && perturb_vertex(ctx_, v, changed_)) {
+        if (movable(v) && move_vertex(v, perturb_vertex)) {
           ++stats_.perturbed;
           return true;
         }
+    return false;
+  }
+
+  /// A vertex move (smooth_vertex or perturb_vertex), kept only if its star has no more tets
+  /// below the target (or below 5 or 10 degrees) than before (the move itself guarantees the star's
+  /// worst angle rose); otherwise the vertex goes back, which restores the mesh exactly (a move
+  /// changes no connectivity).
+  bool move_vertex(VertexId v, bool (*move)(Context&, VertexId, std::vector<TetId>&)) {
+    TetMesh& m = ctx_.mesh();
+    const double target = options_.min_dihedral_degrees;
+    vertex_star(m, v, star_);
+    LowAngleCounts bad_before, bad_after;
+    for (const TetId t : star_) bad_before.add(min_dihedral(m, t), target);
+    const std::array<double, 3> where = {m.coords[3 * std::size_t(v)],
+                                         m.coords[3 * std::size_t(v) + 1],
+                                         m.coords[3 * std::size_t(v) + 2]};
+    const std::size_t first = changed_.size();
+    if (!move(ctx_, v, changed_)) return false;
+    ++moves_[v];
+    for (std::size_t i = first; i < changed_.size(); ++i)
+      bad_after.add(min_dihedral(m, changed_[i]), target);
+    if (bad_after.no_more_than(bad_before)) return true;
+    for (int k = 0; k < 3; ++k) m.coords[3 * std::size_t(v) + k] = where[k];
+    changed_.resize(first);
     return false;
   }
 
@@ -197,7 +234,9 @@ class Driver {
   using Entry = std::pair<double, TetId>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue_;
   std::vector<std::uint8_t> visits_;
+  std::vector<std::uint8_t> moves_;  ///< per vertex, this pass
   std::vector<TetId> changed_;
+  std::vector<TetId> star_;
 };
 
 /// Drop deleted slots (face markers follow their tets) and recount the regions.

@@ -61,7 +61,7 @@ VertexId fourth_vertex(const TetMesh& m, TetId t, VertexId x, VertexId y, Vertex
 }  // namespace
 
 bool multi_face_of(Context& ctx, TetId t, int f, std::size_t min_ring, std::size_t max_faces,
-                   std::vector<TetId>& changed) {
+                   std::vector<TetId>& changed, double target) {
   const TetMesh& m = ctx.mesh();
   if (max_faces < 1 || ctx.is_surface_face(t, f)) return false;
   max_faces = std::min(max_faces, kMaxRemovedFaces);
@@ -164,7 +164,7 @@ bool multi_face_of(Context& ctx, TetId t, int f, std::size_t min_ring, std::size
   fresh.reserve(best_ring.size());
   for (std::size_t i = 0; i < best_ring.size(); ++i)
     fresh.push_back({best_ring[i], best_ring[(i + 1) % best_ring.size()], u, w});
-  return replace_tets(ctx, std::span<const TetId>(olds.data(), best_olds), fresh, changed);
+  return replace_tets(ctx, std::span<const TetId>(olds.data(), best_olds), fresh, changed, target);
 }
 
 bool multi_face_removal(Context& ctx, TetId t, std::vector<TetId>& changed) {

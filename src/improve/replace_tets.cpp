@@ -34,7 +34,8 @@ struct FaceEntry {
 }  // namespace
 
 bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
-                  std::span<const std::array<VertexId, 4>> fresh, std::vector<TetId>& changed) {
+                  std::span<const std::array<VertexId, 4>> fresh, std::vector<TetId>& changed,
+                  double target) {
   TetMesh& m = ctx.mesh();
   std::vector<int>& fm = ctx.face_marker();
   if (old_tets.empty() || fresh.empty()) return false;
@@ -42,17 +43,22 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
 
   // Quality first: the cheapest way to refuse.
   double old_min = 180;
+  LowAngleCounts old_bad, new_bad;
   for (const TetId t : old_tets) {
     if (!m.tet_region.empty() && m.tet_region[t] != region) return false;
-    old_min = std::min(old_min, min_dihedral(m, t));
+    const double a = min_dihedral(m, t);
+    old_min = std::min(old_min, a);
+    old_bad.add(a, target);
   }
   for (const auto& q : fresh) {
     if (geom::orient3d(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3])) !=
         Sign::Positive)
       return false;
-    if (!(min_dihedral(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3])) > old_min))
-      return false;
+    const double a = min_dihedral(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3]));
+    if (!(a > old_min)) return false;
+    new_bad.add(a, target);
   }
+  if (!new_bad.no_more_than(old_bad)) return false;
 
   // Faces: the old set's boundary (interior faces must not be surface faces), then the fresh.
   static thread_local std::vector<FaceEntry> faces;

@@ -8,6 +8,7 @@
 /// vertices all lie on its boundary) by another triangulation of the same boundary.
 /// replace_tets does that once for all of them: it checks the conventions of
 /// improve_detail.hpp and re-links the new tets.
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <span>
@@ -17,16 +18,36 @@
 
 namespace delmesh::improve_detail {
 
+/// Counts of tets below the angles an accepted change may not raise: 5 and 10 degrees (the
+/// report's thresholds) when below the target, and the target itself (0 disables all).
+struct LowAngleCounts {
+  std::array<std::size_t, 3> n{};
+  void add(double angle, double target) {
+    const std::array<double, 3> limits = {std::min(5.0, target), std::min(10.0, target), target};
+    for (std::size_t i = 0; i < limits.size(); ++i) n[i] += angle < limits[i];
+  }
+  /// No count above `other`'s.
+  bool no_more_than(const LowAngleCounts& other) const {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      if (n[i] > other.n[i]) return false;
+    return true;
+  }
+};
+
 /// Replace `old_tets` (distinct live tets) by tets with the vertex quadruples `fresh`.
 /// Refused (false, mesh untouched) unless: every old tet has the region of the first; no face
 /// between two old tets is a surface face; every fresh tet is positively oriented (exact
 /// orient3d); the smallest dihedral angle of the fresh tets is strictly larger than that of
 /// the old ones; and the faces match, i.e. every face of a fresh tet is either shared with
 /// exactly one other fresh tet or is a boundary face of the old set, each boundary face used
-/// once. The boundary faces keep their neighbours and markers; the new tets get the old
-/// region; vertex hints of their vertices point at them; they are appended to `changed`.
+/// once. With `target` > 0, also refused when more fresh tets than old ones have a smallest
+/// dihedral angle below `target` degrees, or below 5 or 10 degrees (LowAngleCounts), so the
+/// driver's counts of bad tets never grow.
+/// The boundary faces keep their neighbours and markers; the new tets get the old region;
+/// vertex hints of their vertices point at them; they are appended to `changed`.
 bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
-                  std::span<const std::array<VertexId, 4>> fresh, std::vector<TetId>& changed);
+                  std::span<const std::array<VertexId, 4>> fresh, std::vector<TetId>& changed,
+                  double target = 0);
 
 /// The tets around the edge (v(t,ia), v(t,ib)) of tet t, as a ring: tets[i] has the vertices
 /// a, b, ring[i], ring[i+1 mod n], and orient3d(a, b, ring[i], ring[i+1]) > 0 (the tet is
@@ -45,14 +66,15 @@ inline constexpr std::size_t kMaxEdgeRing = 10;
 /// Largest number of faces multi-face removal replaces.
 inline constexpr std::size_t kMaxRemovedFaces = 8;
 
-/// Edge removal of edge (v(t,ia), v(t,ib)) when its ring has between min_n and max_n tets.
+/// Edge removal of edge (v(t,ia), v(t,ib)) when its ring has between min_n and max_n tets
+/// (`target` as in replace_tets).
 bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, std::size_t max_n,
-                    std::vector<TetId>& changed);
+                    std::vector<TetId>& changed, double target = 0);
 
 /// Multi-face removal starting at face f of tet t, replacing between 1 and max_faces faces
 /// whose new edge has a ring of at least min_ring vertices (min_ring 3 with max_faces 1 is the
-/// 2-3 flip; 4 with 2 the 4-4 flip seen from the other side).
+/// 2-3 flip; 4 with 2 the 4-4 flip seen from the other side; `target` as in replace_tets).
 bool multi_face_of(Context& ctx, TetId t, int f, std::size_t min_ring, std::size_t max_faces,
-                   std::vector<TetId>& changed);
+                   std::vector<TetId>& changed, double target = 0);
 
 }  // namespace delmesh::improve_detail

@@ -335,7 +335,7 @@ void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run, const R
         .add_bool("time_budget_reached", is.time_budget_reached)
         .add("tets_before", std::uint64_t{is.tets_before})
         .add("seconds", is.seconds);
-    json.add_raw("improve", o.str());
+    json.add_raw("improvement", o.str());
   }
   json.add_bool("delaunay", run.delaunay);
   std::string regions = "[";
