@@ -56,9 +56,9 @@ bool perturb_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
         best_x = x;
       }
     }
-    if (best > start) break;
+    if (best > start + kMinMoveGainDegrees) break;
   }
-  if (!(best > start)) return false;
+  if (!(best > start + kMinMoveGainDegrees)) return false;
   apply_move(ctx, move, best_x, star, changed);
   return true;
 }

@@ -197,7 +197,7 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
     }
     if (!stepped) break;
   }
-  if (!(current > start)) return false;
+  if (!(current > start + kMinMoveGainDegrees)) return false;
   apply_move(ctx, move, x, star, changed);
   return true;
 }

@@ -16,6 +16,13 @@
 
 namespace delmesh::improve_detail {
 
+/// A vertex move is accepted only when the star's worst angle rises by more than this
+/// (degrees). Where that angle is pinned near zero by a degenerate configuration the vertex
+/// cannot change (e.g. an almost collinear input triangle), its computed value and gradient are
+/// rounding noise; without a floor, moves chasing that noise could slide a vertex onto a
+/// neighbour and leave surface triangles of zero area.
+inline constexpr double kMinMoveGainDegrees = 1e-6;
+
 struct VertexMove {
   VertexId v = kNone;
   int dim = 0;  ///< 3 Free, 2 Facet, 1 Segment, 0 Fixed (no move)
