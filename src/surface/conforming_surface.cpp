@@ -146,7 +146,7 @@ class Conformer {
   // local pass
   void rebuild_grids();
   bool subseg_encroached(u32 s) const;
-  Local triangle_safe(u32 a, u32 b, u32 c) const;
+  Local triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) const;
   void insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
                            std::vector<u32>& splits);
   u32 walk(const Patch& p, u32 t, const double* target, u32& crossed) const;
@@ -665,28 +665,30 @@ void Conformer::triangulate(u32 pid) {
     segs[2 * i] = local_[s.u];
     segs[2 * i + 1] = local_[s.v];
   }
-  const std::string where =
-      "conforming_surface: facet " + std::to_string(p.facets[0]) +
-      (p.facets.size() > 1 ? " (patch of " + std::to_string(p.facets.size()) + " coplanar facets)"
-                           : std::string());
+  auto where = [&] {  // built only for a message
+    return "conforming_surface: facet " + std::to_string(p.facets[0]) +
+           (p.facets.size() > 1
+                ? " (patch of " + std::to_string(p.facets.size()) + " coplanar facets)"
+                : std::string());
+  };
   surface::Cdt2dResult cdt;
   try {
     cdt = surface::cdt2d(
         xy, segs, p.holes_mode ? std::span<const double>(p.hole_xy) : std::span<const double>());
   } catch (const surface::Cdt2dError& e) {
-    throw ConformingError(where + ": triangulation failed: " + e.what());
+    throw ConformingError(where() + ": triangulation failed: " + e.what());
   }
   for (std::size_t i = 0; i < g.size(); ++i) {
     const u32 r = cdt.representative[i];
     if (r != i) {
-      throw ConformingError(where + ": points " + std::to_string(g[r]) + " " +
+      throw ConformingError(where() + ": points " + std::to_string(g[r]) + " " +
                             point_text(&xyz_[3 * std::size_t(g[r])]) + " and " +
                             std::to_string(g[i]) + " " + point_text(&xyz_[3 * std::size_t(g[i])]) +
                             " coincide in the facet's plane");
     }
   }
   const std::size_t nt = cdt.triangles.size() / 3;
-  if (cdt.collinear || nt == 0) throw ConformingError(where + ": nothing to triangulate");
+  if (cdt.collinear || nt == 0) throw ConformingError(where() + ": nothing to triangulate");
   auto seg_id = [&](u32 s) { return s == kNo ? kNo : (p.segs[s] & ~kToggleBit); };
   auto toggles = [&](u32 s) { return s != kNo && (p.segs[s] & kToggleBit) != 0; };
   std::vector<char> keep(nt, 1);
@@ -718,7 +720,7 @@ void Conformer::triangulate(u32 pid) {
   for (std::size_t t = 0; t < nt; ++t) {
     if (keep[t]) renum[t] = kept++;
   }
-  if (kept == 0) throw ConformingError(where + ": no part of the facet is left");
+  if (kept == 0) throw ConformingError(where() + ": no part of the facet is left");
   p.tri.resize(3 * std::size_t(kept));
   p.adj.resize(3 * std::size_t(kept));
   p.tseg.resize(3 * std::size_t(kept));
@@ -1032,14 +1034,14 @@ bool Conformer::subseg_encroached(u32 s) const {
 /// Some sphere through a, b, c with centre within R of the circumcentre along the normal is
 /// empty (floating point): the triangle is almost surely a Delaunay face. Centres c + t n;
 /// a point p is outside sphere(t) iff 2 t (n·(p-c)) <= |p-c|^2 - R^2, a half-line in t.
-Local Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
+Local Conformer::triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) const {
   const double* pa = &xyz_[3 * std::size_t(a)];
   const double* pb = &xyz_[3 * std::size_t(b)];
   const double* pc = &xyz_[3 * std::size_t(c)];
-  const geom::Vec3 cc = geom::triangle_circumcenter(pa, pb, pc);
+  cc = geom::triangle_circumcenter(pa, pb, pc);
   const double r2 = geom::norm2(geom::sub(pa, cc.data()));
+  r = std::sqrt(r2);
   if (!std::isfinite(r2)) return Local::Unknown;
-  const double r = std::sqrt(r2);
   geom::Vec3 n = geom::cross(geom::sub(pb, pa), geom::sub(pc, pa));
   n = geom::scale(n, 1 / geom::norm(n));
   const double tol = 1e-10 * r2;
@@ -1085,7 +1087,8 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
   // the far end comes within eps of it decides (Safe or Unsafe), and a point moves it that far
   // only when it lies inside the sphere centred at the near end (plus eps), which lies inside
   // the wide ball; so the search is that sphere (widened by 1e-3 relative, far above rounding).
-  // Otherwise (Unsafe or Unknown) every point of the wide ball's cells is looked at.
+  // Otherwise only Unsafe or Unknown remain, decided by the same sphere among the points of
+  // the wide ball's cells.
   const double k = kWideSearch;
   const double wide = (k + std::sqrt(1 + k * k)) * r * 1.001;
   const bool up = tmin > 0;  // else tmax < 0: the interval is not empty and misses [-R, R]
@@ -1103,19 +1106,24 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c) const {
     }
     return tmax - tmin > eps;
   };
+  const double s = (std::abs(up ? tmin : tmax) + eps) * 1.001 + 1e-6 * r;
+  const double sr = std::sqrt(r2 + s * s) * 1.001;
+  const double sign = up ? 1 : -1;
+  double wide_lo[3], wide_hi[3], sphere_lo[3], sphere_hi[3];
+  for (int m = 0; m < 3; ++m) {
+    const double centre = cc[m] + sign * s * n[m];
+    sphere_lo[m] = centre - sr, sphere_hi[m] = centre + sr;
+    wide_lo[m] = cc[m] - wide, wide_hi[m] = cc[m] + wide;
+  }
   if (up ? tmin < k * r : tmax > -k * r) {
-    const double s = (std::abs(up ? tmin : tmax) + eps) * 1.001 + 1e-6 * r;
-    const double sr = std::sqrt(r2 + s * s) * 1.001;
-    const double sign = up ? 1 : -1;
     double lo[3], hi[3];
     for (int m = 0; m < 3; ++m) {
-      const double centre = cc[m] + sign * s * n[m];
-      lo[m] = std::max(centre - sr, cc[m] - wide);
-      hi[m] = std::min(centre + sr, cc[m] + wide);
+      lo[m] = std::max(sphere_lo[m], wide_lo[m]);
+      hi[m] = std::min(sphere_hi[m], wide_hi[m]);
     }
     grid_.visit_box(lo, hi, bound);
   } else {
-    grid_.visit(cc.data(), wide, bound);
+    grid_.visit_cells_of_both(wide_lo, wide_hi, sphere_lo, sphere_hi, bound);
   }
   if (!(tmax - tmin > eps)) return Local::Unsafe;
   if (std::min(tmax, k * r) - std::max(tmin, -k * r) > eps) return Local::Safe;
@@ -1397,13 +1405,12 @@ void Conformer::local_pass() {
       }
       for (u32 t = 0; 3 * t < p.tri.size(); ++t) {
         const u32* v = &p.tri[3 * t];
-        const Local verdict = triangle_safe(v[0], v[1], v[2]);
+        geom::Vec3 cc;
+        double radius = 0;
+        const Local verdict = triangle_safe(v[0], v[1], v[2], cc, radius);
         if (verdict == Local::Unsafe) candidates.push_back({pid, t});
         unknown += verdict == Local::Unknown;
-        const double* a = &xyz_[3 * std::size_t(v[0])];
-        const geom::Vec3 cc = geom::triangle_circumcenter(a, &xyz_[3 * std::size_t(v[1])],
-                                                          &xyz_[3 * std::size_t(v[2])]);
-        const double r = 2.5 * geom::distance(a, cc.data());
+        const double r = 2.5 * radius;
         for (int k = 0; k < 3; ++k) {
           p.reach_lo[k] = std::min(p.reach_lo[k], cc[k] - r);
           p.reach_hi[k] = std::max(p.reach_hi[k], cc[k] + r);

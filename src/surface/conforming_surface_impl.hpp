@@ -4,6 +4,7 @@
 /// patches, the subsegments of the feature edges, and a uniform grid over points for the local
 /// (floating-point) encroachment pass.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -94,6 +95,11 @@ class PointGrid {
   /// The same for the points possibly in the box [lo, hi].
   template <class F>
   bool visit_box(const double lo[3], const double hi[3], F&& f) const;
+  /// The points that visit_box(lo, hi) would visit and that lie in the cells of the box
+  /// [lo2, hi2] (which hold every point in that box).
+  template <class F>
+  bool visit_cells_of_both(const double lo[3], const double hi[3], const double lo2[3],
+                           const double hi2[3], F&& f) const;
 
  private:
   int cell_coord(double x, int axis) const;
@@ -133,6 +139,35 @@ bool PointGrid::visit_box(const double lo[3], const double hi[3], F&& f) const {
       if (!f(i)) return false;
     }
     return true;
+  }
+  for (int z = a[2]; z <= b[2]; ++z) {
+    for (int y = a[1]; y <= b[1]; ++y) {
+      const std::size_t row = (std::size_t(z) * dims_[1] + y) * dims_[0];
+      for (std::size_t cell = row + a[0]; cell <= row + b[0]; ++cell) {
+        for (u32 k = start_[cell]; k < start_[cell + 1]; ++k) {
+          if (!f(ids_[k])) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+template <class F>
+bool PointGrid::visit_cells_of_both(const double lo[3], const double hi[3], const double lo2[3],
+                                    const double hi2[3], F&& f) const {
+  int a[3], b[3];
+  std::size_t cells = 1;
+  for (int k = 0; k < 3; ++k) {
+    a[k] = cell_coord(lo[k], k);
+    b[k] = cell_coord(hi[k], k);
+    cells *= std::size_t(b[k] - a[k] + 1);
+  }
+  if (cells > n_) return visit_box(lo2, hi2, f);  // visit_box(lo, hi) would visit every point
+  for (int k = 0; k < 3; ++k) {
+    a[k] = std::max(a[k], cell_coord(lo2[k], k));
+    b[k] = std::min(b[k], cell_coord(hi2[k], k));
+    if (b[k] < a[k]) return true;
   }
   for (int z = a[2]; z <= b[2]; ++z) {
     for (int y = a[1]; y <= b[1]; ++y) {
