@@ -221,6 +221,14 @@ class Refiner {
   bool conflict(TetId t, const double* p, VertexId pid) const {
     const VertexId a = m_.vertex(t, 0), b = m_.vertex(t, 1), c = m_.vertex(t, 2),
                    d = m_.vertex(t, 3);
+    if (d == kGhost) {
+      // The kernel's rule: strictly beyond the hull face, or in its plane and in conflict with
+      // the real tet across it (the limit of spheres through the face receding outwards).
+      const Sign s = geom::orient3d(pt(a), pt(b), pt(c), p);
+      if (s != Sign::Zero) return s == Sign::Positive;
+      const FaceId adj = m_.adjacent(t, 3);
+      return adj != kNone && conflict(adj >> 2, p, pid);
+    }
     return geom::insphere_sos(pt(a), pt(b), pt(c), pt(d), p, a, b, c, d, pid) == Sign::Positive;
   }
   double max_volume_of(TetId t) const;
@@ -535,13 +543,8 @@ bool Refiner::build_full_triangulation() {
     ++matched;
   }
   if (matched != region_of.size()) return false;
-  // The hull is closed by nothing: ghost tets go, their real neighbours see kNone.
-  for (TetId t = 0; t < f.num_tet_slots(); ++t) {
-    if (f.is_deleted(t) || !f.is_ghost(t)) continue;
-    const FaceId adj = f.adjacent(t, 3);
-    if (adj != kNone) f.tet_adjacent[adj] = kNone;
-    f.delete_tet(t);
-  }
+  // The ghost tets closing the hull stay (tagged outside), so points on the hull, or beyond it
+  // by rounding, are inserted like any other.
   f.compact();
   r_.mesh = std::move(dr.mesh);
   r_.face_marker.assign(4 * m_.num_tet_slots(), kNoFaceMarker);
@@ -883,6 +886,11 @@ std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64
 
 TetId Refiner::walk(TetId t, const double* p, bool free, FaceId* hit) const {
   *hit = kNone;
+  if (m_.is_ghost(t)) {
+    const FaceId in = m_.adjacent(t, 3);
+    if (in == kNone) return kNone;
+    t = in >> 2;
+  }
   std::uint64_t seed = 0x9E3779B97F4A7C15ull ^ t;
   for (std::size_t steps = 0; steps < 1000000; ++steps) {
     seed = seed * 6364136223846793005ull + 1442695040888963407ull;
@@ -904,6 +912,11 @@ TetId Refiner::walk(TetId t, const double* p, bool free, FaceId* hit) const {
       // rounding (a split point on the outer surface), inside that tet's circumsphere.
       return free && adj == kNone ? t : kNone;
     }
+    if (m_.is_ghost(adj >> 2)) {
+      // Beyond a hull face: its ghost is in conflict with p.
+      *hit = fid;
+      return free ? adj >> 2 : kNone;
+    }
     t = adj >> 2;
   }
   return kNone;
@@ -913,7 +926,7 @@ TetId Refiner::tet_near(std::uint32_t ti) const {
   const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
   for (int k = 0; k < 3; ++k) {
     const TetId t = m_.vertex_tet[v[k]];
-    if (t != kNone && t < m_.num_tet_slots() && !m_.is_deleted(t)) return t;
+    if (t != kNone && t < m_.num_tet_slots() && !m_.is_deleted(t) && !m_.is_ghost(t)) return t;
   }
   return kNone;
 }
@@ -1079,7 +1092,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
   for (TetId t : cav.tets) {
     for (int i = 0; i < 4; ++i) {
       const VertexId v = m_.vertex(t, i);
-      nearest = std::min(nearest, geom::distance(pt(v), p));
+      if (v != kGhost) nearest = std::min(nearest, geom::distance(pt(v), p));
       if (!std::binary_search(bverts.begin(), bverts.end(), v)) {
         cav.failure = "the cavity would swallow a vertex";
         return;
@@ -1122,7 +1135,9 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
   // boundary faces at an edge have a neighbour outside the cavity (not in conflict); at a face
   // with nothing behind it (a non-convex domain without its outside tets) it must be tested:
   // the new tets on two boundary faces that share an edge, apex of one against the sphere of
-  // the other (exact, SoS). A failure there means p encroaches that surface face.
+  // the other (exact, SoS). A failure there means p encroaches that surface face. (On the
+  // full tetrahedralization, hull closed by ghosts, the cavity is exactly the conflict region
+  // and its star is Delaunay by Bowyer–Watson's lemma: only the manifold test is needed.)
   {
     // Edges where the boundary may be open: the rim of the open faces (the fan of p closes
     // it there).
@@ -1156,7 +1171,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
         cav.failure = "the cavity boundary is not closed";
         return;
       }
-      if (c == 2) {
+      if (c == 2 && !full_) {
         const FaceId b = uses[i].face;
         const VertexId x = uses[i + 1].apex;
         const TetId t = b >> 2;
@@ -1186,6 +1201,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
   // Visibility: every new tet (a boundary face with p) positively oriented.
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
+    if (m_.is_ghost(t) && (b & 3) != 3) continue;  // a new ghost tet
     const double* q[4];
     for (int i = 0; i < 4; ++i) q[i] = i == int(b & 3) ? p : pt(m_.vertex(t, i));
     if (geom::orient3d(q[0], q[1], q[2], q[3]) != Sign::Positive) {
@@ -1293,6 +1309,12 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   bool inherited_dirty = false;
   for (TetId t : cav.tets)
     if (t < tet_dirty_.size() && tet_dirty_[t]) inherited_dirty = true;
+  std::vector<Key3> replaced_keys;
+  for (std::uint32_t ti : removed) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    replaced_keys.push_back(tri_key(v[0], v[1], v[2]));
+  }
+  std::sort(replaced_keys.begin(), replaced_keys.end());
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
     Saved s;
@@ -1301,6 +1323,12 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     s.v[s.f] = pid;
     s.outside = m_.adjacent(t, s.f);
     s.region = m_.tet_region[t];
+    // On a replaced subfacet that stays a face (the rounded point lies off its plane, on the
+    // cavity's side), the new tet lies between that face and the fan of p, i.e. beyond the
+    // new surface: it belongs to the region on the far side.
+    if (!replaced_keys.empty() &&
+        std::binary_search(replaced_keys.begin(), replaced_keys.end(), face_key(b)))
+      s.region = s.outside == kNone ? kOutsideRegion : m_.tet_region[s.outside >> 2];
     saved.push_back(s);
   }
   for (TetId t : cav.tets) {
@@ -1336,7 +1364,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       new_edges.push_back(edge_key(uv[0], pid));
       new_edges.push_back(edge_key(uv[1], pid));
     }
-    for (int i = 0; i < 4; ++i) m_.vertex_tet[s.v[i]] = nt;
+    if (s.v[3] != kGhost)
+      for (int i = 0; i < 4; ++i) m_.vertex_tet[s.v[i]] = nt;
     new_tets_.push_back(nt);
   }
   std::sort(pfaces.begin(), pfaces.end());
@@ -1368,6 +1397,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   }
   if (pending_missing_ > 0 || inherited_dirty) {
     for (TetId t : new_tets_) {
+      if (m_.is_ghost(t)) continue;  // always outside
       tet_dirty_[t] = 1;
       dirty_list_.push_back(t);
     }
@@ -1594,13 +1624,15 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
     return false;
   };
   if (!std::isfinite(rad)) return give_up("degenerate subfacet");
+  // Recovering a lost subfacet may go below the usual floor (and so may the subsegment split
+  // it leads to).
+  if (lost) floor *= kRecoveryFloorFactor;
   // A subsegment of the triangle that the centre encroaches is split instead.
   for (int k = 0; k < 3; ++k) {
     const std::uint64_t e = edge_key(v[k], v[(k + 1) % 3]);
     if (seg_index_.count(e) && seg_encroached_by(e, cc.data(), true))
       return depth < 3 && split_segment(e, floor, depth + 1, why);
   }
-  if (lost) floor *= kRecoveryFloorFactor;
   if (rad < floor) {
     char buf[160];
     std::snprintf(buf, sizeof buf,
@@ -1780,7 +1812,7 @@ bool Refiner::run() {
   build_surface();
   m_.vertex_tet.assign(m_.num_vertices(), kNone);
   for (TetId t = 0; t < m_.num_tet_slots(); ++t)
-    if (!m_.is_deleted(t))
+    if (!m_.is_deleted(t) && !m_.is_ghost(t))
       for (int i = 0; i < 4; ++i) m_.vertex_tet[m_.vertex(t, i)] = t;
   tet_dirty_.assign(m_.num_tet_slots(), 0);
 
@@ -1820,10 +1852,12 @@ bool Refiner::run() {
       miss_queue_.pop_back();
       if (tri_dead_[ti] || !tri_missing_[ti]) continue;
       const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
-      split_facet(ti, point_floor({v[0], v[1], v[2]}, 0), 0, nullptr);
+      std::string why_lost;
+      split_facet(ti, point_floor({v[0], v[1], v[2]}, 0), 0, &why_lost);
       if (!failed_ && !tri_dead_[ti] && tri_missing_[ti]) {
         if (++attempts[ti] > 8)
-          fail("lost subfacet " + std::to_string(ti) + " still lost after 8 attempts");
+          fail("lost subfacet " + std::to_string(ti) + " still lost after 8 attempts: " +
+               why_lost);
         else
           miss_queue_.insert(miss_queue_.begin(), ti);  // after the splits it queued
       }
