@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "delmesh/mesh/check.hpp"
@@ -109,7 +110,8 @@ TEST(Perturb, FixedVertexNeverMoves) {
 TEST(Perturb, RefinedMeshStaysConforming) {
   Plc plc;
   MeshResult r;
-  if (!test::refined_input("tetgen-tests/tetgen/example.poly", 1.414, plc, r))
+  std::string problems;
+  if (!test::refined_input("tetgen-tests/tetgen/example.poly", 1.414, plc, r, problems))
     GTEST_SKIP() << "example.poly absent";
   const double before = test::worst_angle(r.mesh);
   improve_detail::Context ctx = improve_detail::make_context(r);
@@ -120,11 +122,7 @@ TEST(Perturb, RefinedMeshStaysConforming) {
       moved += improve_detail::perturb_vertex(ctx, v, changed);
   EXPECT_GT(moved, 0u);
   EXPECT_GE(test::worst_angle(r.mesh), before);
-  expect_valid(r.mesh);
-  ConformityCheckOptions co;
-  co.check_delaunay = false;
-  const CheckResult c = check_mesh_conformity(r, plc, co);
-  EXPECT_TRUE(c.ok()) << c.message();
+  test::expect_no_new_problems(r, plc, problems, "example.poly");
 }
 
 }  // namespace

@@ -243,7 +243,8 @@ SmoothOutcome smooth_bad_tets(const std::string& rel, double q) {
   SmoothOutcome o;
   Plc plc;
   MeshResult r;
-  if (!test::refined_input(rel, q, plc, r)) return o;
+  std::string problems;
+  if (!test::refined_input(rel, q, plc, r, problems)) return o;
   o.worst_before = test::worst_angle(r.mesh);
   o.below10_before = test::count_below(r.mesh, 10);
   improve_detail::Context ctx = improve_detail::make_context(r);
@@ -258,11 +259,7 @@ SmoothOutcome smooth_bad_tets(const std::string& rel, double q) {
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   o.worst_after = test::worst_angle(r.mesh);
   o.below10_after = test::count_below(r.mesh, 10);
-  EXPECT_TRUE(check(r.mesh, CheckLevel::Geometry).ok()) << rel;
-  ConformityCheckOptions co;
-  co.check_delaunay = false;
-  const CheckResult c = check_mesh_conformity(r, plc, co);
-  EXPECT_TRUE(c.ok()) << rel << ":\n" << c.message();
+  test::expect_no_new_problems(r, plc, problems, rel);
   EXPECT_GE(o.worst_after, o.worst_before) << rel;
   std::printf(
       "%s q%.3f: %zu tets, worst %.4g -> %.4g deg, below 10: %zu -> %zu, moved %zu of %zu "

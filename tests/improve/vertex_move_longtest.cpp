@@ -10,20 +10,11 @@
 #include <vector>
 
 #include "delmesh/improve/improve.hpp"
-#include "delmesh/mesh/check.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/star_test_util.hpp"
 
 namespace delmesh {
 namespace {
-
-void expect_conforming(const MeshResult& r, const Plc& plc, const std::string& what) {
-  EXPECT_TRUE(check(r.mesh, CheckLevel::Geometry).ok()) << what;
-  ConformityCheckOptions co;
-  co.check_delaunay = false;
-  const CheckResult c = check_mesh_conformity(r, plc, co);
-  EXPECT_TRUE(c.ok()) << what << ":\n" << c.message();
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -35,7 +26,8 @@ TEST(VertexMoveLong, SharedInputs) {
         "tetgen-tests/cgal/u_arch.off", "tetgen-tests/testingdrafts/stanfordbunny.smesh"}) {
     Plc plc;
     MeshResult refined;
-    if (!test::refined_input(rel, 1.414, plc, refined)) {
+    std::string problems;
+    if (!test::refined_input(rel, 1.414, plc, refined, problems)) {
       std::printf("%s absent, skipped\n", rel);
       continue;
     }
@@ -58,7 +50,7 @@ TEST(VertexMoveLong, SharedInputs) {
                   test::worst_angle(r.mesh), test::count_below(r.mesh, 10), moved, verts.size(),
                   1e6 * s / double(std::max<std::size_t>(1, verts.size())));
       EXPECT_GE(test::worst_angle(r.mesh), worst0) << rel;
-      expect_conforming(r, plc, rel);
+      test::expect_no_new_problems(r, plc, problems, rel);
     }
     // 2. improve() with only the vertex moves, then only smoothing
     for (bool perturb : {false, true}) {
@@ -74,7 +66,7 @@ TEST(VertexMoveLong, SharedInputs) {
           st.below_before[1], st.below_after[1], st.below_before[2], st.below_after[2], st.smoothed,
           st.perturbed, st.passes, st.seconds);
       EXPECT_GE(st.min_dihedral_after, st.min_dihedral_before) << rel;
-      expect_conforming(r, plc, rel);
+      test::expect_no_new_problems(r, plc, problems, rel);
     }
     std::fflush(stdout);
   }
