@@ -146,7 +146,8 @@ class Conformer {
   // local pass
   void rebuild_grids();
   bool subseg_encroached(u32 s) const;
-  Local triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) const;
+  Local triangle_safe(u32 a, u32 b, u32 c, SafeMemo& memo) const;
+  bool memo_still_safe(const u32* v, const SafeMemo& m) const;
   void insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
                            std::vector<u32>& splits);
   u32 walk(const Patch& p, u32 t, const double* target, u32& crossed) const;
@@ -201,6 +202,32 @@ class Conformer {
   std::size_t checked_points_ = 0;  ///< points that existed at the last local test
   std::size_t steiner_limit_ = 0;   ///< max_steiner_points, or the automatic limit
   std::vector<u32> new_cell_start_, new_cell_points_;  ///< grid of the points added since
+  static constexpr int kNewCells = 16;
+  double new_lo_[3] = {0, 0, 0}, new_hi_[3] = {0, 0, 0}, new_cell_size_[3] = {1, 1, 1};
+  int new_cell_of(double x, int k) const {
+    const double c = std::floor((x - new_lo_[k]) / new_cell_size_[k]);
+    return static_cast<int>(std::clamp(c, 0.0, double(kNewCells - 1)));
+  }
+  /// Calls f(coordinates) for the new points in the cells that the box [lo, hi] meets, until
+  /// f returns false (the box must meet the new points' box).
+  template <class F>
+  void visit_new_points(const double* lo, const double* hi, F&& f) const {
+    int c0[3], c1[3];
+    for (int k = 0; k < 3; ++k) {
+      c0[k] = new_cell_of(std::max(lo[k], new_lo_[k]), k);
+      c1[k] = new_cell_of(std::min(hi[k], new_hi_[k]), k);
+    }
+    for (int cx = c0[0]; cx <= c1[0]; ++cx) {
+      for (int cy = c0[1]; cy <= c1[1]; ++cy) {
+        for (int cz = c0[2]; cz <= c1[2]; ++cz) {
+          const int c = (cx * kNewCells + cy) * kNewCells + cz;
+          for (u32 j = new_cell_start_[c]; j < new_cell_start_[c + 1]; ++j) {
+            if (!f(&xyz_[3 * std::size_t(new_cell_points_[j])])) return;
+          }
+        }
+      }
+    }
+  }
 };
 
 // --- setup ------------------------------------------------------------------------------------
@@ -618,6 +645,7 @@ void Conformer::build_patches() {
 
 void Conformer::triangulate(u32 pid) {
   Patch& p = patches_[pid];
+  p.memo.clear();
   ++stamp_now_;
   std::vector<u32> g;
   auto add = [&](u32 v) {
@@ -1034,13 +1062,16 @@ bool Conformer::subseg_encroached(u32 s) const {
 /// Some sphere through a, b, c with centre within R of the circumcentre along the normal is
 /// empty (floating point): the triangle is almost surely a Delaunay face. Centres c + t n;
 /// a point p is outside sphere(t) iff 2 t (n·(p-c)) <= |p-c|^2 - R^2, a half-line in t.
-Local Conformer::triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) const {
+Local Conformer::triangle_safe(u32 a, u32 b, u32 c, SafeMemo& memo) const {
   const double* pa = &xyz_[3 * std::size_t(a)];
   const double* pb = &xyz_[3 * std::size_t(b)];
   const double* pc = &xyz_[3 * std::size_t(c)];
+  geom::Vec3& cc = memo.cc;
+  double& r = memo.r;
   cc = geom::triangle_circumcenter(pa, pb, pc);
   const double r2 = geom::norm2(geom::sub(pa, cc.data()));
   r = std::sqrt(r2);
+  memo.stage = 3;
   if (!std::isfinite(r2)) return Local::Unknown;
   geom::Vec3 n = geom::cross(geom::sub(pb, pa), geom::sub(pc, pa));
   n = geom::scale(n, 1 / geom::norm(n));
@@ -1055,6 +1086,7 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) c
     }
     return true;
   });
+  memo.stage = 0;
   if (empty_ball) return Local::Safe;
   // Centres within k R of the circumcentre: the spheres lie in the ball of radius
   // (k + sqrt(1 + k^2)) R around it. Small k first (cheap), then a wider search for near-flat
@@ -1078,6 +1110,7 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) c
     }
     return tmax - tmin > eps;
   });
+  memo.stage = 1;
   if (!(tmax - tmin > eps)) return Local::Unsafe;
   if (std::min(tmax, r) - std::max(tmin, -r) > eps) return Local::Safe;
   // The wide search, k = 8: the points within (k + sqrt(1 + k^2)) R (1.001) of the circumcentre
@@ -1109,6 +1142,8 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) c
   const double s = (std::abs(up ? tmin : tmax) + eps) * 1.001 + 1e-6 * r;
   const double sr = std::sqrt(r2 + s * s) * 1.001;
   const double sign = up ? 1 : -1;
+  memo.stage = 2;
+  memo.s = sign * s;
   double wide_lo[3], wide_hi[3], sphere_lo[3], sphere_hi[3];
   for (int m = 0; m < 3; ++m) {
     const double centre = cc[m] + sign * s * n[m];
@@ -1128,6 +1163,39 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c, geom::Vec3& cc, double& r) c
   if (!(tmax - tmin > eps)) return Local::Unsafe;
   if (std::min(tmax, k * r) - std::max(tmin, -k * r) > eps) return Local::Safe;
   return Local::Unknown;
+}
+
+/// A triangle found Safe at the previous test is still Safe when none of the points added since
+/// lies in the region its verdict depended on: the circumball (empty-ball stage), the k = 1 ball
+/// (k = 1 stage), or that ball and the sphere at the near end (wide stage); the proofs are in
+/// triangle_safe's comments (points elsewhere cannot cut the part of the interval that made the
+/// verdict). The points added since are those of the local pass's grid of new points.
+bool Conformer::memo_still_safe(const u32* v, const SafeMemo& m) const {
+  const double* cc = m.cc.data();
+  double lo[3], hi[3];
+  const double reach = m.stage == 0 ? m.r : (1 + std::sqrt(2.0)) * m.r * 1.001;
+  for (int k = 0; k < 3; ++k) lo[k] = cc[k] - reach, hi[k] = cc[k] + reach;
+  if (m.stage == 2) {
+    const double* pa = &xyz_[3 * std::size_t(v[0])];
+    geom::Vec3 n = geom::cross(geom::sub(&xyz_[3 * std::size_t(v[1])], pa),
+                               geom::sub(&xyz_[3 * std::size_t(v[2])], pa));
+    n = geom::scale(n, 1 / geom::norm(n));
+    const double sr = std::sqrt(m.r * m.r + m.s * m.s) * 1.001;
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], cc[k] + m.s * n[k] - sr);
+      hi[k] = std::max(hi[k], cc[k] + m.s * n[k] + sr);
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    if (!(lo[k] <= new_hi_[k] && hi[k] >= new_lo_[k])) return true;  // misses the new points
+  }
+  bool hit = false;
+  visit_new_points(lo, hi, [&](const double* x) {
+    hit = x[0] >= lo[0] && x[0] <= hi[0] && x[1] >= lo[1] && x[1] <= hi[1] && x[2] >= lo[2] &&
+          x[2] <= hi[2];
+    return !hit;
+  });
+  return !hit;
 }
 
 /// Walks from triangle t of patch p towards `target` (2D); returns the triangle containing it,
@@ -1331,35 +1399,29 @@ void Conformer::local_pass() {
     // again.
     const std::size_t np = xyz_.size() / 3;
     const bool few_new = np - checked_points_ <= 512;
-    double new_lo[3] = {0, 0, 0}, new_hi[3] = {0, 0, 0};
     for (int k = 0; k < 3; ++k) {
-      new_lo[k] = std::numeric_limits<double>::infinity();
-      new_hi[k] = -std::numeric_limits<double>::infinity();
+      new_lo_[k] = std::numeric_limits<double>::infinity();
+      new_hi_[k] = -std::numeric_limits<double>::infinity();
     }
     for (std::size_t i = checked_points_; i < np; ++i) {
       for (int k = 0; k < 3; ++k) {
-        new_lo[k] = std::min(new_lo[k], xyz_[3 * i + k]);
-        new_hi[k] = std::max(new_hi[k], xyz_[3 * i + k]);
+        new_lo_[k] = std::min(new_lo_[k], xyz_[3 * i + k]);
+        new_hi_[k] = std::max(new_hi_[k], xyz_[3 * i + k]);
       }
     }
     // The new points in a small uniform grid over their box, so that a patch looks only at
     // the cells its reach box meets (patches x new points would dominate on large inputs).
-    constexpr int kCells = 16;
-    double cell_size[3];
     for (int k = 0; k < 3; ++k) {
-      cell_size[k] = np > checked_points_ ? (new_hi[k] - new_lo[k]) / kCells : 0.0;
-      if (!(cell_size[k] > 0)) cell_size[k] = 1.0;
+      new_cell_size_[k] = np > checked_points_ ? (new_hi_[k] - new_lo_[k]) / kNewCells : 0.0;
+      if (!(new_cell_size_[k] > 0)) new_cell_size_[k] = 1.0;
     }
-    auto cell_of = [&](double x, int k) {
-      const double c = std::floor((x - new_lo[k]) / cell_size[k]);
-      return static_cast<int>(std::clamp(c, 0.0, double(kCells - 1)));
-    };
-    new_cell_start_.assign(kCells * kCells * kCells + 1, 0);
+    new_cell_start_.assign(kNewCells * kNewCells * kNewCells + 1, 0);
     new_cell_points_.resize(np - checked_points_);
     if (few_new) {
       auto cell_index = [&](std::size_t i) {
         const double* x = &xyz_[3 * i];
-        return (cell_of(x[0], 0) * kCells + cell_of(x[1], 1)) * kCells + cell_of(x[2], 2);
+        return (new_cell_of(x[0], 0) * kNewCells + new_cell_of(x[1], 1)) * kNewCells +
+               new_cell_of(x[2], 2);
       };
       for (std::size_t i = checked_points_; i < np; ++i) ++new_cell_start_[cell_index(i) + 1];
       for (std::size_t c = 0; c + 1 < new_cell_start_.size(); ++c)
@@ -1371,30 +1433,17 @@ void Conformer::local_pass() {
     for (u32 pid = 0; pid < patches_.size(); ++pid) {
       Patch& p = patches_[pid];
       if (p.checked && few_new) {
-        bool near = false;
         bool overlap = true;
         for (int k = 0; k < 3; ++k) {
-          overlap = overlap && new_lo[k] <= p.reach_hi[k] && new_hi[k] >= p.reach_lo[k];
+          overlap = overlap && new_lo_[k] <= p.reach_hi[k] && new_hi_[k] >= p.reach_lo[k];
         }
         if (!overlap) continue;
-        int c0[3], c1[3];
-        for (int k = 0; k < 3; ++k) {
-          c0[k] = cell_of(std::max(p.reach_lo[k], new_lo[k]), k);
-          c1[k] = cell_of(std::min(p.reach_hi[k], new_hi[k]), k);
-        }
-        for (int cx = c0[0]; cx <= c1[0] && !near; ++cx) {
-          for (int cy = c0[1]; cy <= c1[1] && !near; ++cy) {
-            for (int cz = c0[2]; cz <= c1[2] && !near; ++cz) {
-              const int c = (cx * kCells + cy) * kCells + cz;
-              for (u32 j = new_cell_start_[c]; j < new_cell_start_[c + 1] && !near; ++j) {
-                const double* x = &xyz_[3 * std::size_t(new_cell_points_[j])];
-                near = x[0] >= p.reach_lo[0] && x[0] <= p.reach_hi[0] &&
-                       x[1] >= p.reach_lo[1] && x[1] <= p.reach_hi[1] &&
-                       x[2] >= p.reach_lo[2] && x[2] <= p.reach_hi[2];
-              }
-            }
-          }
-        }
+        bool near = false;
+        visit_new_points(p.reach_lo.data(), p.reach_hi.data(), [&](const double* x) {
+          near = x[0] >= p.reach_lo[0] && x[0] <= p.reach_hi[0] && x[1] >= p.reach_lo[1] &&
+                 x[1] <= p.reach_hi[1] && x[2] >= p.reach_lo[2] && x[2] <= p.reach_hi[2];
+          return !near;
+        });
         if (!near) continue;
       }
       const std::size_t before = candidates.size();
@@ -1403,17 +1452,24 @@ void Conformer::local_pass() {
         p.reach_lo[k] = std::numeric_limits<double>::infinity();
         p.reach_hi[k] = -std::numeric_limits<double>::infinity();
       }
-      for (u32 t = 0; 3 * t < p.tri.size(); ++t) {
+      // Triangles found Safe at the previous test (same triangulation, no new point where
+      // their verdict was decided) are Safe again without a search.
+      const std::size_t nt = p.tri.size() / 3;
+      if (p.memo.size() != nt) p.memo.assign(nt, SafeMemo{});
+      for (u32 t = 0; t < nt; ++t) {
         const u32* v = &p.tri[3 * t];
-        geom::Vec3 cc;
-        double radius = 0;
-        const Local verdict = triangle_safe(v[0], v[1], v[2], cc, radius);
+        SafeMemo& memo = p.memo[t];
+        Local verdict = Local::Safe;
+        if (!(few_new && memo.since == checked_points_ && memo_still_safe(v, memo))) {
+          verdict = triangle_safe(v[0], v[1], v[2], memo);
+        }
+        memo.since = verdict == Local::Safe ? u32(np) : kNo;
         if (verdict == Local::Unsafe) candidates.push_back({pid, t});
         unknown += verdict == Local::Unknown;
-        const double r = 2.5 * radius;
+        const double r = 2.5 * memo.r;
         for (int k = 0; k < 3; ++k) {
-          p.reach_lo[k] = std::min(p.reach_lo[k], cc[k] - r);
-          p.reach_hi[k] = std::max(p.reach_hi[k], cc[k] + r);
+          p.reach_lo[k] = std::min(p.reach_lo[k], memo.cc[k] - r);
+          p.reach_hi[k] = std::max(p.reach_hi[k], memo.cc[k] + r);
         }
       }
       p.checked = candidates.size() == before && unknown == 0 &&
@@ -1512,6 +1568,7 @@ bool Conformer::try_flip(u32 pid, u32 t, u32 e) {
       p.tri_facet[x] = locate_facet(p, q);
     }
   }
+  if (!p.memo.empty()) p.memo[t].since = p.memo[t2].since = kNo;
   ++out_.stats.flips;
   return true;
 }

@@ -52,6 +52,18 @@ struct FacetLocator {
   std::vector<u32> start, ids;
 };
 
+/// The last local test of a triangle: its circumcentre and radius, and when it was found Safe
+/// (`since` = the number of points then, else kNo), the stage that decided: 0 the empty
+/// circumball, 1 the k = 1 ball, 2 the wide search with its sphere centre offset `s` along the
+/// unit normal.
+struct SafeMemo {
+  std::array<double, 3> cc{0, 0, 0};
+  double r = 0;
+  double s = 0;
+  u32 since = kNo;
+  int stage = 3;
+};
+
 /// A planar patch: facets triangulated together. Triangles use cdt2d's local numbering
 /// (counterclockwise in the projection; edge e opposite vertex e; adjacency 3t'+e'). One per
 /// patch, so kept small (most patches are one input triangle).
@@ -66,6 +78,7 @@ struct Patch {
   std::vector<u32> adj;   ///< 3 per triangle, 3t'+e' or kNo
   std::vector<u32> tseg;  ///< 3 per triangle, subsegment id on that edge or kNo
   std::vector<u32> tri_facet;
+  std::vector<SafeMemo> memo;  ///< per triangle, the last local test (cleared when re-triangulated)
   std::array<double, 3> reach_lo{0, 0, 0}, reach_hi{0, 0, 0};
   std::size_t steiner = 0;  ///< facet Steiner points inserted into this patch
   u32 locator = kNo;        ///< its FacetLocator (more than one facet), else kNo
