@@ -353,6 +353,24 @@ class Refiner {
   }
   std::vector<int> facet_marker_;    ///< marker per facet index
   std::vector<double> h_;            ///< per vertex: inherited initial local spacing
+  /// Per vertex: the target edge length (RefineOptions::vertex_size; +inf where none), new
+  /// vertices interpolate it from the element they split (next_size_).
+  std::vector<double> size_;
+  bool sized_ = false;
+  double next_size_ = std::numeric_limits<double>::infinity();
+  /// Inverse-distance interpolation of the sizes of `vs` at p (+inf when none has one).
+  double size_at(const double* p, std::initializer_list<VertexId> vs) const {
+    if (!sized_) return std::numeric_limits<double>::infinity();
+    double w = 0, sum = 0;
+    for (VertexId v : vs) {
+      if (!std::isfinite(size_[v])) continue;
+      const double d = geom::distance(p, pt(v));
+      if (d == 0) return size_[v];
+      w += 1 / d;
+      sum += size_[v] / d;
+    }
+    return w > 0 ? sum / w : std::numeric_limits<double>::infinity();
+  }
   std::vector<double> input_angle_;  ///< per vertex: smallest input angle (initial vertices)
   /// Small input angles (below kSmallAngle), for the reports: between two subsegments at a
   /// vertex (a == b) or between two facets along an edge (a, b).
@@ -632,6 +650,22 @@ double Refiner::badness(TetId t, double* ratio_out) const {
   if (opt_.radius_edge_bound > 0) bad = ratio / opt_.radius_edge_bound;
   const double mv = max_volume_of(t);
   if (mv > 0) bad = std::max(bad, geom::tet_signed_volume(a, b, c, d) / mv);
+  if (sized_) {
+    // Longest edge against the mean target size of the tet's vertices.
+    double sum = 0;
+    int n = 0;
+    for (int i = 0; i < 4; ++i) {
+      const double sz = size_[m_.vertex(t, i)];
+      if (std::isfinite(sz)) sum += sz, ++n;
+    }
+    if (n > 0) {
+      double longest = 0;
+      const double* q[4] = {a, b, c, d};
+      for (const auto& e : geom::kTetEdges)
+        longest = std::max(longest, geom::distance(q[e[0]], q[e[1]]));
+      bad = std::max(bad, longest / (sum / n));
+    }
+  }
   return bad;
 }
 
@@ -641,6 +675,11 @@ double Refiner::badness(TetId t, double* ratio_out) const {
 double Refiner::point_floor(std::initializer_list<VertexId> vs, std::int32_t region) const {
   double h = 0;
   for (VertexId v : vs) h = std::max(h, h_[v]);
+  if (sized_) {
+    double sz = std::numeric_limits<double>::infinity();
+    for (VertexId v : vs) sz = std::min(sz, size_[v]);
+    if (std::isfinite(sz)) h = std::min(h, sz);
+  }
   double mv = opt_.max_volume > 0 ? opt_.max_volume : -1;
   auto it = region_max_volume_.find(region);
   if (it != region_max_volume_.end() && (mv < 0 || it->second < mv)) mv = it->second;
@@ -1223,6 +1262,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
                          double floor_h) {
   const VertexId pid = m_.add_vertex(p);
   h_.push_back(floor_h);
+  size_.push_back(next_size_);
   input_angle_.push_back(180.0);
 
   // Subfacets lost from the tetrahedralization (faces of other facets inside the cavity).
@@ -1605,6 +1645,7 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
     return give_up(buf);
   }
   const std::int32_t region = m_.tet_region[start] == kOutsideRegion ? 0 : m_.tet_region[start];
+  next_size_ = size_at(m.data(), {a, b});
   commit(m.data(), Kind::Segment, cav, removed, s,
          point_floor({a, b}, region) / kFloorFraction);
   push_encroachments_of_new_tets();
@@ -1701,6 +1742,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
     return give_up(buf);
   }
   const std::int32_t region = m_.tet_region[start] == kOutsideRegion ? 0 : m_.tet_region[start];
+  next_size_ = size_at(cc.data(), {a, b, c});
   commit(cc.data(), Kind::Facet, cav, removed, ~std::uint64_t{0},
          point_floor({a, b, c}, region) / kFloorFraction);
   push_encroachments_of_new_tets();
@@ -1756,6 +1798,7 @@ bool Refiner::split_tet(TetId t, std::string* why) {
     return false;
   }
   const std::int32_t region = m_.tet_region[t];
+  next_size_ = size_at(s.center.data(), {a, b, c, d});
   commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
          point_floor({a, b, c, d}, region) / kFloorFraction);
   push_encroachments_of_new_tets();
@@ -1803,6 +1846,21 @@ bool Refiner::run() {
   if (m_.tet_region.empty()) m_.tet_region.assign(m_.num_tet_slots(), 0);
   st_.tets_before = m_.num_live_tets();
   initial_vertices_ = m_.num_vertices();
+  size_.assign(m_.num_vertices(), std::numeric_limits<double>::infinity());
+  if (!opt_.vertex_size.empty()) {
+    if (opt_.vertex_size.size() != m_.num_vertices())
+      throw std::invalid_argument("refine: vertex_size has " +
+                                  std::to_string(opt_.vertex_size.size()) +
+                                  " entries for a mesh of " + std::to_string(m_.num_vertices()) +
+                                  " vertices");
+    for (std::size_t v = 0; v < size_.size(); ++v) {
+      const double sz = opt_.vertex_size[v];
+      if (sz > 0 && std::isfinite(sz)) {
+        size_[v] = sz;
+        sized_ = true;
+      }
+    }
+  }
   build_maps();
   compute_floors();
   compute_input_angles();
@@ -2014,6 +2072,7 @@ void Refiner::finish() {
 }  // namespace
 
 RefineStats refine(MeshResult& result, const RefineOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
   const MeshResult original = result;
   RefineStats stats;
   {
@@ -2033,16 +2092,19 @@ RefineStats refine(MeshResult& result, const RefineOptions& options) {
     result = original;
     RefineStats none;
     none.remaining_bad = 0;
-    Refiner report(result, RefineOptions{options.radius_edge_bound, options.max_volume,
-                                         options.region_max_volume, 0, {}},
-                   none, false);
+    RefineOptions count_only = options;
+    count_only.max_steiner_points = 0;
+    count_only.progress = nullptr;
+    Refiner report(result, count_only, none, false);
     report.run();
     none.restarted = true;
     none.restart_reason = reason;
+    none.seconds = seconds_since(t0);
     return none;
   }
   stats.restarted = true;
   stats.lost_before_restart = lost;
+  stats.seconds = seconds_since(t0);
   return stats;
 }
 

@@ -234,3 +234,53 @@ TEST(Refine, SmallAnglesTerminate) {
 
 }  // namespace
 }  // namespace delmesh
+
+namespace delmesh {
+namespace {
+
+// Target edge lengths per vertex (TetGen's -m): a cube with 0.2 everywhere except 0.04 at the
+// origin. Every tet ends below its vertices' mean target, and the mesh grades towards the
+// origin.
+TEST(Refine, SizeTargets) {
+  const Plc plc = box(1, 1, 1);
+  MeshResult r = mesh(plc);
+  RefineOptions o = bound(2.0);
+  o.vertex_size.assign(r.mesh.num_vertices(), 0.2);
+  for (VertexId v = 0; v < r.mesh.num_vertices(); ++v) {
+    const double* p = r.mesh.point(v);
+    if (p[0] == 0 && p[1] == 0 && p[2] == 0) o.vertex_size[v] = 0.04;
+  }
+  RefineOptions wrong = o;
+  wrong.vertex_size.pop_back();
+  MeshResult copy = r;
+  EXPECT_THROW(refine(copy, wrong), std::invalid_argument);
+
+  const RefineStats st = refine(r, o);
+  EXPECT_EQ(st.remaining_bad, 0u);
+  const CheckResult c = check_mesh_conformity(r, plc);
+  EXPECT_TRUE(c.ok()) << c.message();
+  const TetMesh& m = r.mesh;
+  double near_sum = 0, far_sum = 0;
+  std::size_t near = 0, far = 0, too_long = 0;
+  for (TetId t = 0; t < m.num_tet_slots(); ++t) {
+    double longest = 0, dist = 0;
+    for (const auto& e : geom::kTetEdges)
+      longest = std::max(longest, geom::distance(m.point(m.vertex(t, e[0])),
+                                                 m.point(m.vertex(t, e[1]))));
+    for (int i = 0; i < 4; ++i) dist += 0.25 * geom::norm(geom::Vec3{m.point(m.vertex(t, i))[0],
+                                                                      m.point(m.vertex(t, i))[1],
+                                                                      m.point(m.vertex(t, i))[2]});
+    too_long += longest > 0.2 * (1 + 1e-12);
+    if (dist < 0.15) near_sum += longest, ++near;
+    if (dist > 0.8) far_sum += longest, ++far;
+  }
+  EXPECT_EQ(too_long, 0u);
+  ASSERT_GT(near, 0u);
+  ASSERT_GT(far, 0u);
+  EXPECT_LT(near_sum / near, 0.6 * (far_sum / far));
+  std::printf("[refine] size targets 0.2 / 0.04: %zu tets, mean longest edge near %.3f far %.3f\n",
+              m.num_live_tets(), near_sum / near, far_sum / far);
+}
+
+}  // namespace
+}  // namespace delmesh

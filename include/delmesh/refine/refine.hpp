@@ -32,6 +32,11 @@ struct RefineOptions {
   double max_volume = -1;
   /// Also apply each region's RegionSummary::max_volume (from the .poly region list).
   bool region_max_volume = true;
+  /// Target edge length per mesh vertex at the start (TetGen's -m with a .mtr file; the CLI's
+  /// `--size FILE` gives one per input point): a tet is bad when its longest edge exceeds the
+  /// mean target of its vertices. Empty: no sizing; entries <= 0 mean no target at that vertex.
+  /// New vertices interpolate the targets of the element they split (inverse distance).
+  std::vector<double> vertex_size;
   /// Safety limit on inserted points (all kinds together); refinement stops there and the
   /// remaining bad tets are reported.
   std::size_t max_steiner_points = 10'000'000;
