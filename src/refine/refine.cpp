@@ -311,7 +311,13 @@ class Refiner {
   }
 
   /// Results of split attempts: a point was inserted, or not (with a reason).
-  bool split_tet(TetId t, std::string* why);
+  /// `sliver`: the tet meets the bounds but is a sliver; its circumcentre is inserted only when
+  /// admissible (encroaches nothing, crosses nothing, clears the floor), else nothing happens.
+  bool split_tet(TetId t, std::string* why, bool sliver = false);
+  double min_dihedral_of(TetId t) const {
+    return geom::tet_min_dihedral(pt(m_.vertex(t, 0)), pt(m_.vertex(t, 1)), pt(m_.vertex(t, 2)),
+                                  pt(m_.vertex(t, 3)));
+  }
   bool split_facet(std::uint32_t ti, double floor, int depth, std::string* why);
   bool split_segment(std::uint64_t s, double floor, int depth, std::string* why);
 
@@ -383,6 +389,7 @@ class Refiner {
   std::size_t initial_vertices_ = 0;
 
   std::priority_queue<QueueItem> tets_;
+  std::priority_queue<QueueItem> slivers_;  ///< good tets below the sliver angle, worst first
   /// Encroached subsegments (with the encroaching vertex) and subfacets. `level` counts
   /// deferrals: a split blocked by another subfacet queues that one first and itself again,
   /// one level up, at most kMaxDeferrals times, so blocked chains resolve without cycling.
@@ -409,6 +416,8 @@ class Refiner {
   std::vector<EdgeUse> scratch_uses_;
   std::map<std::array<VertexId, 4>, std::string> reasons_;
   std::size_t inserted_ = 0;
+  static constexpr std::size_t kNoBudget = ~std::size_t{0};
+  std::size_t sliver_budget_ = kNoBudget;
 };
 
 // --- setup ---------------------------------------------------------------------------------
@@ -1460,8 +1469,14 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
 void Refiner::push_tet(TetId t) {
   if (is_outside(t)) return;
   const double b = badness(t);
-  if (b > 1)
+  if (b > 1) {
     tets_.push({b, t, {m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}});
+  } else if (opt_.sliver_dihedral_degrees > 0) {
+    const double angle = min_dihedral_of(t);
+    if (angle < opt_.sliver_dihedral_degrees)
+      slivers_.push({opt_.sliver_dihedral_degrees - angle, t,
+                     {m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}});
+  }
 }
 
 /// Queue the new tets that are bad, and the subsegments and subfacets of the new domain tets
@@ -1749,7 +1764,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   return true;
 }
 
-bool Refiner::split_tet(TetId t, std::string* why) {
+bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
   const VertexId a = m_.vertex(t, 0), b = m_.vertex(t, 1), c = m_.vertex(t, 2), d = m_.vertex(t, 3);
   const geom::Sphere s = geom::tet_circumsphere(pt(a), pt(b), pt(c), pt(d));
   const double floor = tet_floor(t);
@@ -1759,6 +1774,21 @@ bool Refiner::split_tet(TetId t, std::string* why) {
   }
   FaceId hit = kNone;
   const TetId loc = walk(t, s.center.data(), false, &hit);
+  if (sliver) {
+    // Only an insertion that needs nothing else: no encroachment, no crossing, the floor.
+    if (loc == kNone) return false;
+    Cavity cav;
+    removed_keys_.clear();
+    const VertexId pid = static_cast<VertexId>(m_.num_vertices());
+    dig(s.center.data(), pid, loc, Kind::Volume, ~std::uint64_t{0}, cav, {});
+    if (cav.failure || cav.nearest < std::max(floor, kTooClose * s.radius)) return false;
+    next_size_ = size_at(s.center.data(), {a, b, c, d});
+    commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
+           point_floor({a, b, c, d}, m_.tet_region[t]) / kFloorFraction);
+    ++st_.sliver_points;
+    push_encroachments_of_new_tets();
+    return true;
+  }
   if (loc == kNone) {
     ++st_.rejected;
     const std::uint32_t ti = hit == kNone ? kNone : face_triangle(hit);
@@ -1940,7 +1970,23 @@ bool Refiner::run() {
       level_ = 0;
       continue;
     }
-    if (tets_.empty()) break;
+    if (tets_.empty()) {
+      // Sliver-aware: good tets below the sliver angle, when their circumcentre can go in as
+      // it is, at most as many points as the mesh had when this phase began.
+      if (slivers_.empty()) break;
+      if (sliver_budget_ == kNoBudget) sliver_budget_ = m_.num_vertices();
+      if (st_.sliver_points >= sliver_budget_) break;
+      const QueueItem item = slivers_.top();
+      slivers_.pop();
+      const TetId t = item.tet;
+      if (t >= m_.num_tet_slots() || m_.is_deleted(t) || is_outside(t)) continue;
+      bool same = true;
+      for (int i = 0; i < 4; ++i) same &= m_.vertex(t, i) == item.v[i];
+      if (!same) continue;
+      std::string why;
+      split_tet(t, &why, /*sliver=*/true);
+      continue;
+    }
     const QueueItem item = tets_.top();
     tets_.pop();
     const TetId t = item.tet;

@@ -238,6 +238,36 @@ TEST(Refine, SmallAnglesTerminate) {
 namespace delmesh {
 namespace {
 
+std::size_t below(const TetMesh& m, double degrees) {
+  std::size_t n = 0;
+  for (TetId t = 0; t < m.num_tet_slots(); ++t)
+    n += geom::tet_min_dihedral(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
+                                m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3))) < degrees;
+  return n;
+}
+
+// Sliver-aware refinement: circumcentres of good tets below 10 degrees go in where they are
+// admissible; the mesh stays conforming and Delaunay, the bound holds, fewer slivers remain.
+TEST(Refine, SliverAware) {
+  const std::string path = shared("tetgen/example.poly");
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent";
+  const Plc plc = io::read_plc(path);
+  RefineOptions plain = bound(1.414);  // with the region list's volume bounds (24 000 tets)
+  RefineOptions aware = plain;
+  aware.sliver_dihedral_degrees = 10;
+  Outcome a = run(plc, plain, "example.poly q1.414");
+  Outcome b = run(plc, aware, "example.poly q1.414 slivers 10");
+  EXPECT_EQ(a.stats.sliver_points, 0u);
+  EXPECT_GT(b.stats.sliver_points, 0u);
+  EXPECT_EQ(b.stats.remaining_bad, 0u);
+  const CheckResult d = check(b.mesh.mesh, CheckLevel::Delaunay);
+  EXPECT_TRUE(d.ok()) << d.message();
+  const std::size_t na = below(a.mesh.mesh, 10), nb = below(b.mesh.mesh, 10);
+  std::printf("[refine] example.poly q1.414: tets below 10 degrees %zu of %zu, sliver-aware %zu of %zu\n",
+              na, a.mesh.mesh.num_live_tets(), nb, b.mesh.mesh.num_live_tets());
+  EXPECT_LT(nb, na);
+}
+
 // Target edge lengths per vertex (TetGen's -m): a cube with 0.2 everywhere except 0.04 at the
 // origin. Every tet ends below its vertices' mean target, and the mesh grades towards the
 // origin.

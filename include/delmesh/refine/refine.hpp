@@ -37,6 +37,12 @@ struct RefineOptions {
   /// mean target of its vertices. Empty: no sizing; entries <= 0 mean no target at that vertex.
   /// New vertices interpolate the targets of the element they split (inverse distance).
   std::vector<double> vertex_size;
+  /// Sliver-aware refinement (degrees; 0: off): once no tet is bad, tets whose smallest
+  /// dihedral angle is below this are split too, worst first, but only where the circumcentre
+  /// goes in as it is (it encroaches no subsegment or subfacet, its cavity crosses no surface
+  /// face, it clears the size floor) — so it never forces splits elsewhere — and at most as
+  /// many points as the mesh has when this phase begins (termination stays guaranteed).
+  double sliver_dihedral_degrees = 0;
   /// Safety limit on inserted points (all kinds together); refinement stops there and the
   /// remaining bad tets are reported.
   std::size_t max_steiner_points = 10'000'000;
@@ -57,6 +63,7 @@ struct RefineStats {
   std::size_t facet_points = 0;    ///< subfacet splits
   std::size_t segment_points = 0;  ///< subsegment splits
   std::size_t rejected = 0;        ///< circumcentres rejected for encroachment
+  std::size_t sliver_points = 0;   ///< of volume_points, circumcentres of slivers
   std::size_t tets_before = 0, tets_after = 0;
   std::size_t remaining_bad = 0;   ///< tets still above a bound at the end
   std::vector<RemainingBadTet> remaining;  ///< the first of them, with reasons
