@@ -118,6 +118,7 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
   const double start = move.worst_at(x);
   double current = start;
 
+  std::vector<double> tet_min(nt);
   std::vector<std::array<double, 6>> angles(nt);
   std::vector<std::array<Vec3, 6>> grads(nt);
   std::vector<char> have_grad(nt);
@@ -128,15 +129,19 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
     // 1. the angles at x, and the active set
     double worst = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < nt; ++i) {
-      angles[i] = move.angles_at(i, x);
-      for (int e = 0; e < 6; ++e) worst = std::min(worst, angles[i][e]);
+      tet_min[i] = move.min_angle_at(i, x);
+      worst = std::min(worst, tet_min[i]);
     }
-    // only the angles within reach of the worst matter below (the step is capped anyway)
+    // only the angles within reach of the worst matter below (the step is capped anyway), so
+    // all six angles are computed only for the tets that have one there
     const double reach = worst + std::max(10.0, worst);
     order.clear();
-    for (std::size_t i = 0; i < nt; ++i)
+    for (std::size_t i = 0; i < nt; ++i) {
+      if (tet_min[i] > reach) continue;
+      angles[i] = move.angles_at(i, x);
       for (int e = 0; e < 6; ++e)
         if (angles[i][e] <= reach) order.push_back({angles[i][e], std::uint32_t(i), e});
+    }
     std::sort(order.begin(), order.end(),
               [](const Angle& a, const Angle& b) { return a.value < b.value; });
 

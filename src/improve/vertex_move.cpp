@@ -63,6 +63,12 @@ double VertexMove::worst_at(const Vec3& x) const {
   return worst;
 }
 
+double VertexMove::min_angle_at(std::size_t i, const Vec3& x) const {
+  std::array<const double*, 4> p = tets[i];
+  p[slot[i]] = x.data();
+  return geom::tet_min_dihedral(p[0], p[1], p[2], p[3]);
+}
+
 std::array<double, 6> VertexMove::angles_at(std::size_t i, const Vec3& x) const {
   std::array<const double*, 4> p = tets[i];
   p[slot[i]] = x.data();

@@ -41,6 +41,9 @@ struct VertexMove {
   /// Smallest dihedral angle (degrees) of the star with v at x; 0 if any tet is not positively
   /// oriented (exact orient3d).
   double worst_at(const geom::Vec3& x) const;
+  /// The smallest dihedral angle of star tet i with v at x (geom::tet_min_dihedral; no
+  /// orientation test).
+  double min_angle_at(std::size_t i, const geom::Vec3& x) const;
   /// The six dihedral angles of star tet i with v at x (geom::tet_dihedral_angles order).
   std::array<double, 6> angles_at(std::size_t i, const geom::Vec3& x) const;
 };
