@@ -14,6 +14,7 @@
 #include "improve/improve_detail.hpp"
 #include "improve/star_test_util.hpp"
 #include "improve/vertex_move.hpp"
+#include "volume/volume_test_util.hpp"
 
 namespace delmesh {
 namespace {
@@ -279,6 +280,69 @@ TEST(Smooth, RefinedMeshesStayConforming) {
     const SmoothOutcome o = smooth_bad_tets(rel, 1.414);
     EXPECT_GT(o.moved, 0u) << rel;
   }
+}
+
+TEST(Smooth, RefinedBoxesKeepAxisCoordinatesExactly) {
+  // Two boxes sharing the wall x = 1 (two regions, an interface facet), refined with a volume
+  // bound so that there are Steiner points of every kind. After smoothing and perturbing every
+  // vertex of the tets below 25 degrees: facet vertices keep their facet's coordinate and
+  // segment vertices their two edge coordinates bit for bit, input vertices do not move, and
+  // the checker (surface faces, markers, interface, facet coverage, region volumes) passes.
+  Plc plc;
+  const double lo0[3] = {0, 0, 0}, hi0[3] = {1, 0.8, 0.6}, lo1[3] = {1, 0, 0},
+               hi1[3] = {2.1, 0.8, 0.6};
+  test::add_box(plc, lo0, hi0, 1);
+  test::add_box(plc, lo1, hi1, 7);
+  MeshResult r = mesh(plc);
+  RefineOptions ro;
+  ro.radius_edge_bound = 1.414;
+  ro.max_volume = 0.002;
+  refine(r, ro);
+  const std::string before = test::conformity_problems(r, plc);
+  EXPECT_EQ(before, "");
+  const std::vector<double> coords = r.mesh.coords;
+  improve_detail::Context ctx = improve_detail::make_context(r, 5);
+  std::size_t counts[4] = {0, 0, 0, 0};
+  for (VertexId v = 0; v < r.mesh.num_vertices(); ++v) ++counts[int(ctx.freedom[v])];
+  EXPECT_GT(counts[int(Freedom::Facet)], 10u);
+  EXPECT_GT(counts[int(Freedom::Segment)], 4u);
+  const double worst = test::worst_angle(r.mesh);
+  std::vector<TetId> changed;
+  std::size_t moved = 0;
+  for (int round = 0; round < 2; ++round)
+    for (VertexId v : test::vertices_of_bad_tets(r.mesh, 25)) {
+      moved += improve_detail::smooth_vertex(ctx, v, changed);
+      moved += improve_detail::perturb_vertex(ctx, v, changed);
+    }
+  EXPECT_GT(moved, 10u);
+  std::size_t facet_moved = 0, segment_moved = 0;
+  for (VertexId v = 0; v < r.mesh.num_vertices(); ++v) {
+    const double* p = r.mesh.point(v);
+    const double* q = &coords[3 * v];
+    const bool same = p[0] == q[0] && p[1] == q[1] && p[2] == q[2];
+    switch (ctx.freedom[v]) {
+      case Freedom::Fixed:
+        EXPECT_TRUE(same) << v;
+        break;
+      case Freedom::Free:
+        break;
+      case Freedom::Facet:
+      case Freedom::Segment:
+        for (int k = 0; k < 3; ++k) {
+          // the facet's normal axis, or the two axes across the segment
+          const bool constant =
+              ctx.freedom[v] == Freedom::Facet ? ctx.axis[v][k] != 0 : ctx.axis[v][k] == 0;
+          EXPECT_TRUE(!constant || p[k] == q[k])
+              << v << " axis " << k << ": " << q[k] << " -> " << p[k];
+        }
+        (ctx.freedom[v] == Freedom::Facet ? facet_moved : segment_moved) += !same;
+        break;
+    }
+  }
+  EXPECT_GT(facet_moved, 0u);
+  EXPECT_GT(segment_moved, 0u);
+  EXPECT_GE(test::worst_angle(r.mesh), worst);
+  test::expect_no_new_problems(r, plc, before, "two boxes");
 }
 
 }  // namespace
