@@ -87,6 +87,7 @@ class Driver {
     stats_.bad_before = s.bad;
     stats_.tets_before = ctx_.mesh().num_live_tets();
     while (s.bad > 0 && stats_.passes < options_.max_passes && !out_of_time()) {
+      bad_bound_ = s.bad;
       const std::size_t accepted = run_pass();
       ++stats_.passes;
       const Summary after = summarize(ctx_.mesh(), target);
@@ -203,16 +204,18 @@ class Driver {
     return false;
   }
 
-  /// A vertex move (smooth_vertex or perturb_vertex), kept only if its star has no more tets
-  /// below the target (or below 5 or 10 degrees) than before (the move itself guarantees the star's
-  /// worst angle rose); otherwise the vertex goes back, which restores the mesh exactly (a move
-  /// changes no connectivity).
+  /// A vertex move (smooth_vertex or perturb_vertex). The move raises its star's worst angle
+  /// but may push other tets of the star below the target; it is kept only while the mesh's
+  /// count of tets below the target stays within the count before improvement (bad_bound_,
+  /// an upper bound of the current count), otherwise the vertex goes back, which restores the
+  /// mesh exactly (a move changes no connectivity). A local rule (no more bad tets in the
+  /// star) would refuse many moves that pay off later.
   bool move_vertex(VertexId v, bool (*move)(Context&, VertexId, std::vector<TetId>&)) {
     TetMesh& m = ctx_.mesh();
     const double target = options_.min_dihedral_degrees;
     vertex_star(m, v, star_);
-    LowAngleCounts bad_before, bad_after;
-    for (const TetId t : star_) bad_before.add(min_dihedral(m, t), target);
+    std::ptrdiff_t delta = 0;
+    for (const TetId t : star_) delta -= min_dihedral(m, t) < target;
     const std::array<double, 3> where = {m.coords[3 * std::size_t(v)],
                                          m.coords[3 * std::size_t(v) + 1],
                                          m.coords[3 * std::size_t(v) + 2]};
@@ -220,8 +223,12 @@ class Driver {
     if (!move(ctx_, v, changed_)) return false;
     ++moves_[v];
     for (std::size_t i = first; i < changed_.size(); ++i)
-      bad_after.add(min_dihedral(m, changed_[i]), target);
-    if (bad_after.no_more_than(bad_before)) return true;
+      delta += min_dihedral(m, changed_[i]) < target;
+    const auto bound = static_cast<std::ptrdiff_t>(bad_bound_) + delta;
+    if (bound <= static_cast<std::ptrdiff_t>(stats_.bad_before)) {
+      bad_bound_ = static_cast<std::size_t>(std::max<std::ptrdiff_t>(bound, 0));
+      return true;
+    }
     for (int k = 0; k < 3; ++k) m.coords[3 * std::size_t(v) + k] = where[k];
     changed_.resize(first);
     return false;
@@ -237,6 +244,9 @@ class Driver {
   std::vector<std::uint8_t> moves_;  ///< per vertex, this pass
   std::vector<TetId> changed_;
   std::vector<TetId> star_;
+  /// Upper bound of the tets below the target (exact at the start of a pass; topological
+  /// operations never raise the count, vertex moves add their star's change).
+  std::size_t bad_bound_ = 0;
 };
 
 /// Drop deleted slots (face markers follow their tets) and recount the regions.

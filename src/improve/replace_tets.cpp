@@ -43,12 +43,12 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
 
   // Quality first: the cheapest way to refuse.
   double old_min = 180;
-  LowAngleCounts old_bad, new_bad;
+  std::size_t old_bad = 0, new_bad = 0;
   for (const TetId t : old_tets) {
     if (!m.tet_region.empty() && m.tet_region[t] != region) return false;
     const double a = min_dihedral(m, t);
     old_min = std::min(old_min, a);
-    old_bad.add(a, target);
+    old_bad += a < target;
   }
   for (const auto& q : fresh) {
     if (geom::orient3d(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3])) !=
@@ -56,9 +56,9 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
       return false;
     const double a = min_dihedral(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3]));
     if (!(a > old_min)) return false;
-    new_bad.add(a, target);
+    new_bad += a < target;
   }
-  if (!new_bad.no_more_than(old_bad)) return false;
+  if (new_bad > old_bad) return false;
 
   // Faces: the old set's boundary (interior faces must not be surface faces), then the fresh.
   static thread_local std::vector<FaceEntry> faces;

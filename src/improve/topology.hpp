@@ -8,7 +8,6 @@
 /// vertices all lie on its boundary) by another triangulation of the same boundary.
 /// replace_tets does that once for all of them: it checks the conventions of
 /// improve_detail.hpp and re-links the new tets.
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <span>
@@ -18,22 +17,6 @@
 
 namespace delmesh::improve_detail {
 
-/// Counts of tets below the angles an accepted change may not raise: 5 and 10 degrees (the
-/// report's thresholds) when below the target, and the target itself (0 disables all).
-struct LowAngleCounts {
-  std::array<std::size_t, 3> n{};
-  void add(double angle, double target) {
-    const std::array<double, 3> limits = {std::min(5.0, target), std::min(10.0, target), target};
-    for (std::size_t i = 0; i < limits.size(); ++i) n[i] += angle < limits[i];
-  }
-  /// No count above `other`'s.
-  bool no_more_than(const LowAngleCounts& other) const {
-    for (std::size_t i = 0; i < n.size(); ++i)
-      if (n[i] > other.n[i]) return false;
-    return true;
-  }
-};
-
 /// Replace `old_tets` (distinct live tets) by tets with the vertex quadruples `fresh`.
 /// Refused (false, mesh untouched) unless: every old tet has the region of the first; no face
 /// between two old tets is a surface face; every fresh tet is positively oriented (exact
@@ -41,8 +24,7 @@ struct LowAngleCounts {
 /// the old ones; and the faces match, i.e. every face of a fresh tet is either shared with
 /// exactly one other fresh tet or is a boundary face of the old set, each boundary face used
 /// once. With `target` > 0, also refused when more fresh tets than old ones have a smallest
-/// dihedral angle below `target` degrees, or below 5 or 10 degrees (LowAngleCounts), so the
-/// driver's counts of bad tets never grow.
+/// dihedral angle below `target` degrees (so the driver's count of bad tets never grows).
 /// The boundary faces keep their neighbours and markers; the new tets get the old region;
 /// vertex hints of their vertices point at them; they are appended to `changed`.
 bool replace_tets(Context& ctx, std::span<const TetId> old_tets,

@@ -70,9 +70,10 @@ TEST(CliImprove, OnByDefaultAfterRefinement) {
                       "d['improvement']['min_dihedral_after'] >= "
                       "d['improvement']['min_dihedral_before']"),
             "True");
+  // The count below the target (15 degrees) never grows.
   EXPECT_EQ(json_eval(dir, r.out,
-                      "all(a <= b for a, b in zip(d['improvement']['below_5_10_15_after'], "
-                      "d['improvement']['below_5_10_15_before']))"),
+                      "d['improvement']['below_5_10_15_after'][2] <= "
+                      "d['improvement']['below_5_10_15_before'][2]"),
             "True");
   EXPECT_EQ(json_eval(dir, r.out, "d['improvement']['bad_after'] < d['improvement']['bad_before']"),
             "True");

@@ -15,7 +15,6 @@
 #include "delmesh/improve/improve.hpp"
 #include "delmesh/io/read_plc.hpp"
 #include "delmesh/mesh/check.hpp"
-#include "delmesh/mesh/quality.hpp"
 #include "delmesh/refine/refine.hpp"
 #include "delmesh/volume/check_mesh.hpp"
 
@@ -103,10 +102,7 @@ inline ImproveStats improve_and_check(const fs::path& p, double ratio,
   EXPECT_NEAR(s.min_dihedral_after, worst_after, 1e-9);
   EXPECT_EQ(s.bad_before, bad_before);
   EXPECT_EQ(s.bad_after, bad_after);
-  for (std::size_t i = 0; i < 3; ++i)
-    if (QualityReport::kLowAngleThresholds[i] <= options.min_dihedral_degrees) {
-      EXPECT_LE(s.below_after[i], s.below_before[i]) << QualityReport::kLowAngleThresholds[i];
-    }
+  EXPECT_LE(s.bad_after, s.bad_before);
   std::printf(
       "%-24s -q %.3g: %zu -> %zu tets, min dihedral %.2f -> %.2f, <10 deg %zu -> %zu, "
       "<%g deg %zu -> %zu; 2-3 %zu 3-2 %zu 4-4 %zu edge %zu multi-face %zu smooth %zu "

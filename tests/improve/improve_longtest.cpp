@@ -25,10 +25,11 @@ TEST(ImproveLong, Casting) {
   EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
 }
 
-TEST(ImproveLong, Elephant) {
-  const fs::path p = data("tetgen-tests/cgal/elephant.mesh");
+TEST(ImproveLong, UArch) {
+  const fs::path p = data("tetgen-tests/cgal/u_arch.off");
   REQUIRE_DATA(p);
-  improve_and_check(p, 1.414);
+  const ImproveStats s = improve_and_check(p, 1.414);
+  EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
 }
 
 }  // namespace

@@ -38,13 +38,6 @@ TEST(Improve, SmallInputs) {
   }
 }
 
-TEST(Improve, UArch) {
-  const fs::path p = data("tetgen-tests/cgal/u_arch.off");
-  REQUIRE_DATA(p);
-  const ImproveStats s = improve_and_check(p, 1.414);
-  EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
-}
-
 TEST(Improve, RejectsATargetOutOfRange) {
   MeshResult r;
   for (const double bad : {0.0, -1.0, 71.0, std::nan("")}) {
