@@ -143,6 +143,10 @@ void vertex_star(const TetMesh& mesh, VertexId v, std::vector<TetId>& out) {
   if (v >= mesh.vertex_tet.size()) return;
   const TetId start = mesh.vertex_tet[v];
   if (start == kNone || start >= mesh.num_tet_slots() || mesh.is_deleted(start)) return;
+  // A stale hint (a caller's bug) gives an empty star rather than the star of another vertex.
+  bool holds = false;
+  for (int i = 0; i < 4; ++i) holds |= mesh.vertex(start, i) == v;
+  if (!holds) return;
   // Depth-first over the faces holding v; `out` doubles as the visited list (stars are small,
   // so a linear membership test beats any set).
   out.push_back(start);

@@ -163,6 +163,24 @@ TEST(ImproveContext, VertexStarMatchesBruteForce) {
   }
 }
 
+TEST(ImproveContext, VertexStarOfAStaleHintIsEmpty) {
+  Plc plc;
+  MeshResult r = refined_unit_cube(plc);
+  TetMesh& m = r.mesh;
+  // a tet not holding vertex 0
+  TetId other = 0;
+  while (m.vertex(other, 0) == 0 || m.vertex(other, 1) == 0 || m.vertex(other, 2) == 0 ||
+         m.vertex(other, 3) == 0)
+    ++other;
+  m.vertex_tet[0] = other;
+  std::vector<TetId> star{1, 2, 3};
+  improve_detail::vertex_star(m, 0, star);
+  EXPECT_TRUE(star.empty());
+  m.vertex_tet[0] = kNone;
+  improve_detail::vertex_star(m, 0, star);
+  EXPECT_TRUE(star.empty());
+}
+
 TEST(ImproveContext, MinDihedralMatchesTetQuality) {
   Plc plc;
   MeshResult r = refined_unit_cube(plc);
