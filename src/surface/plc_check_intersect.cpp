@@ -224,19 +224,20 @@ class AabbTree {
   const std::vector<std::uint32_t>& order() const { return order_; }
   const Box& sorted_box(std::size_t k) const { return sorted_[k]; }
 
-  /// Calls visit(j) for every triangle j whose box overlaps `q`.
+  /// Calls visit(j) for every triangle j > `after` whose box overlaps `q` (subtrees holding
+  /// only triangles up to `after` are skipped).
   template <class F>
-  void query(const Box& q, F&& visit) const {
+  void query(const Box& q, std::uint32_t after, F&& visit) const {
     if (nodes_.empty()) return;
     std::uint32_t stack[128];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
       const Node& n = nodes_[stack[--top]];
-      if (!overlap(n.box, q)) continue;
+      if (n.max_id <= after || !overlap(n.box, q)) continue;
       if (n.count > 0) {
         for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
-          if (overlap(sorted_[i], q)) visit(order_[i]);
+          if (order_[i] > after && overlap(sorted_[i], q)) visit(order_[i]);
       } else {
         stack[top++] = n.first;
         stack[top++] = n.first + 1;
@@ -249,6 +250,7 @@ class AabbTree {
     Box box;
     std::uint32_t first = 0;  ///< leaf: first position in order_; inner: left child (right = +1)
     std::uint32_t count = 0;  ///< leaf: number of triangles; inner: 0
+    std::uint32_t max_id = 0;  ///< the largest triangle index below the node
   };
 
   void build(std::uint32_t id, std::uint32_t begin, std::uint32_t end) {
@@ -265,6 +267,7 @@ class AabbTree {
       }
     }
     nodes_[id].box = box;
+    nodes_[id].max_id = *std::max_element(order_.begin() + begin, order_.begin() + end);
     if (end - begin <= kLeaf) {
       nodes_[id].first = begin;
       nodes_[id].count = end - begin;
@@ -319,8 +322,8 @@ std::size_t find_intersecting_triangles(
   std::size_t tested = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = tree.order()[k];
-    tree.query(tree.sorted_box(k), [&](std::uint32_t j) {
-      if (j <= i || group[i] == group[j]) return;
+    tree.query(tree.sorted_box(k), i, [&](std::uint32_t j) {
+      if (group[i] == group[j]) return;
       ++tested;
       if (triangles_intersect_improperly(points, &triangles[3 * std::size_t(i)],
                                          &triangles[3 * std::size_t(j)]))
