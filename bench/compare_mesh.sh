@@ -8,12 +8,14 @@
 #   transistor of `delmesh demo`, exported with `delmesh demo --poly`.
 # Environment: DELMESH=path/to/delmesh (default build/delmesh), TETGEN (default tetgen),
 #              DATA (default ../shared/data), TIMEOUT seconds per run (default 300),
-#              WORKDIR (default a fresh temporary directory, removed at the end).
+#              WORKDIR (default a fresh temporary directory, removed at the end),
+#              RUNS (default 1): runs per tool and input, interleaved; the median is printed.
 #
 # Each input is copied into the work directory (tetgen writes its results next to its input).
 # delmesh runs with --json --quiet and writes nothing; tetgen runs with -pNEF (no output files) and
 # its "Mesh tetrahedra" line gives the count. Times are wall seconds of the whole process
-# (reading included), measured around each run. The tet counts differ by design: delmesh's
+# (reading included), measured around each run; with RUNS > 1 the three tools take turns, so a
+# change of load on a shared machine hits them alike. The tet counts differ by design: delmesh's
 # mesh is conforming Delaunay (Steiner points on the surface until every surface triangle is a
 # Delaunay face), TetGen's is constrained Delaunay (no Steiner points unless needed).
 set -euo pipefail
@@ -24,6 +26,7 @@ delmesh=${DELMESH:-build/delmesh}
 tetgen=${TETGEN:-tetgen}
 data=${DATA:-../shared/data}
 limit=${TIMEOUT:-300}
+runs=${RUNS:-1}
 
 [ -x "$delmesh" ] || { echo "compare_mesh: $delmesh not found (build first, or set DELMESH)" >&2; exit 1; }
 command -v "$tetgen" >/dev/null || { echo "compare_mesh: tetgen not found (apt-get install tetgen)" >&2; exit 1; }
@@ -35,6 +38,9 @@ if [ ${#inputs[@]} -eq 0 ]; then
   bench_default_inputs compare_mesh tetgen-tests/testingdrafts/stanfordbunny.smesh tetgen-tests/meshlab/casting.off \
     tetgen-tests/cgal/u_arch.off tetgen-tests/tetgen/example.poly
 fi
+
+# median of the numbers on standard input ("-" when there is none)
+median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "-"; else if (NR % 2) print v[(NR + 1) / 2]; else printf "%.3f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (a ~ /^[0-9.]+$/ && b ~ /^[0-9.]+$/ && b > 0) printf "%.2f", a / b; else print "-" }'; }
 
@@ -65,15 +71,22 @@ for src in "${inputs[@]}"; do
   copy=$work/$name
   [ "$src" -ef "$copy" ] || cp "$src" "$copy"
   echo "meshing $name..." >&2
-  read -r i_tets i_s < <(run_delmesh "$copy" insert)
-  read -r f_tets f_s < <(run_delmesh "$copy" front)
-  read -r t_tets t_s < <(run_tetgen "$name")
+  i_all=() f_all=() t_all=()
+  for ((r = 0; r < runs; ++r)); do
+    read -r i_tets s < <(run_delmesh "$copy" insert) && i_all+=("$s")
+    read -r f_tets s < <(run_delmesh "$copy" front) && f_all+=("$s")
+    read -r t_tets s < <(run_tetgen "$name") && t_all+=("$s")
+  done
+  i_s=$(printf '%s\n' "${i_all[@]}" | { grep -v '^-$' || true; } | median)
+  f_s=$(printf '%s\n' "${f_all[@]}" | { grep -v '^-$' || true; } | median)
+  t_s=$(printf '%s\n' "${t_all[@]}" | { grep -v '^-$' || true; } | median)
   rows+=("$(printf '%-22s %10s %8s %10s %8s %10s %8s %9s %9s' "$name" "$i_tets" "$i_s" "$f_tets" \
     "$f_s" "$t_tets" "$t_s" "$(ratio "$i_s" "$t_s")" "$(ratio "$f_s" "$t_s")")")
 done
 
 echo
-echo "delmesh mesh vs tetgen -p ($(nproc) cores, $(uname -m)); seconds are wall time per run"
+echo "delmesh mesh vs tetgen -p ($(nproc) cores, $(uname -m), load $(cut -d' ' -f1-3 /proc/loadavg));" \
+  "seconds are wall time per run, median of $runs"
 printf '%-22s %19s %19s %19s %19s\n' "" "delmesh insert" "delmesh front" "tetgen -p" "ratio to tetgen"
 printf '%-22s %10s %8s %10s %8s %10s %8s %9s %9s\n' "input" "tets" "s" "tets" "s" "tets" "s" "insert" "front"
 for r in "${rows[@]}"; do echo "$r"; done
