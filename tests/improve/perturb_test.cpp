@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,32 @@ TEST(Perturb, RaisesTheWorstAngleOfADisplacedCentre) {
   EXPECT_GT(accepted, 3);
   EXPECT_GT(worst, start + 5);
   EXPECT_LE(worst, test::kOctahedronBest + 1e-9);
+}
+
+TEST(Perturb, RandomStarsNeverGetWorse) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  int moved = 0;
+  for (int i = 0; i < 100; ++i) {
+    const double shift[3] = {u(rng), u(rng), u(rng)};
+    if (std::abs(shift[0]) + std::abs(shift[1]) + std::abs(shift[2]) >= 0.99) continue;
+    MeshResult r = test::octahedron_star(shift);
+    improve_detail::Context ctx = improve_detail::make_context(r, unsigned(i));
+    const double before = test::worst_angle(r.mesh);
+    const std::vector<double> coords = r.mesh.coords;
+    std::vector<TetId> changed;
+    const bool ok = improve_detail::perturb_vertex(ctx, 6, changed);
+    moved += ok;
+    if (ok) {
+      EXPECT_GT(test::worst_angle(r.mesh), before);
+      EXPECT_EQ(changed.size(), 8u);
+    } else {
+      EXPECT_EQ(r.mesh.coords, coords);
+      EXPECT_TRUE(changed.empty());
+    }
+    expect_valid(r.mesh);
+  }
+  EXPECT_GT(moved, 30);
 }
 
 TEST(Perturb, ReproducibleForOneSeed) {
