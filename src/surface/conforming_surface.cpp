@@ -182,6 +182,10 @@ class Conformer {
 
   // scratch
   std::vector<u32> stamp_, local_;
+  std::vector<u32> tri_g_, tri_segs_, tri_stack_, tri_renum_;  // triangulate()
+  std::vector<double> tri_xy_;
+  std::vector<char> tri_keep_;
+  std::vector<signed char> tri_state_;
   u32 stamp_now_ = 0;
 
   // local pass structures
@@ -647,7 +651,9 @@ void Conformer::triangulate(u32 pid) {
   Patch& p = patches_[pid];
   p.memo.clear();
   ++stamp_now_;
-  std::vector<u32> g;
+  // Scratch buffers are members: most patches are tiny and re-triangulated often.
+  std::vector<u32>& g = tri_g_;
+  g.clear();
   auto add = [&](u32 v) {
     if (stamp_[v] != stamp_now_) {
       stamp_[v] = stamp_now_;
@@ -664,7 +670,8 @@ void Conformer::triangulate(u32 pid) {
   // index order as the kernel's SoS (most of the time with the same result: fewer flips).
   std::sort(g.begin(), g.end());
   for (std::size_t i = 0; i < g.size(); ++i) local_[g[i]] = u32(i);
-  std::vector<double> xy(2 * g.size());
+  std::vector<double>& xy = tri_xy_;
+  xy.resize(2 * g.size());
   for (std::size_t i = 0; i < g.size(); ++i) xy_of(p, g[i], &xy[2 * i]);
   if (g.size() == 3 && p.segs.size() == 3 && !p.holes_mode &&
       std::all_of(p.segs.begin(), p.segs.end(), [](u32 s) { return (s & kToggleBit) != 0; })) {
@@ -687,7 +694,8 @@ void Conformer::triangulate(u32 pid) {
       return;
     }
   }
-  std::vector<u32> segs(2 * p.segs.size());
+  std::vector<u32>& segs = tri_segs_;
+  segs.resize(2 * p.segs.size());
   for (std::size_t i = 0; i < p.segs.size(); ++i) {
     const Subseg& s = subs_[p.segs[i] & ~kToggleBit];
     segs[2 * i] = local_[s.u];
@@ -719,10 +727,13 @@ void Conformer::triangulate(u32 pid) {
   if (cdt.collinear || nt == 0) throw ConformingError(where() + ": nothing to triangulate");
   auto seg_id = [&](u32 s) { return s == kNo ? kNo : (p.segs[s] & ~kToggleBit); };
   auto toggles = [&](u32 s) { return s != kNo && (p.segs[s] & kToggleBit) != 0; };
-  std::vector<char> keep(nt, 1);
+  std::vector<char>& keep = tri_keep_;
+  keep.assign(nt, 1);
   if (!p.holes_mode) {
-    std::vector<signed char> state(nt, -1);
-    std::vector<u32> stack;
+    std::vector<signed char>& state = tri_state_;
+    state.assign(nt, -1);
+    std::vector<u32>& stack = tri_stack_;
+    stack.clear();
     for (std::size_t t = 0; t < nt; ++t) {
       for (int e = 0; e < 3 && state[t] < 0; ++e) {
         if (cdt.adjacency[3 * t + e] != kNo) continue;
@@ -743,7 +754,8 @@ void Conformer::triangulate(u32 pid) {
     }
     for (std::size_t t = 0; t < nt; ++t) keep[t] = state[t] == 1;
   }
-  std::vector<u32> renum(nt, kNo);
+  std::vector<u32>& renum = tri_renum_;
+  renum.assign(nt, kNo);
   u32 kept = 0;
   for (std::size_t t = 0; t < nt; ++t) {
     if (keep[t]) renum[t] = kept++;
