@@ -322,7 +322,7 @@ class Refiner {
   bool split_segment(std::uint64_t s, double floor, int depth, std::string* why);
 
   void push_tet(TetId t);
-  void push_encroachments_of_new_tets();
+  void push_new_tets();
   /// Regions again over the tets made while the surface was incomplete (flood fill bounded by
   /// surface faces; labels from the clean tets around and the sides of surface triangles).
   void relabel();
@@ -1479,32 +1479,13 @@ void Refiner::push_tet(TetId t) {
   }
 }
 
-/// Queue the new tets that are bad, and the subsegments and subfacets of the new domain tets
-/// that a vertex of those tets encroaches.
-void Refiner::push_encroachments_of_new_tets() {
-  for (TetId t : new_tets_) {
-    if (is_outside(t)) continue;
-    push_tet(t);
-    for (int e = 0; e < 6; ++e) {
-      const auto& ed = geom::kTetEdges[e];
-      const std::uint64_t k = edge_key(m_.vertex(t, ed[0]), m_.vertex(t, ed[1]));
-      if (!seg_index_.count(k)) continue;
-      for (int i = 0; i < 4; ++i) {
-        if (i == ed[0] || i == ed[1]) continue;
-        if (seg_encroached_by(k, pt(m_.vertex(t, i)))) {
-          seg_queue_.push_back({k, m_.vertex(t, i), 0});
-          break;
-        }
-      }
-    }
-    for (int f = 0; f < 4; ++f) {
-      const FaceId fid = 4 * t + static_cast<FaceId>(f);
-      if (!is_surface(fid)) continue;
-      const std::uint32_t ti = face_triangle(fid);
-      if (ti == kNone) continue;
-      if (tri_encroached_by(ti, pt(m_.vertex(t, f)))) tri_queue_.push_back({ti, 0});
-    }
-  }
+/// Queue the new tets that are bad (or slivers). Subsegments and subfacets are not split
+/// because some vertex lies in their diametral sphere: only a candidate point that would
+/// encroach one (or a cavity that lost one) leads to its split, as in TetGen. The surface
+/// stays a subset of the tetrahedralization by recovery, not by keeping every subfacet's
+/// sphere empty, which on curved surfaces of feature edges multiplies the points many times.
+void Refiner::push_new_tets() {
+  for (TetId t : new_tets_) push_tet(t);
 }
 
 void Refiner::relabel() {
@@ -1571,6 +1552,9 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   const bool lost = seg_missing_[si] != 0;
   const VertexId a = key_lo(s), b = key_hi(s);
   const double len = geom::distance(pt(a), pt(b));
+  // The floor of the subsegment's own ends: a split asked for by a tet (whose vertices may have
+  // a much larger spacing, e.g. across a thin layer) is held to the local scale.
+  floor = std::min(floor, point_floor({a, b}, 0));
   // Concentric shells (Ruppert 1995, Shewchuk 1998): next to an input vertex where features
   // meet at a small angle, split at a power of two from it, so that splits on the segments
   // around it meet at the same radii instead of cascading.
@@ -1663,7 +1647,7 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   next_size_ = size_at(m.data(), {a, b});
   commit(m.data(), Kind::Segment, cav, removed, s,
          point_floor({a, b}, region) / kFloorFraction);
-  push_encroachments_of_new_tets();
+  push_new_tets();
   return true;
 }
 
@@ -1672,6 +1656,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   const bool lost = tri_missing_[ti] != 0;
   const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
   const VertexId a = v[0], b = v[1], c = v[2];
+  floor = std::min(floor, point_floor({a, b, c}, 0));  // as for subsegments
   Vec3 cc = geom::triangle_circumcenter(pt(a), pt(b), pt(c));
   const double rad = geom::triangle_circumradius(pt(a), pt(b), pt(c));
   auto give_up = [&](const std::string& reason) {
@@ -1760,7 +1745,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   next_size_ = size_at(cc.data(), {a, b, c});
   commit(cc.data(), Kind::Facet, cav, removed, ~std::uint64_t{0},
          point_floor({a, b, c}, region) / kFloorFraction);
-  push_encroachments_of_new_tets();
+  push_new_tets();
   return true;
 }
 
@@ -1786,7 +1771,7 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
     commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
            point_floor({a, b, c, d}, m_.tet_region[t]) / kFloorFraction);
     ++st_.sliver_points;
-    push_encroachments_of_new_tets();
+    push_new_tets();
     return true;
   }
   if (loc == kNone) {
@@ -1831,7 +1816,7 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
   next_size_ = size_at(s.center.data(), {a, b, c, d});
   commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
          point_floor({a, b, c, d}, region) / kFloorFraction);
-  push_encroachments_of_new_tets();
+  push_new_tets();
   return true;
 }
 
@@ -1908,7 +1893,7 @@ bool Refiner::run() {
   new_tets_.clear();
   for (TetId t = 0; t < m_.num_tet_slots(); ++t)
     if (!m_.is_deleted(t)) new_tets_.push_back(t);
-  push_encroachments_of_new_tets();
+  push_new_tets();
   new_tets_.clear();
 
   std::unordered_map<std::uint32_t, int> attempts;  // splits tried per lost subfacet
