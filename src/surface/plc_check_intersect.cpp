@@ -248,8 +248,8 @@ class AabbTree {
  private:
   struct Node {
     Box box;
-    std::uint32_t first = 0;  ///< leaf: first position in order_; inner: left child (right = +1)
-    std::uint32_t count = 0;  ///< leaf: number of triangles; inner: 0
+    std::uint32_t first = 0;   ///< leaf: first position in order_; inner: left child (right = +1)
+    std::uint32_t count = 0;   ///< leaf: number of triangles; inner: 0
     std::uint32_t max_id = 0;  ///< the largest triangle index below the node
   };
 
