@@ -271,7 +271,7 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run, const R
   for (const std::string& w : r.warnings) table.row("warning", w);
   for (const std::string& f : run.written) table.row("wrote", f);
   if (!run.delaunay)
-    table.row("Delaunay", "no: improvement changed the mesh (--delaunay keeps it)");
+    table.row("Delaunay", "no: improvement changed the mesh (mesh --delaunay keeps it)");
   if (run.checked) table.row("valid", run.problems.empty() ? "yes" : "NO");
 }
 
