@@ -327,6 +327,10 @@ class Refiner {
   /// surface faces; labels from the clean tets around and the sides of surface triangles).
   void relabel();
   std::string angle_note(const double* p) const;
+  /// The result's invariant, checked before the outside goes (crossing mode): two tets of
+  /// different regions (the outside and ghosts included) meet only across surface faces, and
+  /// no surface triangle is lost. False records the reason (refinement then starts over).
+  bool regions_bounded_by_surface();
   void finish();
 
   MeshResult& r_;
@@ -1142,6 +1146,9 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
       const VertexId v = m_.vertex(t, i);
       if (v != kGhost) nearest = std::min(nearest, geom::distance(pt(v), p));
       if (!std::binary_search(bverts.begin(), bverts.end(), v)) {
+        // In the crossing mode the cavity is exact, so this is a point on a vertex (e.g. the
+        // shared centre of two cocircular subfacets, one already split): try another point.
+        cav.not_located = may_cross;
         cav.failure = "the cavity would swallow a vertex";
         return;
       }
@@ -1999,9 +2006,33 @@ bool Refiner::run() {
     }
   }
   if (failed_) return false;
+  if (crossing_ && !regions_bounded_by_surface()) return false;
   if (opt_.progress) opt_.progress(inserted_, tets_.size());
   finish();
   st_.seconds = seconds_since(t0);
+  return true;
+}
+
+bool Refiner::regions_bounded_by_surface() {
+  if (pending_missing_ != 0) {
+    fail("a subfacet is still lost at the end");
+    return false;
+  }
+  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
+    if (m_.is_deleted(t) || is_outside(t)) continue;
+    for (int f = 0; f < 4; ++f) {
+      const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      const FaceId adj = m_.adjacent(t, f);
+      const std::int32_t other = adj == kNone ? kOutsideRegion : m_.tet_region[adj >> 2];
+      if (other != m_.tet_region[t] && !is_surface(fid)) {
+        const Key3 k = face_key(fid);
+        fail("regions " + std::to_string(m_.tet_region[t]) + " and " + std::to_string(other) +
+             " meet across face (" + std::to_string(k[0]) + "," + std::to_string(k[1]) + "," +
+             std::to_string(k[2]) + "), which is no surface triangle");
+        return false;
+      }
+    }
+  }
   return true;
 }
 
