@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -283,6 +285,44 @@ TEST(MeshCommand, Refinement) {
   EXPECT_EQ(json_value(dir, v.out, "d['valid'] and d['tets'] >= 200"), "True");
 }
 
+// --size: a TetGen .mtr of one target edge length per input point; --sliver-angle.
+TEST(MeshCommand, SizeFileAndSliverAngle) {
+  TempDir dir;
+  REQUIRE_VOLUME(dir);
+  const std::string poly = dir.write("cubes.poly", two_cubes_poly());
+  std::string mtr = "12 1\n";
+  for (int i = 0; i < 12; ++i) mtr += "0.3\n";
+  const std::string sizes = dir.write("cubes.mtr", mtr);
+  Outcome r = delmesh(dir, {"mesh", poly, "--size", sizes, "--delaunay", "--sliver-angle", "5",
+                            "-o", "m.vtu", "--json", "--quiet", "--check"});
+  if (r.err.find("refine layer is not part of this build") != std::string::npos) return;
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(json_value(dir, r.out, "d['valid'] and d['refine']['remaining_bad'] == 0"), "True");
+  const delmesh::TetMesh m = delmesh::io::read_mesh(dir.file("m.vtu"));
+  double longest = 0;
+  for (delmesh::TetId t = 0; t < m.num_tet_slots(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j) {
+        const double* a = m.point(m.vertex(t, i));
+        const double* b = m.point(m.vertex(t, j));
+        longest = std::max(longest, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
+                                              (a[1] - b[1]) * (a[1] - b[1]) +
+                                              (a[2] - b[2]) * (a[2] - b[2])));
+      }
+  EXPECT_LE(longest, 0.3 * (1 + 1e-12));
+  EXPECT_GT(m.num_tet_slots(), 200u);
+
+  const std::string short_file = dir.write("short.mtr", "3 1\n0.3\n0.3\n0.3\n");
+  Outcome wrong = delmesh(dir, {"mesh", poly, "--size", short_file, "--quiet"});
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.err.find("--size gives 3 sizes for 12 input points"), std::string::npos)
+      << wrong.err;
+  const std::string bad = dir.write("bad.mtr", "2 1\n0.3\nx\n");
+  Outcome malformed = delmesh(dir, {"mesh", poly, "--size", bad, "--quiet"});
+  EXPECT_NE(malformed.code, 0);
+  EXPECT_NE(malformed.err.find("bad.mtr:3:"), std::string::npos) << malformed.err;
+}
+
 TEST(MeshCommand, ExtraPoints) {
   TempDir dir;
   REQUIRE_VOLUME(dir);
@@ -453,6 +493,17 @@ TEST(Demo, JsonAndFrontFill) {
             "[1, 2, 3, 4, 10, 11, 12, 13, 20, 21, 22, 23]");
   EXPECT_EQ(json_value(dir, insert.out, "abs(d['regions'][3]['volume'] - 0.02) < 1e-12"), "True");
   EXPECT_EQ(json_value(dir, front.out, "d['tets']"), json_value(dir, insert.out, "d['tets']"));
+  // The demo refines (q1.414) and improves by default; --radius-edge 0 gives the raw mesh.
+  if (json_value(dir, insert.out, "'refine' in d") == "True") {
+    EXPECT_EQ(json_value(dir, insert.out, "d['refine']['remaining_bad']"), "0");
+    EXPECT_EQ(json_value(dir, insert.out, "d['tets'] > 1000"), "True");
+    Outcome raw = delmesh(dir, {"demo", "--quiet", "--json", "-o", "", "--radius-edge", "0"});
+    ASSERT_EQ(raw.code, 0) << raw.err;
+    EXPECT_EQ(json_value(dir, raw.out, "d['tets'] < 200 and 'refine' not in d"), "True");
+  }
+  if (json_value(dir, insert.out, "'improvement' in d") == "True") {
+    EXPECT_EQ(json_value(dir, insert.out, "d['quality']['min_dihedral'] >= 10"), "True");
+  }
 }
 
 }  // namespace

@@ -35,6 +35,8 @@ struct MeshCommand {
   bool delaunay = false;                  ///< keep the Delaunay property: no improvement
   double min_dihedral = 15;               ///< improvement target, degrees (--min-dihedral)
   double improve_time = -1;               ///< improvement budget, seconds; negative: none
+  std::string size_file;                  ///< TetGen .mtr: target edge length per input point
+  double sliver_angle = 0;                ///< RefineOptions::sliver_dihedral_degrees
 };
 int run_mesh(const MeshCommand& command);
 
@@ -45,8 +47,9 @@ struct DemoCommand {
   bool check = true;
   bool quiet = false;
   std::string poly;        ///< also write the transistor's PLC as a TetGen .poly file here
-  double radius_edge = 0;  ///< refinement bound; 0: no refinement
-  double max_volume = -1;  ///< refinement volume bound; negative: none
+  double radius_edge = 1.414;  ///< refinement bound (TetGen's -q1.414); 0: no refinement
+  double max_volume = -1;      ///< refinement volume bound; negative: none
+  bool improve = true;         ///< improvement after refinement (--no-improve / --delaunay)
 };
 int run_demo(const DemoCommand& command);
 

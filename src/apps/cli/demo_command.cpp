@@ -74,7 +74,10 @@ int run_demo(const DemoCommand& command) {
 
   MeshOptions options;
   options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;
-  const RefineRequest refinement{command.radius_edge, command.max_volume};
+  RefineRequest refinement;
+  refinement.radius_edge = command.radius_edge;
+  refinement.max_volume = command.max_volume;
+  refinement.improve = command.improve;
   run_pipeline(plc, options, refinement, command.check, "demo", {}, log, run);
 
   if (!command.output_dir.empty()) {

@@ -155,6 +155,15 @@ int main(int argc, char** argv) {
                      "follows refinement");
   mesh_cmd->add_flag("--delaunay", mesh.delaunay,
                      "keep the Delaunay property: refine, but do not improve");
+  mesh_cmd->add_option("--size", mesh.size_file,
+                       "target edge lengths, one per input point (TetGen .mtr: '<count> 1', "
+                       "then one size per line; 0 = none there); refines until every tet's "
+                       "longest edge is at most the mean target of its vertices");
+  mesh_cmd
+      ->add_option("--sliver-angle", mesh.sliver_angle,
+                   "sliver-aware refinement: also split tets whose smallest dihedral angle is "
+                   "below DEG where their circumcentre goes in as it is (default 0: off)")
+      ->check(CLI::Range(0.0, 70.5));
   mesh_cmd->add_flag("--no-check-input", mesh_no_check_input,
                      "skip the facet intersection test of the input check (faster; an input "
                      "whose facets cross then fails later, in the surface stage)");
@@ -174,8 +183,13 @@ int main(int argc, char** argv) {
   demo_cmd->add_flag("--quiet", demo.quiet, "no progress lines on standard error");
   demo_cmd
       ->add_option("--radius-edge", demo.radius_edge,
-                   "refine until every tet's radius-edge ratio is at most R (default: none)")
+                   "refine until every tet's radius-edge ratio is at most R (default 1.414; "
+                   "0: the unrefined conforming mesh)")
       ->check(CLI::NonNegativeNumber);
+  bool demo_no_improve = false, demo_delaunay = false;
+  demo_cmd->add_flag("--no-improve", demo_no_improve, "skip the improvement after refinement");
+  demo_cmd->add_flag("--delaunay", demo_delaunay,
+                     "keep the Delaunay property: refine, but do not improve");
   demo_cmd->add_option("--max-volume", demo.max_volume, "refine until no tet is larger than V");
   demo_cmd->add_option(
       "--poly", demo.poly,
@@ -220,6 +234,7 @@ int main(int argc, char** argv) {
     }
     if (*demo_cmd) {
       demo.check = !demo_no_check;
+      demo.improve = !demo_no_improve && !demo_delaunay;
       return run_demo(demo);
     }
     if (*quality_cmd) return run_quality(quality);

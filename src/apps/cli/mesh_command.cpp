@@ -13,6 +13,7 @@
 #include "apps/cli/commands.hpp"
 #include "apps/cli/mesh_report.hpp"
 #include "delmesh/io/read_plc.hpp"
+#include "delmesh/io/read_sizes.hpp"
 
 namespace delmesh::cli {
 
@@ -78,10 +79,14 @@ int run_mesh(const MeshCommand& command) {
   options.max_steiner_points = command.max_steiner;
   options.plc_check.check_intersections = command.check_input_intersections;
   const std::string source = join(command.inputs, " + ");
-  RefineRequest refinement{command.radius_edge, command.max_volume};
+  RefineRequest refinement;
+  refinement.radius_edge = command.radius_edge;
+  refinement.max_volume = command.max_volume;
   refinement.improve = command.improve && !command.delaunay;
   refinement.min_dihedral = command.min_dihedral;
   refinement.improve_time = command.improve_time;
+  refinement.sliver_angle = command.sliver_angle;
+  if (!command.size_file.empty()) refinement.input_sizes = io::read_sizes(command.size_file);
   run_pipeline(plc, options, refinement, command.check, source, ranges, log, run);
 
   if (!command.outputs.empty()) {

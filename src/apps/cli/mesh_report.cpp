@@ -117,6 +117,19 @@ void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineReques
     RefineOptions ro;
     ro.radius_edge_bound = refine_request.radius_edge;
     ro.max_volume = refine_request.max_volume;
+    ro.sliver_dihedral_degrees = refine_request.sliver_angle;
+    if (!refine_request.input_sizes.empty()) {
+      const std::vector<VertexId>& iv = run.result.input_vertex;
+      if (refine_request.input_sizes.size() != iv.size())
+        throw Failure{kExitBadInput, source + ": --size gives " +
+                                         std::to_string(refine_request.input_sizes.size()) +
+                                         " sizes for " + std::to_string(iv.size()) +
+                                         " input points"};
+      ro.vertex_size.assign(run.result.mesh.num_vertices(), 0);
+      for (std::size_t i = 0; i < iv.size(); ++i)
+        if (iv[i] != kNone && iv[i] < ro.vertex_size.size())
+          ro.vertex_size[iv[i]] = refine_request.input_sizes[i];
+    }
     Stopwatch refine_watch;
     try {
       run.refine_stats = refine(run.result, ro);

@@ -65,7 +65,11 @@ struct RefineRequest {
   bool improve = true;       ///< run improve() after refine() (when the improve layer is built)
   double min_dihedral = 15;  ///< ImproveOptions::min_dihedral_degrees
   double improve_time = -1;  ///< ImproveOptions::time_budget_seconds
-  bool any() const { return radius_edge > 0 || max_volume > 0; }
+  /// Target edge length per input point (--size; empty: none), given to refine() through the
+  /// mesh's input_vertex map.
+  std::vector<double> input_sizes;
+  double sliver_angle = 0;  ///< RefineOptions::sliver_dihedral_degrees
+  bool any() const { return radius_edge > 0 || max_volume > 0 || !input_sizes.empty(); }
 };
 
 /// mesh(plc, options), then (when `refine.any()`) refine() and (when `refine.improve`)
