@@ -6,12 +6,16 @@
 /// 1998/2002, Si 2015). The mesh stays Delaunay and boundary conforming; regions and facet
 /// markers are kept.
 ///
-/// A tet is bad when its radius-edge ratio exceeds `radius_edge_bound`, or its volume exceeds
-/// the maximum volume (global, or its region's), in a priority queue worst first. Insertion:
-/// the tet that contains the circumcentre (the bad tet or, as Fleischmann & Selberherr say, a
-/// neighbour of it) starts the Bowyer–Watson cavity, which never crosses a surface face; the
-/// hole is retriangulated as the star of the new point. Small input angles are protected so
-/// refinement terminates on every input; tets left bad are counted and reported.
+/// A tet is bad when its radius-edge ratio exceeds `radius_edge_bound`, its volume exceeds
+/// the maximum volume (global, or its region's), or its longest edge the target size, in a
+/// priority queue worst first. Insertion: the tet that contains the circumcentre (the bad tet
+/// or, as Fleischmann & Selberherr say, a neighbour of it) starts the Bowyer–Watson cavity,
+/// which for a circumcentre never crosses a surface face; the hole is retriangulated as the
+/// star of the new point. Refinement works on the Delaunay tetrahedralization of all vertices
+/// (outside tets kept until the end); a point inserted on a facet or subsegment may remove
+/// faces of other facets, which are then split until they are faces again (docs/refine.md).
+/// Small input angles are protected so refinement terminates on every input; tets left bad are
+/// counted and reported.
 
 #include <array>
 #include <cstddef>
