@@ -14,7 +14,8 @@
 #              temporary directory, removed at the end), SVGDIR (when set, `delmesh quality
 #              --svg` draws each output's histograms into SVGDIR/INPUT.TOOL.svg).
 #
-# Runs: delmesh mesh IN --radius-edge R -o IN.delmesh.vtu; tetgen -pqR -Q on a copy of IN in the
+# Runs: delmesh mesh IN --radius-edge R -o IN.delmesh.vtu; tetgen -pqR -Q (-pqRaA for a .poly,
+# so the region list's volume bounds apply to both) on a copy of IN in the
 # work directory (its IN.1.node/.1.ele are read back); gmsh -3 -algo hxt on a .geo that merges
 # an STL of the input's boundary (Merge, Surface Loop, Volume), which gmsh meshes keeping the
 # boundary triangles as they are; the .msh 2.2 output is rewritten as .node/.ele for delmesh.
@@ -197,7 +198,11 @@ for src in "${inputs[@]}"; do
   row "$name" delmesh "$tets" "$s" "$dmin" "$p1" "$b10" "$re"
 
   echo "$name: tetgen..." >&2
-  s=$(cd "$work" && timed "$tetgen" -pq"$ratio" -Q "$name")
+  # A .poly's region list may carry volume bounds, which delmesh applies by default: TetGen
+  # applies them with -a (no number) and the region attributes with -A.
+  switches=-pq"$ratio"
+  [[ $name == *.poly ]] && switches+=aA
+  s=$(cd "$work" && timed "$tetgen" "$switches" -Q "$name")
   out=$work/$stem.1.ele
   if [[ $s =~ ^[0-9] ]]; then read -r tets dmin p1 b10 re < <(measure "$out" "$stem.tetgen"); else tets=- dmin=- p1=- b10=- re=-; fi
   row "$name" tetgen "$tets" "$s" "$dmin" "$p1" "$b10" "$re"
