@@ -314,3 +314,29 @@ TEST(Refine, SizeTargets) {
 
 }  // namespace
 }  // namespace delmesh
+
+namespace delmesh {
+namespace {
+
+// Inputs that once came out of refinement non-conforming (a region meeting the outside across
+// a face that was no surface triangle): every run must pass the checker, whether the crossing
+// run succeeds or starts over conservatively.
+TEST(Refine, RegressionInputsStayConforming) {
+  const std::string root = DELMESH_SHARED_DATA;
+  for (const char* rel : {"thingi10k-small/clean/53427.stl", "multi-region-gmsh/multi_solid.stl",
+                          "tetgen-tests/cgal/step.off"}) {
+    const std::string path = root + "/" + rel;
+    if (!std::filesystem::exists(path)) continue;
+    const Plc plc = io::read_plc(path);
+    for (double q : {2.0, 1.414}) {
+      Outcome r = run(plc, bound(q), rel);
+      EXPECT_EQ(r.stats.label_conflicts, 0u) << rel;
+      if (r.stats.restarted) {
+        EXPECT_FALSE(r.stats.restart_reason.empty()) << rel;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace delmesh
