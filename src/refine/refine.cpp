@@ -285,6 +285,9 @@ class Refiner {
   TetId find_edge_tet(VertexId a, VertexId b) const;
   /// A live tet with the three vertices of surface triangle ti, or kNone.
   TetId find_triangle_tet(std::uint32_t ti) const;
+  /// The two sides of surface triangle ti in the mesh: the face of find_triangle_tet(ti) that
+  /// it is, and the face across (kNone when there is none); both kNone when ti is no face.
+  std::array<FaceId, 2> triangle_faces(std::uint32_t ti) const;
   /// Walk in ti's facet (projected on its dominant plane) towards p. Returns the triangle
   /// whose closure holds p, or kNone with *crossed = the subsegment the walk would cross.
   std::uint32_t facet_walk(std::uint32_t ti, const double* p, std::uint64_t* crossed) const;
@@ -760,18 +763,11 @@ std::uint32_t Refiner::tri_neighbor(std::uint32_t ti, VertexId u, VertexId v) co
 
 bool Refiner::conflicts_across(std::uint32_t ti, const double* p) const {
   if (tri_missing_[ti]) return true;
-  const TetId t = find_triangle_tet(ti);
-  if (t == kNone) return true;
+  const std::array<FaceId, 2> sides = triangle_faces(ti);
+  if (sides[0] == kNone) return true;
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
-  if (conflict(t, p, pid)) return true;
-  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
-  for (int f = 0; f < 4; ++f) {
-    const VertexId o = m_.vertex(t, f);
-    if (o == v[0] || o == v[1] || o == v[2]) continue;
-    const FaceId adj = m_.adjacent(t, f);
-    return adj != kNone && conflict(adj >> 2, p, pid);
-  }
-  return false;
+  return conflict(sides[0] >> 2, p, pid) ||
+         (sides[1] != kNone && conflict(sides[1] >> 2, p, pid));
 }
 
 /// The circumcircle test of a point against a surface triangle, in the triangle's plane: the
@@ -902,6 +898,18 @@ TetId Refiner::find_triangle_tet(std::uint32_t ti) const {
       });
 }
 
+std::array<FaceId, 2> Refiner::triangle_faces(std::uint32_t ti) const {
+  const TetId t = find_triangle_tet(ti);
+  if (t == kNone) return {kNone, kNone};
+  const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+  for (int f = 0; f < 4; ++f) {
+    const VertexId o = m_.vertex(t, f);
+    if (o != v[0] && o != v[1] && o != v[2])
+      return {4 * t + static_cast<FaceId>(f), m_.adjacent(t, f)};
+  }
+  return {kNone, kNone};
+}
+
 std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64_t* crossed) const {
   *crossed = 0;
   const int k = facet_axis_[r_.surface_facet[ti]];
@@ -997,16 +1005,8 @@ void Refiner::force_replaced(const std::vector<std::uint32_t>& removed,
   if (crossing_) return;  // dig() takes no forced tets then
   for (std::uint32_t ti : removed) {
     if (tri_missing_[ti]) continue;
-    const TetId t = find_triangle_tet(ti);
-    if (t == kNone) continue;
-    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
-    forced.push_back(t);
-    for (int f = 0; f < 4; ++f) {
-      const VertexId o = m_.vertex(t, f);
-      if (o == v[0] || o == v[1] || o == v[2]) continue;
-      const FaceId adj = m_.adjacent(t, f);
-      if (adj != kNone) forced.push_back(adj >> 2);
-    }
+    for (FaceId side : triangle_faces(ti))
+      if (side != kNone) forced.push_back(side >> 2);
   }
 }
 
@@ -1310,15 +1310,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       if (tri_missing_[ti] ||
           std::binary_search(taken.begin(), taken.end(), tri_key(v[0], v[1], v[2])))
         continue;
-      const TetId t = find_triangle_tet(ti);
-      if (t == kNone) continue;
-      for (int f = 0; f < 4; ++f) {
-        const VertexId o = m_.vertex(t, f);
-        if (o == v[0] || o == v[1] || o == v[2]) continue;
-        r_.face_marker[4 * std::size_t(t) + f] = kNoFaceMarker;
-        const FaceId adj = m_.adjacent(t, f);
-        if (adj != kNone) r_.face_marker[adj] = kNoFaceMarker;
-      }
+      for (FaceId side : triangle_faces(ti))
+        if (side != kNone) r_.face_marker[side] = kNoFaceMarker;
     }
   }
   for (std::uint32_t ti : removed) kill_triangle(ti);

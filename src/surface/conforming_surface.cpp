@@ -1108,7 +1108,8 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c, SafeMemo& memo) const {
   const double eps = 1e-9 * r;
   double tmin = -std::numeric_limits<double>::infinity();
   double tmax = std::numeric_limits<double>::infinity();
-  grid_.visit(cc.data(), (1 + std::sqrt(2.0)) * r * 1.001, [&](u32 i) {
+  // One point's constraint on the interval; false once the interval is empty.
+  auto bound = [&](u32 i) {
     if (i == a || i == b || i == c) return true;
     const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
     const double q = geom::norm2(d) - r2;
@@ -1121,7 +1122,8 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c, SafeMemo& memo) const {
       tmin = std::max(tmin, q / (2 * h));
     }
     return tmax - tmin > eps;
-  });
+  };
+  grid_.visit(cc.data(), (1 + std::sqrt(2.0)) * r * 1.001, bound);
   memo.stage = 1;
   if (!(tmax - tmin > eps)) return Local::Unsafe;
   if (std::min(tmax, r) - std::max(tmin, -r) > eps) return Local::Safe;
@@ -1137,20 +1139,6 @@ Local Conformer::triangle_safe(u32 a, u32 b, u32 c, SafeMemo& memo) const {
   const double k = kWideSearch;
   const double wide = (k + std::sqrt(1 + k * k)) * r * 1.001;
   const bool up = tmin > 0;  // else tmax < 0: the interval is not empty and misses [-R, R]
-  auto bound = [&](u32 i) {
-    if (i == a || i == b || i == c) return true;
-    const geom::Vec3 d = geom::sub(&xyz_[3 * std::size_t(i)], cc.data());
-    const double q = geom::norm2(d) - r2;
-    const double h = geom::dot(n, d);
-    if (std::abs(h) <= 1e-12 * r) {
-      if (q < -tol) tmin = std::numeric_limits<double>::infinity();
-    } else if (h > 0) {
-      tmax = std::min(tmax, q / (2 * h));
-    } else {
-      tmin = std::max(tmin, q / (2 * h));
-    }
-    return tmax - tmin > eps;
-  };
   const double s = (std::abs(up ? tmin : tmax) + eps) * 1.001 + 1e-6 * r;
   const double sr = std::sqrt(r2 + s * s) * 1.001;
   const double sign = up ? 1 : -1;
