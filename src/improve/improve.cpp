@@ -7,7 +7,8 @@
 ///   1. edge removal of each of its six edges (rings of 3 and 4 are the 3-2 and 4-4 flips);
 ///   2. multi-face removal from each of its four faces (one face is the 2-3 flip);
 ///   3. smoothing of each of its vertices (the star's worst angle maximised);
-///   4. random perturbation of each of its vertices.
+///   4. random perturbation of each of its vertices;
+///   5. insertion of a new vertex in a small cavity around it.
 /// Every operation accepts only a change that raises the worst angle of the tets it replaces,
 /// so the mesh's worst angle never drops. The new tets still below the target join the queue
 /// of the same pass; a slot is served at most kVisitsPerPass times a pass so a vertex that
@@ -201,6 +202,23 @@ class Driver {
           ++stats_.perturbed;
           return true;
         }
+    if (options_.vertex_insertion) {
+      // The star may hold more bad tets than the cavity as long as the mesh's count stays
+      // within the count before improvement (as for vertex moves).
+      const std::size_t extra =
+          stats_.bad_before > bad_bound_ ? stats_.bad_before - bad_bound_ : 0;
+      const std::size_t first = changed_.size();
+      std::size_t cavity_bad = 0;
+      if (insert_vertex(ctx_, t, extra, options_.min_dihedral_degrees, changed_, &cavity_bad)) {
+        moves_.resize(m.num_vertices(), 0);
+        std::size_t star_bad = 0;
+        for (std::size_t i = first; i < changed_.size(); ++i)
+          star_bad += min_dihedral(m, changed_[i]) < options_.min_dihedral_degrees;
+        bad_bound_ = bad_bound_ + star_bad - std::min(cavity_bad, bad_bound_ + star_bad);
+        ++stats_.inserted;
+        return true;
+      }
+    }
     return false;
   }
 
@@ -273,6 +291,7 @@ void finish(MeshResult& result) {
                                           m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3)));
   }
   result.stats.tets = m.num_live_tets();
+  result.stats.vertices = m.num_vertices();
 }
 
 }  // namespace

@@ -107,4 +107,13 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed);
 /// the best one that raises the star's worst angle.
 bool perturb_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed);
 
+// --- vertex insertion (vertex_insertion.cpp) --------------------------------------------------
+/// Replace a small cavity around tet t (t and its neighbours inside its region, one or two
+/// layers, never across a surface face) by the star of a new interior vertex placed where the
+/// star's smallest dihedral angle is largest (Klingner & Shewchuk 2007). Accepted only when
+/// that angle is above the cavity's and the star has at most `extra_bad` more tets below
+/// `target` than the cavity (*cavity_bad receives the cavity's count). The new vertex is Free.
+bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
+                   std::vector<TetId>& changed, std::size_t* cavity_bad);
+
 }  // namespace delmesh::improve_detail

@@ -6,7 +6,8 @@
 /// Operations (one file each in src/improve/): 2-3, 3-2 and 4-4 flips; edge removal (the ring
 /// of tets around an edge replaced by the best triangulation of the ring polygon, as HXT's);
 /// multi-face removal; smoothing of a vertex to maximise the smallest dihedral angle of its
-/// star (not Laplace); random perturbation of a sliver's vertex. A pass serves a queue of the
+/// star (not Laplace); random perturbation of a sliver's vertex; insertion of a new interior
+/// vertex in a small cavity around a tet nothing else mends (Klingner & Shewchuk 2007). A pass serves a queue of the
 /// tets whose smallest dihedral angle is below the target, worst first, trying the operations
 /// in order and accepting only a change that raises the worst angle of the tets it replaces;
 /// passes repeat until the target is met, a pass gains nothing, or the time budget is spent.
@@ -39,6 +40,8 @@ struct ImproveOptions {
   bool multi_face_removal = true;
   bool smoothing = true;
   bool perturbation = true;
+  /// Insertion of a new interior vertex where nothing else helps (vertex_insertion.cpp).
+  bool vertex_insertion = true;
   /// Seed of the perturbation's random directions (results are reproducible for one seed).
   unsigned seed = 1;
   /// Called after each pass: (pass, tets below the target, worst angle in degrees).
@@ -56,13 +59,15 @@ struct ImproveStats {
   std::size_t flips23 = 0, flips32 = 0, flips44 = 0;
   std::size_t edge_removals = 0, multi_face_removals = 0;
   std::size_t smoothed = 0, perturbed = 0;
+  std::size_t inserted = 0;  ///< new interior vertices
   int passes = 0;
   bool time_budget_reached = false;
   std::size_t tets_before = 0, tets_after = 0;
   double seconds = 0;
 };
 
-/// Improve `result` in place: mesh (tets, vertex coordinates of non-input vertices),
+/// Improve `result` in place: mesh (tets, vertex coordinates of non-input vertices, new
+/// interior vertices appended),
 /// face_marker, tet_region; surface_triangles / surface_facet / segments keep their vertex
 /// ids (their coordinates may move within their facet or segment); regions[i].tets and
 /// .volume, stats.tets are recomputed. Throws std::invalid_argument for a target outside

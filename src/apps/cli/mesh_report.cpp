@@ -155,7 +155,7 @@ void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineReques
     run.improved = true;
     const ImproveStats& is = run.improve_stats;
     run.delaunay = is.flips23 + is.flips32 + is.flips44 + is.edge_removals +
-                       is.multi_face_removals + is.smoothed + is.perturbed ==
+                       is.multi_face_removals + is.smoothed + is.perturbed + is.inserted ==
                    0;
     run.phases.add("improve", improve_watch.seconds());
   }
@@ -252,7 +252,8 @@ void add_mesh_rows(TextTable& table, const Plc& plc, const MeshRun& run, const R
                       count_of(is.flips44, "4-4 flips, ") +
                       count_of(is.edge_removals, "edge removals, ") +
                       count_of(is.multi_face_removals, "multi-face removals"));
-    table.row("", count_of(is.smoothed, "smoothed, ") + count_of(is.perturbed, "perturbed; ") +
+    table.row("", count_of(is.smoothed, "smoothed, ") + count_of(is.perturbed, "perturbed, ") +
+                      count_of(is.inserted, "inserted; ") +
                       count_of(static_cast<std::size_t>(is.passes), "passes") +
                       (is.time_budget_reached ? " (time budget reached)" : ""));
   }
@@ -316,6 +317,12 @@ void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run, const R
         .add("rejected", std::uint64_t{rs.rejected})
         .add("tets_before", std::uint64_t{rs.tets_before})
         .add("remaining_bad", std::uint64_t{rs.remaining_bad})
+        .add("sliver_points", std::uint64_t{rs.sliver_points})
+        .add("lost_subfacets", std::uint64_t{rs.lost_subfacets})
+        .add("lost_subsegments", std::uint64_t{rs.lost_subsegments})
+        .add_bool("crossing", rs.crossing)
+        .add_bool("restarted", rs.restarted)
+        .add("seconds", rs.seconds)
         .add_bool("steiner_limit_reached", rs.steiner_limit_reached);
     json.add_raw("refine", o.str());
   }
@@ -344,6 +351,7 @@ void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run, const R
         .add("multi_face_removals", std::uint64_t{is.multi_face_removals})
         .add("smoothed", std::uint64_t{is.smoothed})
         .add("perturbed", std::uint64_t{is.perturbed})
+        .add("inserted", std::uint64_t{is.inserted})
         .add("passes", std::uint64_t(is.passes))
         .add_bool("time_budget_reached", is.time_budget_reached)
         .add("tets_before", std::uint64_t{is.tets_before})

@@ -1,0 +1,253 @@
+// Vertex insertion (improve_detail.hpp: insert_vertex).
+//
+// Some bad tets cannot be mended by flips or by moving their vertices: a flat tet under two
+// surface triangles that meet at almost 180 degrees (four nearly cocircular surface points), or
+// a sliver whose vertices are all fixed input vertices. Klingner & Shewchuk (2007, "Aggressive
+// tetrahedral mesh improvement") insert a new vertex for these: a small cavity around the bad
+// tet is emptied and filled with the star of a point placed where that star's worst dihedral
+// angle is largest. Here the cavity is the bad tet and its neighbours across faces inside its
+// region (one layer, then two), never across a surface face; the point is found by a compass
+// search that maximises the star's smallest dihedral angle, starting from the centroid of the
+// cavity's vertices and of the bad tet. Every star tet is tested with exact orientation, and
+// the star of a point that sees every boundary face of the cavity from inside fills the cavity
+// exactly, so the new tets are a valid triangulation with the old boundary (replace_tets
+// checks the face matching once more before anything changes).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "delmesh/geom/constructions.hpp"
+#include "delmesh/geom/measures.hpp"
+#include "improve/improve_detail.hpp"
+#include "improve/topology.hpp"
+
+namespace delmesh::improve_detail {
+namespace {
+
+/// Largest cavity (tets) searched; the compass search costs about 300 star evaluations.
+constexpr std::size_t kMaxCavity = 24;
+/// Compass search: first step as a fraction of the cavity's mean edge length, and the step
+/// below which the search stops (as a fraction of the first step).
+constexpr double kFirstStep = 0.25;
+constexpr double kLastStep = 1.0 / 256;
+/// Cavities tried: the bad tet with one, two, ... layers of neighbours.
+constexpr int kLayers = 3;
+
+bool contains(const std::vector<TetId>& v, TetId t) {
+  return std::find(v.begin(), v.end(), t) != v.end();
+}
+
+/// A cavity around a bad tet and its boundary: each boundary face as (tet, face), whose star
+/// tet is the cavity tet with the face's opposite vertex replaced by the new point.
+struct Cavity {
+  std::vector<TetId> tets;
+  std::vector<std::array<VertexId, 4>> star;  ///< slot `apex[i]` is the new point's
+  std::vector<int> apex;
+};
+
+/// Grow `c` by the neighbours of its tets across faces inside the region (not surface faces,
+/// not ghosts). False when nothing was added.
+bool grow(const Context& ctx, Cavity& c) {
+  const TetMesh& m = ctx.mesh();
+  const std::int32_t region = m.tet_region.empty() ? 0 : m.tet_region[c.tets[0]];
+  const std::size_t n = c.tets.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const TetId t = c.tets[i];
+    for (int f = 0; f < 4; ++f) {
+      if (ctx.is_surface_face(t, f)) continue;
+      const TetId u = m.adjacent(t, f) >> 2;
+      if (m.is_ghost(u) || contains(c.tets, u)) continue;
+      if (!m.tet_region.empty() && m.tet_region[u] != region) continue;
+      if (c.tets.size() >= kMaxCavity) return c.tets.size() > n;
+      c.tets.push_back(u);
+    }
+  }
+  return c.tets.size() > n;
+}
+
+/// The boundary of the cavity; false when the cavity cannot be replaced by a star: a surface
+/// face between two of its tets, or a vertex of its tets on no boundary face (it would be
+/// left without tets).
+bool boundary(const Context& ctx, Cavity& c) {
+  const TetMesh& m = ctx.mesh();
+  c.star.clear();
+  c.apex.clear();
+  std::vector<VertexId> on_boundary, all;
+  for (const TetId t : c.tets) {
+    for (int f = 0; f < 4; ++f) {
+      all.push_back(m.vertex(t, f));
+      const FaceId adj = m.adjacent(t, f);
+      if (adj != kNone && contains(c.tets, adj >> 2)) {
+        if (ctx.is_surface_face(t, f)) return false;
+        continue;
+      }
+      std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2), m.vertex(t, 3)};
+      for (int k = 0; k < 4; ++k)
+        if (k != f) on_boundary.push_back(q[k]);
+      c.star.push_back(q);
+      c.apex.push_back(f);
+    }
+  }
+  std::sort(on_boundary.begin(), on_boundary.end());
+  for (const VertexId v : all)
+    if (!std::binary_search(on_boundary.begin(), on_boundary.end(), v)) return false;
+  return true;
+}
+
+/// Smallest dihedral angle of the star of x over the cavity boundary (0 when a star tet is
+/// not positively oriented, exact), and how many star tets are below `target`.
+double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double target,
+                  std::size_t* below) {
+  double worst = 180;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < c.star.size(); ++i) {
+    std::array<const double*, 4> p;
+    for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
+    const double a = min_dihedral(p[0], p[1], p[2], p[3]);
+    if (a <= 0) return 0;
+    worst = std::min(worst, a);
+    n += a < target;
+  }
+  if (below) *below = n;
+  return worst;
+}
+
+/// What the compass search maximises: the star's smallest dihedral angle where every star tet
+/// is positively oriented; elsewhere the (negative or zero) smallest signed distance of x to
+/// the planes of the boundary faces, over `scale` minus one, so that a search starting outside
+/// the cavity's kernel walks into it.
+double search_value(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double scale) {
+  const double worst = star_worst(m, c, x, 0, nullptr);
+  if (worst > 0) return worst;
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.star.size(); ++i) {
+    std::array<const double*, 4> p;
+    std::array<const double*, 3> f;
+    int j = 0;
+    for (int k = 0; k < 4; ++k) {
+      p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
+      if (k != c.apex[i]) f[j++] = p[k];
+    }
+    // Signed distance of x from the face's plane, positive on the side where the star tet is
+    // positively oriented: the tet's determinant over twice the face's area.
+    const double len = geom::norm(geom::cross(geom::sub(f[1], f[0]), geom::sub(f[2], f[0])));
+    if (!(len > 0)) return -2;
+    const double det = geom::dot(geom::sub(p[1], p[0]),
+                                 geom::cross(geom::sub(p[2], p[0]), geom::sub(p[3], p[0])));
+    least = std::min(least, det / len);
+  }
+  return std::min(least / scale, 0.0) - 1;
+}
+
+/// Compass search for the point whose star is best, from `x` (its value `value`).
+void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& x,
+                    double& value) {
+  static constexpr double kDirs[14][3] = {
+      {1, 0, 0},   {-1, 0, 0},  {0, 1, 0},   {0, -1, 0},  {0, 0, 1},    {0, 0, -1},
+      {1, 1, 1},   {1, 1, -1},  {1, -1, 1},  {1, -1, -1}, {-1, 1, 1},   {-1, 1, -1},
+      {-1, -1, 1}, {-1, -1, -1}};
+  const double scale = step;
+  const double last = step * kLastStep;
+  while (step > last) {
+    bool moved = false;
+    for (const auto& d : kDirs) {
+      const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
+      const double v = search_value(m, c, y, scale);
+      if (v > value) {
+        value = v;
+        x = y;
+        moved = true;
+      }
+    }
+    if (!moved) step *= 0.5;
+  }
+}
+
+}  // namespace
+
+bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
+                   std::vector<TetId>& changed, std::size_t* cavity_bad) {
+  TetMesh& m = ctx.mesh();
+  if (m.is_deleted(t) || m.is_ghost(t)) return false;
+  Cavity c;
+  c.tets.push_back(t);
+  geom::Vec3 best_x{};
+  double best = 0;
+  std::vector<TetId> best_tets;
+  std::vector<std::array<VertexId, 4>> best_star;
+  std::vector<int> best_apex;
+  std::size_t best_old_bad = 0;
+  for (int layer = 0; layer < kLayers; ++layer) {
+    if (!grow(ctx, c)) break;
+    if (!boundary(ctx, c)) continue;
+    double old_min = 180;
+    std::size_t old_bad = 0;
+    for (const TetId u : c.tets) {
+      const double a = min_dihedral(m, u);
+      old_min = std::min(old_min, a);
+      old_bad += a < target;
+    }
+    // Starting points: the centroid of the cavity's vertices and of the bad tet.
+    std::vector<VertexId> vs;
+    double edge = 0;
+    int edges = 0;
+    for (const TetId u : c.tets)
+      for (int k = 0; k < 4; ++k) vs.push_back(m.vertex(u, k));
+    std::sort(vs.begin(), vs.end());
+    vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    for (const TetId u : c.tets)
+      for (const auto& e : geom::kTetEdges) {
+        edge += geom::distance(m.point(m.vertex(u, e[0])), m.point(m.vertex(u, e[1])));
+        ++edges;
+      }
+    edge /= edges;
+    geom::Vec3 starts[2]{};
+    for (const VertexId v : vs)
+      for (int k = 0; k < 3; ++k) starts[0][k] += m.point(v)[k] / double(vs.size());
+    for (int i = 0; i < 4; ++i)
+      for (int k = 0; k < 3; ++k) starts[1][k] += m.point(m.vertex(t, i))[k] / 4;
+    for (geom::Vec3 x : starts) {
+      double value = search_value(m, c, x, kFirstStep * edge);
+      compass_search(m, c, kFirstStep * edge, x, value);
+      std::size_t below = 0;
+      if (!(value > old_min) || !(value > best)) continue;
+      star_worst(m, c, x, target, &below);
+      if (below > old_bad + extra_bad) continue;
+      best = value;
+      best_x = x;
+      best_tets = c.tets;
+      best_star = c.star;
+      best_apex = c.apex;
+      best_old_bad = old_bad;
+    }
+  }
+  if (best_tets.empty()) return false;
+
+  const VertexId v = m.add_vertex(best_x.data());
+  for (std::size_t i = 0; i < best_star.size(); ++i) best_star[i][best_apex[i]] = v;
+  if (ctx.freedom.size() == v) {
+    ctx.freedom.push_back(Freedom::Free);
+    ctx.axis.push_back({0, 0, 0});
+    ctx.segment_neighbors.push_back({kNone, kNone});
+  }
+  if (!replace_tets(ctx, best_tets, best_star, changed)) {
+    // Not expected (the star was checked); leave the mesh as it was.
+    m.coords.resize(m.coords.size() - 3);
+    m.vertex_tet.pop_back();
+    if (ctx.freedom.size() > m.num_vertices()) {
+      ctx.freedom.pop_back();
+      ctx.axis.pop_back();
+      ctx.segment_neighbors.pop_back();
+    }
+    return false;
+  }
+  if (cavity_bad) *cavity_bad = best_old_bad;
+  return true;
+}
+
+}  // namespace delmesh::improve_detail
