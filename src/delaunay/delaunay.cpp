@@ -27,11 +27,8 @@
 #include <cstdint>
 #include <cstring>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 #include "delaunay/filters.hpp"
+#include "delaunay/huge_pages.hpp"
 #include "delmesh/delaunay/hilbert_sort.hpp"
 #include "delmesh/geom/predicates.hpp"
 
@@ -111,17 +108,8 @@ struct EdgeSlot {
   std::uint32_t stamp;
 };
 
-/// Ask for transparent huge pages on the whole 2 MiB pages inside [p, p+bytes): the kernel's
-/// accesses are spread over hundreds of MiB, and 4 KiB pages cost a TLB miss and a page fault
-/// each. Advice only; ignored where unsupported.
-void advise_huge_pages([[maybe_unused]] void* p, [[maybe_unused]] std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
-  const std::uintptr_t lo = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
-  const std::uintptr_t hi = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
-  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
-#endif
-}
+using detail::advise_huge_pages;
+using detail::reserve_huge;
 
 class Kernel {
  public:
@@ -155,6 +143,7 @@ class Kernel {
     local_table_.resize(stride_ * stride_);
     // The local numbers live in the vertex hint array, which is unused until the end; its last
     // slot serves the ghost vertex.
+    reserve_huge(mesh_.vertex_tet, num_points + 1);
     mesh_.vertex_tet.assign(num_points + 1, 0u);
     tags_ = mesh_.vertex_tet.data();
     ghost_slot_ = static_cast<std::uint32_t>(num_points);
@@ -657,8 +646,9 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
   std::rotate(sequence.begin() + 2, sequence.begin() + i2, sequence.begin() + i2 + 1);
   std::rotate(sequence.begin() + 3, sequence.begin() + i3, sequence.begin() + i3 + 1);
 
-  std::vector<double> coords(3 * m);
-  advise_huge_pages(coords.data(), coords.size() * sizeof(double));
+  std::vector<double> coords;
+  reserve_huge(coords, 3 * m);
+  coords.resize(3 * m);
   for (std::size_t i = 0; i < m; ++i)
     std::memcpy(&coords[3 * i], &xyz[3 * std::size_t(order[i])], 3 * sizeof(double));
   stats.sort_seconds = seconds_since(t0);
@@ -711,11 +701,14 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
     }
   }
   {
-    std::vector<TetId> by_input(n, kNone);
+    std::vector<TetId> by_input;
+    reserve_huge(by_input, n);
+    by_input.assign(n, kNone);
     for (std::size_t i = 0; i < m; ++i) by_input[order[i]] = hint[i];
     mesh.vertex_tet.swap(by_input);
   }
   std::vector<VertexId>().swap(order);
+  reserve_huge(mesh.coords, xyz.size());
   mesh.coords.assign(xyz.begin(), xyz.end());
   stats.insert_seconds = seconds_since(t0);
   return result;
