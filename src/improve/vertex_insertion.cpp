@@ -5,8 +5,9 @@
 // a sliver whose vertices are all fixed input vertices. Klingner & Shewchuk (2007, "Aggressive
 // tetrahedral mesh improvement") insert a new vertex for these: a small cavity around the bad
 // tet is emptied and filled with the star of a point placed where that star's worst dihedral
-// angle is largest. Here the cavity is the bad tet and its neighbours across faces inside its
-// region (one layer, then two), never across a surface face; the point is found by a compass
+// angle is largest. Here the cavities tried are the bad tet with one, two or three layers of
+// its neighbours across faces inside its region, and the bad tet with the tets around its
+// edges (plus one layer), never across a surface face; the point is found by a compass
 // search that maximises the star's smallest dihedral angle, starting from the centroid of the
 // cavity's vertices and of the bad tet. Every star tet is tested with exact orientation, and
 // the star of a point that sees every boundary face of the cavity from inside fills the cavity
@@ -67,6 +68,46 @@ bool grow(const Context& ctx, Cavity& c) {
     }
   }
   return c.tets.size() > n;
+}
+
+/// Add to `c` the tets around each edge of tet t, rotating across faces inside the region
+/// until a surface face (or a tet of another region, or a ghost) stops the turn. With them
+/// every edge of t lies inside the cavity or between two surface faces, so the cavity's angle
+/// at t's edges is the domain's, not the bad tet's.
+void add_edge_rings(const Context& ctx, TetId t, Cavity& c) {
+  const TetMesh& m = ctx.mesh();
+  const std::int32_t region = m.tet_region.empty() ? 0 : m.tet_region[t];
+  for (const auto& e : geom::kTetEdges) {
+    const VertexId a = m.vertex(t, e[0]), b = m.vertex(t, e[1]);
+    // The two faces of t holding the edge are opposite its other two vertices.
+    for (int k = 0; k < 4; ++k) {
+      if (k == e[0] || k == e[1]) continue;
+      TetId u = t;
+      int f = k;
+      for (std::size_t steps = 0; steps < kMaxCavity; ++steps) {
+        if (ctx.is_surface_face(u, f)) break;
+        const FaceId adj = m.adjacent(u, f);
+        const TetId w = adj >> 2;
+        if (w == t || m.is_ghost(w)) break;
+        if (!m.tet_region.empty() && m.tet_region[w] != region) break;
+        if (!contains(c.tets, w)) {
+          if (c.tets.size() >= kMaxCavity) return;
+          c.tets.push_back(w);
+        }
+        // Leave w through its other face holding (a, b): opposite the vertex that is neither
+        // a, b nor the apex of the face we came through.
+        const int came = static_cast<int>(adj & 3);
+        int next = -1;
+        for (int q = 0; q < 4; ++q) {
+          const VertexId v = m.vertex(w, q);
+          if (q != came && v != a && v != b) next = q;
+        }
+        if (next < 0) break;
+        u = w;
+        f = next;
+      }
+    }
+  }
 }
 
 /// The boundary of the cavity; false when the cavity cannot be replaced by a star: a surface
@@ -174,17 +215,15 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
                    std::vector<TetId>& changed, std::size_t* cavity_bad) {
   TetMesh& m = ctx.mesh();
   if (m.is_deleted(t) || m.is_ghost(t)) return false;
-  Cavity c;
-  c.tets.push_back(t);
   geom::Vec3 best_x{};
   double best = 0;
   std::vector<TetId> best_tets;
   std::vector<std::array<VertexId, 4>> best_star;
   std::vector<int> best_apex;
   std::size_t best_old_bad = 0;
-  for (int layer = 0; layer < kLayers; ++layer) {
-    if (!grow(ctx, c)) break;
-    if (!boundary(ctx, c)) continue;
+  // The best star of one cavity, kept when it beats the best so far.
+  auto try_cavity = [&](Cavity& c) {
+    if (!boundary(ctx, c)) return;
     double old_min = 180;
     std::size_t old_bad = 0;
     for (const TetId u : c.tets) {
@@ -225,6 +264,18 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       best_apex = c.apex;
       best_old_bad = old_bad;
     }
+  };
+  // Cavities: the tet with one, two, three layers of face neighbours; the tet with the tets
+  // around its edges, and that with one layer of face neighbours more.
+  Cavity c;
+  c.tets.push_back(t);
+  for (int layer = 0; layer < kLayers && grow(ctx, c); ++layer) try_cavity(c);
+  Cavity rings;
+  rings.tets.push_back(t);
+  add_edge_rings(ctx, t, rings);
+  if (rings.tets.size() > 1) {
+    try_cavity(rings);
+    if (grow(ctx, rings)) try_cavity(rings);
   }
   if (best_tets.empty()) return false;
 
