@@ -74,7 +74,7 @@ struct BoundaryFace {
   FaceId outside;
   std::uint32_t face;
   TetId tet;                ///< the new tet's slot
-  std::uint8_t local[4];    ///< local numbers of the boundary vertices (fast path)
+  std::uint8_t local[3];    ///< local numbers of the face's vertices, in kFaceVertex order
 };
 
 /// For a new tet with its apex at position f and a face g != f: the other two positions of face
@@ -99,6 +99,28 @@ constexpr ApexEdges make_apex_edges() {
 constexpr ApexEdges kApexEdgeTable = make_apex_edges();
 constexpr const auto& kApexEdge = kApexEdgeTable.e;
 
+/// kApexEdge in terms of the boundary face: for a new tet with its apex at position f, its face
+/// g = kFaceVertex[f][j] (j = 0, 1, 2) holds the apex and the directed edge from face vertex
+/// e[f][j][0] to face vertex e[f][j][1], both indices into kFaceVertex[f].
+struct FaceEdgeOrder {
+  std::uint8_t e[4][3][2];
+};
+constexpr FaceEdgeOrder make_face_edge_order() {
+  FaceEdgeOrder r{};
+  for (int f = 0; f < 4; ++f)
+    for (int j = 0; j < 3; ++j) {
+      const int g = kFaceVertex[f][j];
+      for (int s = 0; s < 2; ++s) {
+        int at = 0;
+        while (kFaceVertex[f][at] != kApexEdge[f][g][s]) ++at;
+        r.e[f][j][s] = static_cast<std::uint8_t>(at);
+      }
+    }
+  return r;
+}
+constexpr FaceEdgeOrder kFaceEdgeOrderTable = make_face_edge_order();
+constexpr const auto& kFaceEdgeOrder = kFaceEdgeOrderTable.e;
+
 /// Largest local vertex numbering of the fast retriangulation path (its table has stride² slots).
 constexpr std::size_t kMaxLocalStride = 128;
 
@@ -111,16 +133,36 @@ struct EdgeSlot {
 using detail::advise_huge_pages;
 using detail::reserve_huge;
 
+/// A vertex as the kernel stores it: 32 bytes, aligned, so that one access brings its
+/// coordinates and its per-insertion tag in one cache line. The tag is read right after the
+/// coordinates (the conflict tests load them), so in a separate array it was a cache miss per
+/// boundary vertex.
+struct alignas(32) KernelPoint {
+  double c[3];
+  /// Local number in the current insertion: (insertion stamp << 8 | local number).
+  std::uint32_t tag;
+  /// Input index, for Simulation of Simplicity.
+  VertexId input;
+};
+static_assert(sizeof(KernelPoint) == 32);
+
+/// Larger than any squared distance between input points (coordinates are within
+/// geom::coordinate_in_range), and the coordinates of the ghost vertex's slot: a face with the
+/// ghost vertex is farther from every point than any real face, without overflow.
+constexpr double kFar = 1e300;
+constexpr double kGhostCoordinate = 1e149;
+
 class Kernel {
  public:
-  Kernel(const double* coords, const VertexId* input_id, std::size_t num_points, TetMesh& mesh,
-         const DelaunayOptions& options, DelaunayStats& stats)
-      : x_(coords), id_(input_id), mesh_(mesh), stats_(stats) {
-    double lo[3] = {coords[0], coords[1], coords[2]}, hi[3] = {lo[0], lo[1], lo[2]};
+  /// `pts` holds num_points vertices in curve order plus one slot for the ghost vertex's tag.
+  Kernel(KernelPoint* pts, std::size_t num_points, TetMesh& mesh, const DelaunayOptions& options,
+         DelaunayStats& stats)
+      : pts_(pts), mesh_(mesh), stats_(stats) {
+    double lo[3] = {pts[0].c[0], pts[0].c[1], pts[0].c[2]}, hi[3] = {lo[0], lo[1], lo[2]};
     for (std::size_t i = 0; i < num_points; ++i)
       for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], coords[3 * i + k]);
-        hi[k] = std::max(hi[k], coords[3 * i + k]);
+        lo[k] = std::min(lo[k], pts[i].c[k]);
+        hi[k] = std::max(hi[k], pts[i].c[k]);
       }
     bounds_ = detail::static_bounds(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
     const std::uint64_t seed = options.seed;
@@ -141,12 +183,8 @@ class Kernel {
     outside_.reserve(256);
     resize_table(256);
     local_table_.resize(stride_ * stride_);
-    // The local numbers live in the vertex hint array, which is unused until the end; its last
-    // slot serves the ghost vertex.
-    reserve_huge(mesh_.vertex_tet, num_points + 1);
-    mesh_.vertex_tet.assign(num_points + 1, 0u);
-    tags_ = mesh_.vertex_tet.data();
     ghost_slot_ = static_cast<std::uint32_t>(num_points);
+    num_tags_ = num_points + 1;
   }
 
   /// The first tet on internal vertices first[0..3] (not coplanar) and its four ghosts.
@@ -236,6 +274,13 @@ class Kernel {
       // Fast path: number the boundary vertices locally; the new tet with apex face edge x→y
       // (seen from outside that face, apex first) meets the one with y→x: a stride² table
       // indexed by the directed edge, written in one pass and read in a second, no probing.
+      // The same pass picks the next walk's start (see facing()): the face vertices' tags and
+      // coordinates share a cache line. Loops run over the face's three vertices through
+      // kFaceVertex, without a data-dependent test against the apex position.
+      const double* q = next != kNone ? point(next) : p;
+      const double q3[3] = {3 * q[0], 3 * q[1], 3 * q[2]};
+      double best = kFar;
+      TetId start_next = kNone;
       for (std::size_t j = 0; j < nb; ++j) {
         t = j < cavity_.size() ? cavity_[j] : new_slot();
         BoundaryFace& b = boundary_[j];
@@ -243,23 +288,38 @@ class Kernel {
         std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
         const int f = static_cast<int>(b.face);
         link(4 * t + b.face, b.outside);
-        for (int i = 0; i < 4; ++i)
-          if (i != f) b.local[i] = local_id(b.v[i]);
-        for (int g = 0; g < 4; ++g) {
-          if (g == f) continue;
-          const std::size_t key = b.local[kApexEdge[f][g][0]] * stride_ + b.local[kApexEdge[f][g][1]];
-          local_table_[key] = 4 * t + static_cast<FaceId>(g);
+        const auto& fv = kFaceVertex[f];
+        KernelPoint& x0 = vertex_or_ghost(b.v[fv[0]]);
+        KernelPoint& x1 = vertex_or_ghost(b.v[fv[1]]);
+        KernelPoint& x2 = vertex_or_ghost(b.v[fv[2]]);
+        b.local[0] = local_id(x0);
+        b.local[1] = local_id(x1);
+        b.local[2] = local_id(x2);
+        const double cx = x0.c[0] + x1.c[0] + x2.c[0] - q3[0];
+        const double cy = x0.c[1] + x1.c[1] + x2.c[1] - q3[1];
+        const double cz = x0.c[2] + x1.c[2] + x2.c[2] - q3[2];
+        const double d = cx * cx + cy * cy + cz * cz;
+        start_next = d < best ? t : start_next;
+        best = d < best ? d : best;
+        const auto& e = kFaceEdgeOrder[f];
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) {
+          const std::size_t key = b.local[e[i][0]] * stride_ + b.local[e[i][1]];
+          local_table_[key] = 4 * t + static_cast<FaceId>(fv[i]);
         }
       }
       for (std::size_t j = 0; j < nb; ++j) {
         const BoundaryFace& b = boundary_[j];
         const int f = static_cast<int>(b.face);
-        for (int g = 0; g < 4; ++g) {
-          if (g == f) continue;
-          const std::size_t key = b.local[kApexEdge[f][g][1]] * stride_ + b.local[kApexEdge[f][g][0]];
-          adj_[4 * std::size_t(b.tet) + g] = local_table_[key];
+        const auto& fv = kFaceVertex[f];
+        const auto& e = kFaceEdgeOrder[f];
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) {
+          const std::size_t key = b.local[e[i][1]] * stride_ + b.local[e[i][0]];
+          adj_[4 * std::size_t(b.tet) + fv[i]] = local_table_[key];
         }
       }
+      last_ = start_next;
     } else {
       // Large cavity: hash the boundary edges.
       if (4 * nb > table_.size()) resize_table(4 * nb);
@@ -277,6 +337,7 @@ class Kernel {
                      4 * t + static_cast<FaceId>(g));
         }
       }
+      last_ = next != kNone ? facing(next) : t;
     }
     // A cavity crossed by many interior edges can hold more tets than its boundary has faces
     // (the tet count of the closed triangulation is E - V): park the spare slots.
@@ -285,8 +346,6 @@ class Kernel {
       mesh_.free_tets.push_back(cavity_[j]);
     }
     for (const TetId n : outside_) vert_[4 * std::size_t(n) + 1] &= kIdMask;
-    last_ = t;
-    if (next != kNone) last_ = facing(next);
   }
 
   /// The new tet the walk to q (the next point) starts from: the one whose boundary face
@@ -324,15 +383,17 @@ class Kernel {
   std::size_t buffer_bytes() const {
     return cavity_.capacity() * sizeof(TetId) + boundary_.capacity() * sizeof(BoundaryFace) +
            outside_.capacity() * sizeof(TetId) + table_.capacity() * sizeof(EdgeSlot) +
-           local_table_.capacity() * sizeof(FaceId) +
-           mesh_.vertex_tet.capacity() * sizeof(TetId);
+           local_table_.capacity() * sizeof(FaceId);
   }
 
   /// Number of tet slots in use.
   std::size_t slots() const { return slots_; }
 
  private:
-  const double* point(VertexId v) const { return x_ + 3 * std::size_t(v); }
+  const double* point(VertexId v) const { return pts_[v].c; }
+  /// Vertex v, or for kGhost the extra slot (its tag, and coordinates kFar/3 so that a face on
+  /// it is never the nearest).
+  KernelPoint& vertex_or_ghost(VertexId v) { return pts_[v == kGhost ? ghost_slot_ : v]; }
 
   /// Sign of orient3d(a,b,c,p): filtered, exact on uncertainty.
   [[gnu::always_inline]] int orient(const double* a, const double* b, const double* c, const double* p) {
@@ -359,8 +420,9 @@ class Kernel {
     const int s = detail::insphere_filter(ae, be, ce, de, bounds_.insphere);
     if (s != 0) return s > 0;
     ++stats_.exact_insphere_calls;
-    return geom::insphere_sos(a, b, c, d, p, id_[v[0]], id_[v[1]], id_[v[2]], id_[v[3]],
-                              id_[k]) == Sign::Positive;
+    return geom::insphere_sos(a, b, c, d, p, pts_[v[0]].input, pts_[v[1]].input,
+                              pts_[v[2]].input, pts_[v[3]].input,
+                              pts_[k].input) == Sign::Positive;
   }
 
   /// Conflict of tet t with p. A ghost (a,b,c,∞) is in conflict when p is strictly beyond the
@@ -553,8 +615,8 @@ class Kernel {
   /// Local number of boundary vertex v in this insertion, assigned on first sight. A tag is
   /// (insertion stamp << 8 | local number), so stale tags need no clearing; branch-free, since
   /// whether a vertex was seen before is a coin toss for the branch predictor.
-  std::uint8_t local_id(VertexId v) {
-    std::uint32_t& tag = tags_[v == kGhost ? ghost_slot_ : v];
+  std::uint8_t local_id(KernelPoint& x) {
+    std::uint32_t& tag = x.tag;
     const std::uint32_t fresh = (tag >> 8) != tag_stamp_;
     const std::uint32_t id = fresh ? num_local_ : (tag & 0xFFu);
     tag = tag_stamp_ << 8 | id;
@@ -566,13 +628,12 @@ class Kernel {
   void next_tag_stamp() {
     num_local_ = 0;
     if (++tag_stamp_ == (1u << 24)) {
-      std::fill(mesh_.vertex_tet.begin(), mesh_.vertex_tet.end(), 0u);
+      for (std::size_t i = 0; i < num_tags_; ++i) pts_[i].tag = 0;
       tag_stamp_ = 1;
     }
   }
 
-  const double* x_;
-  const VertexId* id_;
+  KernelPoint* pts_;
   detail::StaticBounds bounds_;
   TetMesh& mesh_;
   DelaunayStats& stats_;
@@ -589,8 +650,8 @@ class Kernel {
   int table_bits_ = 6;
   std::vector<FaceId> local_table_;
   std::size_t stride_ = 32;
-  std::uint32_t* tags_ = nullptr;
   std::uint32_t ghost_slot_ = 0;
+  std::size_t num_tags_ = 0;
   std::uint32_t tag_stamp_ = 0;
   std::uint32_t num_local_ = 0;
   std::uint32_t stamp_ = 0;
@@ -646,17 +707,22 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
   std::rotate(sequence.begin() + 2, sequence.begin() + i2, sequence.begin() + i2 + 1);
   std::rotate(sequence.begin() + 3, sequence.begin() + i3, sequence.begin() + i3 + 1);
 
-  std::vector<double> coords;
-  reserve_huge(coords, 3 * m);
-  coords.resize(3 * m);
-  for (std::size_t i = 0; i < m; ++i)
-    std::memcpy(&coords[3 * i], &xyz[3 * std::size_t(order[i])], 3 * sizeof(double));
+  std::vector<KernelPoint> pts;
+  reserve_huge(pts, m + 1);
+  pts.resize(m + 1);
+  for (std::size_t i = 0; i < m; ++i) {
+    KernelPoint& q = pts[i];
+    std::memcpy(q.c, &xyz[3 * std::size_t(order[i])], 3 * sizeof(double));
+    q.tag = 0;
+    q.input = order[i];
+  }
+  pts[m] = KernelPoint{{kGhostCoordinate, kGhostCoordinate, kGhostCoordinate}, 0, kGhost};
   stats.sort_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
 
   TetMesh& mesh = result.mesh;
   {
-    Kernel kernel(coords.data(), order.data(), m, mesh, options, stats);
+    Kernel kernel(pts.data(), m, mesh, options, stats);
     kernel.initial_tet(sequence.data());
     constexpr std::size_t kProgressEvery = std::size_t{1} << 16;
     for (std::size_t k = 4; k < m; ++k) {
@@ -666,13 +732,13 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
     if (options.progress) options.progress(m, m);
     stats.peak_bytes = mesh.tet_vertices.capacity() * sizeof(VertexId) +
                        mesh.tet_adjacent.capacity() * sizeof(FaceId) +
-                       mesh.tet_flags.capacity() + coords.capacity() * sizeof(double) +
+                       mesh.tet_flags.capacity() + pts.capacity() * sizeof(KernelPoint) +
                        order.capacity() * sizeof(VertexId) +
                        sequence.capacity() * sizeof(std::uint32_t) +
                        result.duplicate_of.capacity() * sizeof(VertexId) + kernel.buffer_bytes();
     kernel.finish();
   }
-  std::vector<double>().swap(coords);
+  std::vector<KernelPoint>().swap(pts);
   std::vector<std::uint32_t>().swap(sequence);
 
   // Renumber to input indices and take the vertex hints (the lowest real tet wins) in one
@@ -680,6 +746,7 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
   // scattered to input indices once per vertex: written by input index directly, they were
   // four random stores per tet.
   std::vector<TetId>& hint = mesh.vertex_tet;
+  reserve_huge(hint, m);
   hint.assign(m, kNone);
   {
     VertexId* const tv = mesh.tet_vertices.data();
