@@ -195,6 +195,12 @@ class Refiner {
   const double* pt(VertexId v) const { return m_.point(v); }
   bool is_surface(FaceId f) const { return r_.face_marker[f] != kNoFaceMarker; }
   bool is_outside(TetId t) const { return m_.tet_region[t] == kOutsideRegion; }
+  /// Edge k is a live subsegment (both ends must be subsegment ends, a cheap test first).
+  bool may_be_segment(std::uint64_t k) const {
+    const VertexId a = key_lo(k), b = key_hi(k);
+    return a < seg_vertex_.size() && b < seg_vertex_.size() && seg_vertex_[a] &&
+           seg_vertex_[b] && seg_index_.count(k) != 0;
+  }
   Key3 face_key(FaceId f) const {
     const TetId t = f >> 2;
     const auto& fv = kFaceVertex[f & 3];
@@ -344,6 +350,8 @@ class Refiner {
   bool full_ = false;  ///< the outside tets are present (the full tetrahedralization)
 
   std::unordered_map<Key3, std::uint32_t, Key3Hash> tri_index_;
+  /// Per vertex: 1 when it is or was an end of a subsegment (a filter before seg_index_).
+  std::vector<std::uint8_t> seg_vertex_;
   std::vector<std::uint8_t> tri_dead_;
   std::vector<std::uint8_t> tri_missing_;  ///< alive but not a face of the tetrahedralization
   /// Per triangle: the region on the side where a tet lists it in the triangle's own cyclic
@@ -477,8 +485,11 @@ void Refiner::build_maps() {
   const std::size_t ns = r_.segments.size() / 2;
   seg_dead_.assign(ns, 0);
   seg_missing_.assign(ns, 0);
-  for (std::uint32_t i = 0; i < ns; ++i)
+  seg_vertex_.assign(m_.num_vertices(), 0);
+  for (std::uint32_t i = 0; i < ns; ++i) {
     seg_index_.emplace(edge_key(r_.segments[2 * i], r_.segments[2 * i + 1]), i);
+    seg_vertex_[r_.segments[2 * i]] = seg_vertex_[r_.segments[2 * i + 1]] = 1;
+  }
   if (opt_.region_max_volume)
     for (const RegionSummary& g : r_.regions)
       if (g.max_volume > 0) region_max_volume_[g.id] = g.max_volume;
@@ -1155,7 +1166,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
     }
     for (const auto& e : geom::kTetEdges) {
       const std::uint64_t k = edge_key(m_.vertex(t, e[0]), m_.vertex(t, e[1]));
-      if (k == split_seg || !seg_index_.count(k)) continue;
+      if (k == split_seg || !may_be_segment(k)) continue;
       const bool kept = std::binary_search(bedges.begin(), bedges.end(), k);
       if (kind != Kind::Segment && (!kept || seg_encroached_by(k, p, true))) {
         cav.encroached_segment = k;
@@ -1280,6 +1291,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   h_.push_back(floor_h);
   size_.push_back(next_size_);
   input_angle_.push_back(180.0);
+  seg_vertex_.push_back(kind == Kind::Segment);
 
   // Subfacets lost from the tetrahedralization (faces of other facets inside the cavity).
   std::vector<std::uint32_t> lost;
@@ -1352,6 +1364,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     int f;
     FaceId outside;
     std::int32_t region;
+    bool marked;  ///< the boundary face was a surface face
   };
   std::vector<Saved> saved;
   saved.reserve(cav.boundary.size());
@@ -1372,6 +1385,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     s.v[s.f] = pid;
     s.outside = m_.adjacent(t, s.f);
     s.region = m_.tet_region[t];
+    s.marked = is_surface(b);
     // On a replaced subfacet that stays a face (the rounded point lies off its plane, on the
     // cavity's side), the new tet lies between that face and the fan of p, i.e. beyond the
     // new surface: it belongs to the region on the far side.
@@ -1399,7 +1413,10 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     if (s.outside != kNone) m_.link(nt, s.f, s.outside >> 2, static_cast<int>(s.outside & 3));
     for (int g = 0; g < 4; ++g) {
       const FaceId fid = 4 * nt + static_cast<FaceId>(g);
-      const std::uint32_t ti = face_triangle(fid);
+      // Only a boundary face that was a surface face, or (for a point on the surface) a face
+      // through p, can be a surface triangle; the others need no lookup.
+      const bool may_be_surface = g == s.f ? s.marked : kind != Kind::Volume;
+      const std::uint32_t ti = may_be_surface ? face_triangle(fid) : kNone;
       r_.face_marker[fid] = ti == kNone ? kNoFaceMarker : facet_marker_[r_.surface_facet[ti]];
       if (g == s.f) {
         if (s.outside != kNone) r_.face_marker[s.outside] = r_.face_marker[fid];
