@@ -232,6 +232,7 @@ class Kernel {
         for (int f = 0; f < 4; ++f) __builtin_prefetch(&vert_[4 * std::size_t(na[f] >> 2)]);
       }
       const VertexId c0 = cv[0] & kIdMask, c1 = cv[1], c2 = cv[2], c3 = cv[3];
+#pragma GCC unroll 4
       for (int f = 0; f < 4; ++f) {
         const FaceId adj = adj_[4 * std::size_t(c) + f];
         const TetId n = adj >> 2;
@@ -618,7 +619,9 @@ class Kernel {
   std::uint8_t local_id(KernelPoint& x) {
     std::uint32_t& tag = x.tag;
     const std::uint32_t fresh = (tag >> 8) != tag_stamp_;
-    const std::uint32_t id = fresh ? num_local_ : (tag & 0xFFu);
+    // Select by mask: compilers turn the conditional into a branch.
+    const std::uint32_t mask = 0u - fresh;
+    const std::uint32_t id = (num_local_ & mask) | (tag & 0xFFu & ~mask);
     tag = tag_stamp_ << 8 | id;
     num_local_ += fresh;
     return static_cast<std::uint8_t>(id);
