@@ -16,6 +16,10 @@ TEST(ImproveLong, StanfordBunny) {
   REQUIRE_DATA(p);
   const ImproveStats s = improve_and_check(p, 1.414);
   EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
+  // Better than the anchors on the same file at -q1.414: TetGen's worst tet (2.71 degrees)
+  // and Gmsh/HXT's count of tets below 10 degrees (15).
+  EXPECT_GT(s.min_dihedral_after, 2.71);
+  EXPECT_LE(s.below_after[1], 15u);
 }
 
 TEST(ImproveLong, Casting) {
@@ -23,6 +27,9 @@ TEST(ImproveLong, Casting) {
   REQUIRE_DATA(p);
   const ImproveStats s = improve_and_check(p, 1.414);
   EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
+  // TetGen -pq1.414 leaves 1.14 degrees and 1751 tets below 10; Gmsh/HXT 334 below 10.
+  EXPECT_GT(s.min_dihedral_after, 1.14);
+  EXPECT_LE(s.below_after[1], 334u);
 }
 
 TEST(ImproveLong, UArch) {
