@@ -1336,6 +1336,13 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     if (inner) continue;
     new_tris.push_back(add_triangle(e.u, e.v, pid, e.facet, tri_side_[e.source]));
   }
+  // The new surface triangles by key: the only faces through p that can be surface faces.
+  std::vector<std::pair<Key3, std::uint32_t>> new_keys;
+  for (std::uint32_t ti : new_tris) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
+    new_keys.push_back({tri_key(v[0], v[1], v[2]), ti});
+  }
+  std::sort(new_keys.begin(), new_keys.end());
   std::uint32_t new_segs[2] = {kNone, kNone};
   if (kind == Kind::Segment) {
     const std::uint32_t old = seg_index_.at(split_seg);
@@ -1413,10 +1420,17 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     if (s.outside != kNone) m_.link(nt, s.f, s.outside >> 2, static_cast<int>(s.outside & 3));
     for (int g = 0; g < 4; ++g) {
       const FaceId fid = 4 * nt + static_cast<FaceId>(g);
-      // Only a boundary face that was a surface face, or (for a point on the surface) a face
-      // through p, can be a surface triangle; the others need no lookup.
-      const bool may_be_surface = g == s.f ? s.marked : kind != Kind::Volume;
-      const std::uint32_t ti = may_be_surface ? face_triangle(fid) : kNone;
+      // Only a boundary face that was a surface face, or a face through p that is one of the
+      // new surface triangles, can be a surface triangle.
+      std::uint32_t ti = kNone;
+      if (g == s.f) {
+        if (s.marked) ti = face_triangle(fid);
+      } else if (!new_keys.empty()) {
+        const Key3 k = face_key(fid);
+        const auto it = std::lower_bound(new_keys.begin(), new_keys.end(),
+                                         std::make_pair(k, std::uint32_t{0}));
+        if (it != new_keys.end() && it->first == k) ti = it->second;
+      }
       r_.face_marker[fid] = ti == kNone ? kNoFaceMarker : facet_marker_[r_.surface_facet[ti]];
       if (g == s.f) {
         if (s.outside != kNone) r_.face_marker[s.outside] = r_.face_marker[fid];
