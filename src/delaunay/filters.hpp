@@ -13,7 +13,12 @@
 ///    perm ≤ 6·ex·ey·ez (orient3d, 6 monomials) and perm ≤ 24·ex·ey·ez·(ex²+ey²+ez²) (insphere,
 ///    24 monomials); the factor (1 + 2^-40) covers the rounding of the differences and of
 ///    evaluating these products.
-/// 2. Semi-static: the permanent itself, as in Shewchuk 1997 ("Adaptive precision
+/// 2. Local: the same bound with the largest coordinate differences of this test in place of
+///    the extents: mx = max(|ax - px|, |bx - px|, ...) and so on per axis, perm ≤ 6·mx·my·mz
+///    and perm ≤ 24·mx·my·mz·(mx²+my²+mz²). It decides tests among points much closer together
+///    than the bounding box (clustered inputs), for a dozen operations instead of the
+///    permanent's sixty.
+/// 3. Semi-static: the permanent itself, as in Shewchuk 1997 ("Adaptive precision
 ///    floating-point arithmetic and fast robust geometric predicates", §4.3), with his a-priori
 ///    bounds `o3derrboundA = (7 + 56ε)ε` and `isperrboundA = (16 + 224ε)ε` times the
 ///    permanent, ε = 2^-53, for exactly this evaluation order.
@@ -22,6 +27,7 @@
 /// assume no underflow or overflow; a permanent below kMinPermanent is treated as uncertain, as
 /// are NaN and infinity (every comparison with them fails).
 
+#include <algorithm>
 #include <cmath>
 
 namespace delmesh::detail {
@@ -58,11 +64,22 @@ inline double orient3d_det(const double* ad, const double* bd, const double* cd)
   return ad[0] * bc + bd[0] * ca + cd[0] * ab;
 }
 
-/// Semi-static stage of orient3d_filter, out of line: the permanent is needed only when the
-/// static bound fails (rarely), and keeping its products alive in the fast path costs spills.
-[[gnu::noinline]] inline int orient3d_semi_static(const double* ad, const double* bd,
+/// Local and semi-static stages of orient3d_filter, out of line: they are needed only when the
+/// static bound fails (rarely for well-spread points), and keeping their values alive in the
+/// fast path costs spills. `det` is orient3d_det(ad, bd, cd).
+[[gnu::noinline]] inline int orient3d_semi_static(double det, const double* ad, const double* bd,
                                                   const double* cd) {
-  const double det = orient3d_det(ad, bd, cd);
+  {
+    double m[3];
+    for (int k = 0; k < 3; ++k)
+      m[k] = std::max(std::max(std::fabs(ad[k]), std::fabs(bd[k])), std::fabs(cd[k]));
+    const double o = m[0] * m[1] * m[2];
+    if (o >= kMinPermanent && o < 0x1p+900) {
+      const double local = 6.0 * kOrient3dBound * kStaticSlack * o;
+      if (det > local) return -1;
+      if (-det > local) return 1;
+    }
+  }
   const double perm = (std::fabs(bd[1] * cd[2]) + std::fabs(bd[2] * cd[1])) * std::fabs(ad[0]) +
                       (std::fabs(cd[1] * ad[2]) + std::fabs(cd[2] * ad[1])) * std::fabs(bd[0]) +
                       (std::fabs(ad[1] * bd[2]) + std::fabs(ad[2] * bd[1])) * std::fabs(cd[0]);
@@ -81,7 +98,7 @@ inline int orient3d_filter(const double* ad, const double* bd, const double* cd,
   const double det = orient3d_det(ad, bd, cd);
   if (det > static_bound) return -1;
   if (-det > static_bound) return 1;
-  return orient3d_semi_static(ad, bd, cd);
+  return orient3d_semi_static(det, ad, bd, cd);
 }
 
 /// The 4x4 determinant of rows (x, y, z, x²+y²+z²) of a-p ... d-p, expanded along the lift
@@ -102,11 +119,22 @@ inline double insphere_det(const double* ae, const double* be, const double* ce,
   return (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
 }
 
-/// Semi-static stage of insphere_filter, out of line for the same reason as
-/// orient3d_semi_static. Recomputes the determinant bit-identically (same expression).
-[[gnu::noinline]] inline int insphere_semi_static(const double* ae, const double* be,
+/// Local and semi-static stages of insphere_filter, out of line for the same reason as
+/// orient3d_semi_static. `det` is insphere_det(ae, be, ce, de).
+[[gnu::noinline]] inline int insphere_semi_static(double det, const double* ae, const double* be,
                                                   const double* ce, const double* de) {
-  const double det = insphere_det(ae, be, ce, de);
+  {
+    double m[3];
+    for (int k = 0; k < 3; ++k)
+      m[k] = std::max(std::max(std::fabs(ae[k]), std::fabs(be[k])),
+                      std::max(std::fabs(ce[k]), std::fabs(de[k])));
+    const double i = m[0] * m[1] * m[2] * (m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    if (i >= kMinPermanent && i < 0x1p+900) {
+      const double local = 24.0 * kInsphereBound * kStaticSlack * i;
+      if (det > local) return -1;
+      if (-det > local) return 1;
+    }
+  }
   const double aez = std::fabs(ae[2]), bez = std::fabs(be[2]);
   const double cez = std::fabs(ce[2]), dez = std::fabs(de[2]);
   const double abp = std::fabs(ae[0] * be[1]) + std::fabs(be[0] * ae[1]);
@@ -138,7 +166,7 @@ inline int insphere_filter(const double* ae, const double* be, const double* ce,
   const double det = insphere_det(ae, be, ce, de);
   if (det > static_bound) return -1;
   if (-det > static_bound) return 1;
-  return insphere_semi_static(ae, be, ce, de);
+  return insphere_semi_static(det, ae, be, ce, de);
 }
 
 }  // namespace delmesh::detail
