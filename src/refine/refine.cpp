@@ -427,7 +427,9 @@ class Refiner {
   std::vector<Key3> removed_keys_;
   // Scratch buffers of dig(), kept to avoid reallocating per insertion.
   std::vector<std::uint64_t> scratch_edges_;
-  std::vector<VertexId> scratch_verts_;
+  /// Per vertex: the stamp of the last cavity whose boundary holds it (dig()).
+  std::vector<std::uint32_t> vstamp_;
+  std::uint32_t stamp_ = 0;
   std::vector<EdgeUse> scratch_uses_;
   std::map<std::array<VertexId, 4>, std::string> reasons_;
   std::size_t inserted_ = 0;
@@ -1136,27 +1138,33 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
     }
   }
 
-  // Edges and vertices on the cavity boundary (sorted vectors: cavities are small).
-  std::vector<std::uint64_t>& bedges = scratch_edges_;
-  std::vector<VertexId>& bverts = scratch_verts_;
-  bedges.clear();
-  bverts.clear();
+  // Vertices on the cavity boundary (stamped), and its edges (a sorted vector, built only
+  // when a subsegment is met among the cavity's edges).
+  if (vstamp_.size() < m_.num_vertices()) vstamp_.resize(m_.num_vertices(), 0);
+  if (++stamp_ == 0) {
+    std::fill(vstamp_.begin(), vstamp_.end(), 0);
+    stamp_ = 1;
+  }
+  bool ghost_on_boundary = false;
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
-    const auto& fv = kFaceVertex[b & 3];
-    const VertexId u = m_.vertex(t, fv[0]), v = m_.vertex(t, fv[1]), w = m_.vertex(t, fv[2]);
-    bedges.insert(bedges.end(), {edge_key(u, v), edge_key(v, w), edge_key(w, u)});
-    bverts.insert(bverts.end(), {u, v, w});
+    for (int j : kFaceVertex[b & 3]) {
+      const VertexId v = m_.vertex(t, j);
+      if (v == kGhost)
+        ghost_on_boundary = true;
+      else
+        vstamp_[v] = stamp_;
+    }
   }
-  std::sort(bedges.begin(), bedges.end());
-  std::sort(bverts.begin(), bverts.end());
-  bverts.erase(std::unique(bverts.begin(), bverts.end()), bverts.end());
+  std::vector<std::uint64_t>& bedges = scratch_edges_;
+  bedges.clear();
+  bool have_edges = false;
   double nearest = std::numeric_limits<double>::infinity();
   for (TetId t : cav.tets) {
     for (int i = 0; i < 4; ++i) {
       const VertexId v = m_.vertex(t, i);
       if (v != kGhost) nearest = std::min(nearest, geom::distance(pt(v), p));
-      if (!std::binary_search(bverts.begin(), bverts.end(), v)) {
+      if (v == kGhost ? !ghost_on_boundary : vstamp_[v] != stamp_) {
         // In the crossing mode the cavity is exact, so this is a point on a vertex (e.g. the
         // shared centre of two cocircular subfacets, one already split): try another point.
         cav.not_located = may_cross;
@@ -1167,6 +1175,17 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
     for (const auto& e : geom::kTetEdges) {
       const std::uint64_t k = edge_key(m_.vertex(t, e[0]), m_.vertex(t, e[1]));
       if (k == split_seg || !may_be_segment(k)) continue;
+      if (!have_edges) {
+        for (FaceId b : cav.boundary) {
+          const TetId bt = b >> 2;
+          const auto& fv = kFaceVertex[b & 3];
+          const VertexId u = m_.vertex(bt, fv[0]), v = m_.vertex(bt, fv[1]),
+                         w = m_.vertex(bt, fv[2]);
+          bedges.insert(bedges.end(), {edge_key(u, v), edge_key(v, w), edge_key(w, u)});
+        }
+        std::sort(bedges.begin(), bedges.end());
+        have_edges = true;
+      }
       const bool kept = std::binary_search(bedges.begin(), bedges.end(), k);
       if (kind != Kind::Segment && (!kept || seg_encroached_by(k, p, true))) {
         cav.encroached_segment = k;
