@@ -362,6 +362,7 @@ TEST(DelaunayFilters, AgreeWithExactPredicates) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::size_t decided = 0;
+  const detail::StaticBounds box = detail::static_bounds(2, 2, 2);
   for (int trial = 0; trial < 200000; ++trial) {
     double q[5][3];
     for (auto& p : q)
@@ -374,21 +375,30 @@ TEST(DelaunayFilters, AgreeWithExactPredicates) {
         for (int k = 0; k < 3; ++k) q[4][k] = q[0][k] + t * (q[3][k] - q[0][k]);
       }
     }
+    if (trial % 8 >= 4) {
+      // A tight cluster inside the box: the static bound (for the box) cannot decide, the
+      // local stage (this test's differences) must.
+      const double c[3] = {0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng)};
+      for (auto& p : q)
+        for (int k = 0; k < 3; ++k) p[k] = c[k] + 1e-4 * p[k];
+    }
     double d[4][3];
     for (int i = 0; i < 4; ++i)
       for (int k = 0; k < 3; ++k) d[i][k] = q[i][k] - q[4][k];
-    const int so = detail::orient3d_filter(d[0], d[1], d[2]);
-    if (so != 0) {
-      ++decided;
-      ASSERT_EQ(so, to_int(geom::orient3d(q[0], q[1], q[2], q[4])));
-    }
-    // Same polynomial as geom::insphere (> 0 inside for positively oriented abcd).
-    const int si = detail::insphere_filter(d[0], d[1], d[2], d[3]);
-    if (si != 0) {
-      ASSERT_EQ(si, to_int(geom::insphere(q[0], q[1], q[2], q[3], q[4]))) << trial;
+    for (const detail::StaticBounds& bounds : {detail::StaticBounds{}, box}) {
+      const int so = detail::orient3d_filter(d[0], d[1], d[2], bounds.orient3d);
+      if (so != 0) {
+        ++decided;
+        ASSERT_EQ(so, to_int(geom::orient3d(q[0], q[1], q[2], q[4])));
+      }
+      // Same polynomial as geom::insphere (> 0 inside for positively oriented abcd).
+      const int si = detail::insphere_filter(d[0], d[1], d[2], d[3], bounds.insphere);
+      if (si != 0) {
+        ASSERT_EQ(si, to_int(geom::insphere(q[0], q[1], q[2], q[3], q[4]))) << trial;
+      }
     }
   }
-  EXPECT_GT(decided, 100000u);
+  EXPECT_GT(decided, 200000u);
 }
 
 }  // namespace
