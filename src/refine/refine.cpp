@@ -1460,8 +1460,10 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       for (int j : kFaceVertex[g])
         if (s.v[j] != pid) uv[k++] = s.v[j];
       pfaces.push_back({edge_key(uv[0], uv[1]), fid});
-      new_edges.push_back(edge_key(uv[0], pid));
-      new_edges.push_back(edge_key(uv[1], pid));
+      if (kind == Kind::Segment) {  // only a new subsegment is looked for among them
+        new_edges.push_back(edge_key(uv[0], pid));
+        new_edges.push_back(edge_key(uv[1], pid));
+      }
     }
     if (s.v[3] != kGhost)
       for (int i = 0; i < 4; ++i) m_.vertex_tet[s.v[i]] = nt;
@@ -1478,7 +1480,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     }
   }
   // The new subfacets and subsegments must be faces and edges of the star.
-  {
+  if (!new_tris.empty()) {
     std::vector<Key3> star_faces;
     for (const auto& pf : pfaces) star_faces.push_back(face_key(pf.second));
     std::sort(star_faces.begin(), star_faces.end());
@@ -1487,6 +1489,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       if (!std::binary_search(star_faces.begin(), star_faces.end(), tri_key(v[0], v[1], v[2])))
         mark_missing(ti);
     }
+  }
+  if (kind == Kind::Segment) {
     std::sort(new_edges.begin(), new_edges.end());
     for (std::uint32_t si : new_segs) {
       if (si == kNone) continue;
