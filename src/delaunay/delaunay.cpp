@@ -263,6 +263,9 @@ class Kernel {
 
     // Star of p: one tet per boundary face, in the cavity's slots first.
     const std::size_t nb = boundary_.size();
+    // Slots for the new tets beyond the cavity's own, taken up front so that the loops below
+    // read every slot from cavity_.
+    for (std::size_t j = cavity_.size(); j < nb; ++j) cavity_.push_back(new_slot());
     // The boundary is a triangulated sphere (ghost vertex included): nb/2 + 2 vertices.
     const std::size_t num_local = nb / 2 + 2;
     TetId t = kNone;
@@ -283,7 +286,7 @@ class Kernel {
       double best = kFar;
       TetId start_next = kNone;
       for (std::size_t j = 0; j < nb; ++j) {
-        t = j < cavity_.size() ? cavity_[j] : new_slot();
+        t = cavity_[j];
         BoundaryFace& b = boundary_[j];
         b.tet = t;
         std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
@@ -326,7 +329,7 @@ class Kernel {
       if (4 * nb > table_.size()) resize_table(4 * nb);
       next_stamp();
       for (std::size_t j = 0; j < nb; ++j) {
-        t = j < cavity_.size() ? cavity_[j] : new_slot();
+        t = cavity_[j];
         BoundaryFace& b = boundary_[j];
         b.tet = t;
         std::memcpy(&vert_[4 * std::size_t(t)], b.v, sizeof b.v);
