@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <queue>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -124,6 +125,7 @@ class Driver {
     queue_ = {};
     visits_.assign(m.num_tet_slots(), 0);
     moves_.assign(m.num_vertices(), 0);
+    no_insertion_.clear();
     for (TetId t = 0; t < m.num_tet_slots(); ++t) push_bad(t);
     std::size_t accepted = 0;
     while (!queue_.empty()) {
@@ -209,7 +211,14 @@ class Driver {
           stats_.bad_before > bad_bound_ ? stats_.bad_before - bad_bound_ : 0;
       const std::size_t first = changed_.size();
       std::size_t cavity_bad = 0;
-      if (insert_vertex(ctx_, t, extra, options_.min_dihedral_degrees, changed_, &cavity_bad)) {
+      // A tet no insertion could mend is not tried again in the same pass (the search is the
+      // costliest operation; the next pass, with its neighbours changed, tries again).
+      std::array<VertexId, 4> key = vs;
+      std::sort(key.begin(), key.end());
+      if (no_insertion_.count(key)) return false;
+      if (!insert_vertex(ctx_, t, extra, options_.min_dihedral_degrees, changed_, &cavity_bad)) {
+        no_insertion_.insert(key);
+      } else {
         moves_.resize(m.num_vertices(), 0);
         std::size_t star_bad = 0;
         for (std::size_t i = first; i < changed_.size(); ++i)
@@ -262,6 +271,8 @@ class Driver {
   std::vector<std::uint8_t> moves_;  ///< per vertex, this pass
   std::vector<TetId> changed_;
   std::vector<TetId> star_;
+  /// Tets (sorted vertices) where vertex insertion found nothing, this pass.
+  std::set<std::array<VertexId, 4>> no_insertion_;
   /// Upper bound of the tets below the target (exact at the start of a pass; topological
   /// operations never raise the count, vertex moves add their star's change).
   std::size_t bad_bound_ = 0;

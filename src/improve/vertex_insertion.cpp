@@ -48,6 +48,8 @@ struct Cavity {
   std::vector<TetId> tets;
   std::vector<std::array<VertexId, 4>> star;  ///< slot `apex[i]` is the new point's
   std::vector<int> apex;
+  /// The star tet that decided the last evaluation (tried first by the next one).
+  mutable std::size_t hot = 0;
 };
 
 /// Grow `c` by the neighbours of its tets across faces inside the region (not surface faces,
@@ -117,6 +119,7 @@ bool boundary(const Context& ctx, Cavity& c) {
   const TetMesh& m = ctx.mesh();
   c.star.clear();
   c.apex.clear();
+  c.hot = 0;
   std::vector<VertexId> on_boundary, all;
   for (const TetId t : c.tets) {
     for (int f = 0; f < 4; ++f) {
@@ -139,18 +142,40 @@ bool boundary(const Context& ctx, Cavity& c) {
   return true;
 }
 
+/// The smallest dihedral angle of star tet i with the new point at x (0 when it is not
+/// positively oriented, exact).
+double star_tet_angle(const TetMesh& m, const Cavity& c, std::size_t i, const geom::Vec3& x) {
+  std::array<const double*, 4> p;
+  for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
+  return min_dihedral(p[0], p[1], p[2], p[3]);
+}
+
 /// Smallest dihedral angle of the star of x over the cavity boundary (0 when a star tet is
-/// not positively oriented, exact), and how many star tets are below `target`.
+/// not positively oriented, exact), and how many star tets are below `target`. With a positive
+/// `cutoff`, the scan may stop at the first tet at or below it and return that tet's angle
+/// (enough to tell that x is no better than a point of value `cutoff`; `below` is then not
+/// set). The tet that stopped the last scan is tried first.
 double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double target,
-                  std::size_t* below) {
+                  std::size_t* below, double cutoff = 0) {
+  if (cutoff > 0 && c.hot < c.star.size()) {
+    const double a = star_tet_angle(m, c, c.hot, x);
+    if (a <= cutoff) return a;
+  }
   double worst = 180;
   std::size_t n = 0;
   for (std::size_t i = 0; i < c.star.size(); ++i) {
-    std::array<const double*, 4> p;
-    for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
-    const double a = min_dihedral(p[0], p[1], p[2], p[3]);
-    if (a <= 0) return 0;
-    worst = std::min(worst, a);
+    const double a = star_tet_angle(m, c, i, x);
+    if (a <= 0) {
+      c.hot = i;
+      return 0;
+    }
+    if (a < worst) {
+      worst = a;
+      if (cutoff > 0 && a <= cutoff) {
+        c.hot = i;
+        return a;
+      }
+    }
     n += a < target;
   }
   if (below) *below = n;
@@ -161,8 +186,9 @@ double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double
 /// is positively oriented; elsewhere the (negative or zero) smallest signed distance of x to
 /// the planes of the boundary faces, over `scale` minus one, so that a search starting outside
 /// the cavity's kernel walks into it.
-double search_value(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double scale) {
-  const double worst = star_worst(m, c, x, 0, nullptr);
+double search_value(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double scale,
+                    double cutoff = 0) {
+  const double worst = star_worst(m, c, x, 0, nullptr, cutoff);
   if (worst > 0) return worst;
   double least = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < c.star.size(); ++i) {
@@ -198,7 +224,7 @@ void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& 
     for (const auto& d : kDirs) {
       const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
-      const double v = search_value(m, c, y, scale);
+      const double v = search_value(m, c, y, scale, value);
       if (v > value) {
         value = v;
         x = y;
