@@ -417,11 +417,8 @@ class Kernel {
     const double* b = point(v[1]);
     const double* c = point(v[2]);
     const double* d = point(v[3]);
-    const double ae[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]};
-    const double be[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
-    const double ce[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
-    const double de[3] = {d[0] - p[0], d[1] - p[1], d[2] - p[2]};
-    const int s = detail::insphere_filter(ae, be, ce, de, bounds_.insphere);
+    // KernelPoint rows are 32 bytes: each loads as one vector.
+    const int s = detail::insphere_filter_rows(a, b, c, d, p, bounds_.insphere);
     if (s != 0) return s > 0;
     ++stats_.exact_insphere_calls;
     return geom::insphere_sos(a, b, c, d, p, pts_[v[0]].input, pts_[v[1]].input,

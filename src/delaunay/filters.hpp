@@ -169,4 +169,56 @@ inline int insphere_filter(const double* ae, const double* be, const double* ce,
   return insphere_semi_static(det, ae, be, ce, de);
 }
 
+/// insphere_filter for points a, b, c, d each readable as four doubles (x, y, z and one more,
+/// ignored), as the kernel stores them, and query point p (three doubles). The four rows are
+/// loaded as one vector each and transposed; the determinant is then evaluated four lanes at a
+/// time with exactly the operations of insphere_det, term for term (so the value, and the
+/// validity of the error bounds, are the same), where the scalar code spends most of its time
+/// on the 12 differences and 4 lifts.
+///
+///   X, Y, Z = the x, y, z differences of (a, b, c, d) from p, one lane per point
+///   M1 = X·rot1(Y) − rot1(X)·Y                 = (ab, bc, cd, da)      2×2 minors
+///   M2 = X·rot2(Y) − rot2(X)·Y                 = (ac, bd, −ac, −bd)
+///   T  = (Z·rot1(M1) − rot1(Z)·M2) + rot2(Z)·M1 = (abc, bcd, cda, dab)  3×3 minors
+///   L  = (X·X + Y·Y) + Z·Z                     = the lifts
+///   det = (L3·T0 − L2·T3) + (L1·T2 − L0·T1)
+/// with rot1(v) = (v1, v2, v3, v0), rot2(v) = (v2, v3, v0, v1).
+inline int insphere_filter_rows(const double* a, const double* b, const double* c,
+                                const double* d, const double* p, double static_bound) {
+  typedef double v4d __attribute__((vector_size(32)));
+  v4d r0, r1, r2, r3;
+  __builtin_memcpy(&r0, a, sizeof r0);
+  __builtin_memcpy(&r1, b, sizeof r1);
+  __builtin_memcpy(&r2, c, sizeof r2);
+  __builtin_memcpy(&r3, d, sizeof r3);
+  const v4d t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);  // x0 x1 z0 z1
+  const v4d t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);  // y0 y1 .  .
+  const v4d t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);  // x2 x3 z2 z3
+  const v4d t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);  // y2 y3 .  .
+  const v4d px = {p[0], p[0], p[0], p[0]};
+  const v4d py = {p[1], p[1], p[1], p[1]};
+  const v4d pz = {p[2], p[2], p[2], p[2]};
+  const v4d X = __builtin_shufflevector(t0, t2, 0, 1, 4, 5) - px;
+  const v4d Y = __builtin_shufflevector(t1, t3, 0, 1, 4, 5) - py;
+  const v4d Z = __builtin_shufflevector(t0, t2, 2, 3, 6, 7) - pz;
+  const v4d X1 = __builtin_shufflevector(X, X, 1, 2, 3, 0);
+  const v4d Y1 = __builtin_shufflevector(Y, Y, 1, 2, 3, 0);
+  const v4d X2 = __builtin_shufflevector(X, X, 2, 3, 0, 1);
+  const v4d Y2 = __builtin_shufflevector(Y, Y, 2, 3, 0, 1);
+  const v4d M1 = X * Y1 - X1 * Y;
+  const v4d M2 = X * Y2 - X2 * Y;
+  const v4d Z1 = __builtin_shufflevector(Z, Z, 1, 2, 3, 0);
+  const v4d Z2 = __builtin_shufflevector(Z, Z, 2, 3, 0, 1);
+  const v4d M1r = __builtin_shufflevector(M1, M1, 1, 2, 3, 0);
+  const v4d T = (Z * M1r - Z1 * M2) + Z2 * M1;
+  const v4d L = (X * X + Y * Y) + Z * Z;
+  const v4d Q = L * __builtin_shufflevector(T, T, 1, 2, 3, 0);  // L0T1 L1T2 L2T3 L3T0
+  const double det = (Q[3] - Q[2]) + (Q[1] - Q[0]);
+  if (det > static_bound) return -1;
+  if (-det > static_bound) return 1;
+  const double ae[3] = {X[0], Y[0], Z[0]}, be[3] = {X[1], Y[1], Z[1]};
+  const double ce[3] = {X[2], Y[2], Z[2]}, de[3] = {X[3], Y[3], Z[3]};
+  return insphere_semi_static(det, ae, be, ce, de);
+}
+
 }  // namespace delmesh::detail
