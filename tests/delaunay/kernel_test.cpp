@@ -396,6 +396,15 @@ TEST(DelaunayFilters, AgreeWithExactPredicates) {
       if (si != 0) {
         ASSERT_EQ(si, to_int(geom::insphere(q[0], q[1], q[2], q[3], q[4]))) << trial;
       }
+      // The vector form on 4-double rows (a fourth value that must not matter) agrees.
+      double rows[4][4];
+      for (int i = 0; i < 4; ++i) {
+        for (int k = 0; k < 3; ++k) rows[i][k] = q[i][k];
+        rows[i][3] = i % 2 ? std::nan("") : 1e300;
+      }
+      ASSERT_EQ(si, detail::insphere_filter_rows(rows[0], rows[1], rows[2], rows[3], q[4],
+                                                 bounds.insphere))
+          << trial;
     }
   }
   EXPECT_GT(decided, 200000u);
