@@ -23,11 +23,7 @@ namespace {
 using improve_detail::Context;
 using improve_detail::min_dihedral;
 
-Context context_of(MeshResult& r) {
-  Context c;
-  c.result = &r;
-  return c;
-}
+using test::context_of;
 
 /// Points 0 = a above, 1 = b below the origin, then a ring of n points around the z axis
 /// (angles sorted with gaps below 150 degrees, radius and height jittered).

@@ -16,11 +16,7 @@ namespace {
 
 using improve_detail::Context;
 
-Context context_of(MeshResult& r) {
-  Context c;
-  c.result = &r;
-  return c;
-}
+using test::context_of;
 
 /// Triangle (0, 1, 2) in z = 0 around the origin, apexes 3 = (0, 0, h) and 4 = (0, 0, -h).
 std::vector<std::array<double, 3>> bipyramid(double h, double apex_x = 0) {

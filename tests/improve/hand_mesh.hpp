@@ -13,6 +13,7 @@
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/volume/mesh.hpp"
+#include "improve/improve_detail.hpp"
 
 namespace delmesh::test {
 
@@ -21,6 +22,13 @@ inline std::array<VertexId, 3> face_key(const TetMesh& m, TetId t, int f) {
   for (int i = 0; i < 3; ++i) k[i] = m.vertex(t, kFaceVertex[f][i]);
   std::sort(k.begin(), k.end());
   return k;
+}
+
+/// A context over `r` with no vertex freedoms (what the topological operations need).
+inline improve_detail::Context context_of(MeshResult& r) {
+  improve_detail::Context c;
+  c.result = &r;
+  return c;
 }
 
 inline MeshResult hand_mesh(const std::vector<std::array<double, 3>>& points,

@@ -17,11 +17,7 @@ namespace {
 
 using improve_detail::Context;
 
-Context context_of(MeshResult& r) {
-  Context c;
-  c.result = &r;
-  return c;
-}
+using test::context_of;
 
 /// A roof of two faces (a,b,c) and (b,c,d) bent by `h` over a flat tet (a,b,c,d), with tets
 /// below it on the faces (a,b,d) and (a,c,d) and one under the edge (a,d), which closes the
