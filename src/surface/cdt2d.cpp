@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "delmesh/geom/predicates.hpp"
+#include "surface/cdt2d_impl.hpp"
 
 namespace delmesh::surface {
 namespace {
@@ -47,16 +48,29 @@ std::uint32_t hilbert_index(std::uint32_t x, std::uint32_t y) {
 /// The triangulation under construction: struct of arrays, local numbering of cdt2d.hpp.
 class Triangulation {
  public:
-  explicit Triangulation(std::span<const double> points) : points_(points) {
+  /// Start over on `points`: the state of a new object, with the arrays' memory kept (the
+  /// surface layer triangulates thousands of small patches, one after the other).
+  void reset(std::span<const double> points) {
+    points_ = points;
     const std::size_t n = points.size() / 2;
     vertex_tri_.assign(n, kNoIndex);
     new_index_.assign(n + 1, kNoIndex);
     // A triangulation of n points has at most 2n - 2 triangles, ghosts included.
     const std::size_t expected = 2 * n + 8;
+    tri_vertices_.clear();
+    tri_adjacent_.clear();
+    tri_segment_.clear();
+    dead_.clear();
+    stamp_.clear();
+    free_.clear();
+    outside_.clear();
     tri_vertices_.reserve(3 * expected);
     tri_adjacent_.reserve(3 * expected);
     dead_.reserve(expected);
     stamp_.reserve(expected);
+    epoch_ = 0;
+    last_ = 0;
+    rng_ = kRngSeed;
   }
 
   // --- geometry -------------------------------------------------------------------------
@@ -436,10 +450,12 @@ class Triangulation {
     }
   }
 
-  Cdt2dResult finish(std::span<const double> holes, const Cdt2dOptions& options) {
+  /// Fills the triangles, adjacency and edge segments of `result` (cleared first).
+  void finish(std::span<const double> holes, const Cdt2dOptions& options, Cdt2dResult& result) {
     const std::size_t slots = num_slots();
     outside_.assign(slots, 0);
-    std::vector<std::uint32_t> stack;
+    std::vector<std::uint32_t>& stack = finish_stack_;
+    stack.clear();
     for (std::uint32_t t = 0; t < slots; ++t) {
       if (dead_[t] || !is_ghost(t)) continue;
       outside_[t] = 1;
@@ -461,8 +477,11 @@ class Triangulation {
       stack.push_back(t);
       flood_outside(stack);
     }
-    Cdt2dResult result;
-    std::vector<std::uint32_t> renumber(slots, kNoIndex);
+    result.triangles.clear();
+    result.adjacency.clear();
+    result.edge_segment.clear();
+    std::vector<std::uint32_t>& renumber = renumber_;
+    renumber.assign(slots, kNoIndex);
     std::uint32_t kept = 0;
     for (std::uint32_t t = 0; t < slots; ++t) {
       if (dead_[t] || outside_[t]) continue;
@@ -483,7 +502,6 @@ class Triangulation {
         }
       }
     }
-    return result;
   }
 
   std::uint32_t locate_by_scan(const double* q) const {
@@ -570,7 +588,8 @@ class Triangulation {
   std::vector<std::uint8_t> outside_;
   std::uint32_t epoch_ = 0;
   std::uint32_t last_ = 0;
-  std::uint32_t rng_ = 2463534242u;
+  static constexpr std::uint32_t kRngSeed = 2463534242u;
+  std::uint32_t rng_ = kRngSeed;
   // Scratch of insert_vertex.
   std::vector<std::uint32_t> cavity_, boundary_, new_index_;
   std::vector<Fresh> fresh_;
@@ -582,12 +601,14 @@ class Triangulation {
     std::uint32_t u, w, lo, hi;
   };
   std::vector<Job> jobs_;
+  // Scratch of finish.
+  std::vector<std::uint32_t> finish_stack_, renumber_;
 };
 
 }  // namespace
 
-Cdt2dResult cdt2d(std::span<const double> points, std::span<const std::uint32_t> segments,
-                  std::span<const double> holes, const Cdt2dOptions& options) {
+void cdt2d_into(std::span<const double> points, std::span<const std::uint32_t> segments,
+                std::span<const double> holes, const Cdt2dOptions& options, Cdt2dResult& result) {
   if (points.size() % 2 != 0 || segments.size() % 2 != 0 || holes.size() % 2 != 0) {
     throw Cdt2dError(Cdt2dErrorKind::InvalidInput,
                      "cdt2d: points, segments and holes must have an even number of entries");
@@ -621,13 +642,20 @@ Cdt2dResult cdt2d(std::span<const double> points, std::span<const std::uint32_t>
     }
   }
 
-  Cdt2dResult result;
+  result.triangles.clear();
+  result.adjacency.clear();
+  result.edge_segment.clear();
+  result.num_duplicates = 0;
+  result.degenerate_segments.clear();
+  result.num_split_segments = 0;
+  result.collinear = false;
   result.representative.resize(n);
   for (std::size_t i = 0; i < n; ++i) result.representative[i] = std::uint32_t(i);
 
   // Hilbert order; equal points get equal keys and stay in index order, so the first copy of a
   // duplicated point is the one inserted.
-  std::vector<std::uint64_t> order(n);
+  thread_local std::vector<std::uint64_t> order;
+  order.resize(n);
   {
     double lo[2] = {0, 0}, hi[2] = {0, 0};
     for (std::size_t i = 0; i < n; ++i) {
@@ -654,7 +682,8 @@ Cdt2dResult cdt2d(std::span<const double> points, std::span<const std::uint32_t>
     std::sort(order.begin(), order.end());
   }
 
-  Triangulation tri(points);
+  thread_local Triangulation tri;
+  tri.reset(points);
   // First triangle: the first point, the first point distinct from it, the first point not
   // collinear with both, in Hilbert order.
   std::uint32_t a = kNoIndex, b = kNoIndex, c = kNoIndex;
@@ -686,7 +715,7 @@ Cdt2dResult cdt2d(std::span<const double> points, std::span<const std::uint32_t>
         ++result.num_duplicates;
       }
     }
-    return result;
+    return;
   }
   if (abc == Sign::Positive) {
     tri.init(a, b, c);
@@ -714,12 +743,14 @@ Cdt2dResult cdt2d(std::span<const double> points, std::span<const std::uint32_t>
     if (tri.insert_segment(sa, sb, std::uint32_t(s)) > 0) ++result.num_split_segments;
   }
 
-  Cdt2dResult out = tri.finish(holes, options);
-  out.representative = std::move(result.representative);
-  out.num_duplicates = result.num_duplicates;
-  out.degenerate_segments = std::move(result.degenerate_segments);
-  out.num_split_segments = result.num_split_segments;
-  return out;
+  tri.finish(holes, options, result);
+}
+
+Cdt2dResult cdt2d(std::span<const double> points, std::span<const std::uint32_t> segments,
+                  std::span<const double> holes, const Cdt2dOptions& options) {
+  Cdt2dResult result;
+  cdt2d_into(points, segments, holes, options, result);
+  return result;
 }
 
 }  // namespace delmesh::surface

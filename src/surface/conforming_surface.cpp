@@ -19,6 +19,7 @@
 #include "delmesh/geom/constructions.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/surface/facet_triangulation.hpp"
+#include "surface/cdt2d_impl.hpp"
 #include "surface/conforming_surface_impl.hpp"
 
 namespace delmesh {
@@ -32,6 +33,8 @@ enum class Local { Safe, Unsafe, Unknown };
 
 /// Largest centre offset (in circumradii) the local triangle test tries.
 constexpr double kWideSearch = 8;
+/// Patches whose tests passed are skipped while at most this many points were added since.
+constexpr std::size_t kFewNewPoints = 512;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
@@ -96,7 +99,8 @@ void PointGrid::build(const std::vector<double>& xyz, const double lo[3], const 
   for (int k = 0; k < 3; ++k) dims_[k] = int(std::floor(ext[k] / h)) + 1;
   const std::size_t cells = std::size_t(dims_[0]) * dims_[1] * dims_[2];
   start_.assign(cells + 1, 0);
-  std::vector<u32> cell_of(n_);
+  std::vector<u32>& cell_of = cell_of_;
+  cell_of.resize(n_);
   for (std::size_t i = 0; i < n_; ++i) {
     const double* p = &xyz[3 * i];
     const std::size_t c =
@@ -107,7 +111,8 @@ void PointGrid::build(const std::vector<double>& xyz, const double lo[3], const 
   }
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   ids_.resize(n_);
-  std::vector<u32> fill(start_.begin(), start_.end() - 1);
+  std::vector<u32>& fill = fill_;
+  fill.assign(start_.begin(), start_.end() - 1);
   for (std::size_t i = 0; i < n_; ++i) ids_[fill[cell_of[i]]++] = u32(i);
 }
 
@@ -131,6 +136,7 @@ class Conformer {
   void make_input_triangles(const Patch& p, FacetLocator& loc);
   // triangulation
   void triangulate(u32 pid);
+  void carry_memos(Patch& p);
   void triangulate_dirty();
   void assign_facets(Patch& p, std::size_t first_tri);
   void build_locator(const Patch& p, FacetLocator& loc);
@@ -183,9 +189,19 @@ class Conformer {
   // scratch
   std::vector<u32> stamp_, local_;
   std::vector<u32> tri_g_, tri_segs_, tri_stack_, tri_renum_;  // triangulate()
+  std::vector<char> used_;                      // insert_facet_points()
+  std::vector<u32> used_first_, used_stack_;
   std::vector<double> tri_xy_;
   std::vector<char> tri_keep_;
   std::vector<signed char> tri_state_;
+  surface::Cdt2dResult tri_cdt_;
+  std::vector<u32> old_tri_;  // carry_memos()
+  std::vector<SafeMemo> old_memo_;
+  struct OldKey {
+    std::uint64_t k;
+    u32 c, index;
+  };
+  std::vector<OldKey> old_keys_;
   u32 stamp_now_ = 0;
 
   // local pass structures
@@ -205,32 +221,15 @@ class Conformer {
   std::size_t iterations_ = 0;
   std::size_t checked_points_ = 0;  ///< points that existed at the last local test
   std::size_t steiner_limit_ = 0;   ///< max_steiner_points, or the automatic limit
-  std::vector<u32> new_cell_start_, new_cell_points_;  ///< grid of the points added since
-  static constexpr int kNewCells = 16;
-  double new_lo_[3] = {0, 0, 0}, new_hi_[3] = {0, 0, 0}, new_cell_size_[3] = {1, 1, 1};
-  int new_cell_of(double x, int k) const {
-    const double c = std::floor((x - new_lo_[k]) / new_cell_size_[k]);
-    return static_cast<int>(std::clamp(c, 0.0, double(kNewCells - 1)));
-  }
-  /// Calls f(coordinates) for the new points in the cells that the box [lo, hi] meets, until
-  /// f returns false (the box must meet the new points' box).
+  /// The points added since the last test (coordinates) and a grid over them.
+  std::vector<double> new_xyz_;
+  PointGrid new_grid_;
+  double new_lo_[3] = {0, 0, 0}, new_hi_[3] = {0, 0, 0};
+  /// Calls f(coordinates) for the new points possibly in the box [lo, hi], until f returns
+  /// false.
   template <class F>
   void visit_new_points(const double* lo, const double* hi, F&& f) const {
-    int c0[3], c1[3];
-    for (int k = 0; k < 3; ++k) {
-      c0[k] = new_cell_of(std::max(lo[k], new_lo_[k]), k);
-      c1[k] = new_cell_of(std::min(hi[k], new_hi_[k]), k);
-    }
-    for (int cx = c0[0]; cx <= c1[0]; ++cx) {
-      for (int cy = c0[1]; cy <= c1[1]; ++cy) {
-        for (int cz = c0[2]; cz <= c1[2]; ++cz) {
-          const int c = (cx * kNewCells + cy) * kNewCells + cz;
-          for (u32 j = new_cell_start_[c]; j < new_cell_start_[c + 1]; ++j) {
-            if (!f(&xyz_[3 * std::size_t(new_cell_points_[j])])) return;
-          }
-        }
-      }
-    }
+    new_grid_.visit_box(lo, hi, [&](u32 j) { return f(&new_xyz_[3 * std::size_t(j)]); });
   }
 };
 
@@ -274,6 +273,13 @@ void Conformer::init_points() {
       hi_[k] = std::max(hi_[k], xyz_[3 * i + k]);
     }
   }
+  // Room for the Steiner points (typically a fraction of the input's): reserved address space
+  // is touched only when used, where growth by doubling would copy into fresh pages.
+  const std::size_t room = 2 * (xyz_.size() / 3) + 4096;
+  xyz_.reserve(3 * room);
+  out_.point_kind.reserve(room);
+  stamp_.reserve(room);
+  local_.reserve(room);
   stamp_.assign(xyz_.size() / 3, 0);
   local_.assign(xyz_.size() / 3, 0);
   adopted_.assign(out_.num_extra_points, 0);
@@ -383,6 +389,8 @@ std::array<double, 3> Conformer::make_patch_projection(Patch& p) {
 }
 
 void Conformer::make_input_triangles(const Patch& p, FacetLocator& loc) {
+  loc.in_tri.reserve(3 * p.facets.size());  // exact when the facets are triangles
+  loc.in_tri_facet.reserve(p.facets.size());
   for (u32 f : p.facets) {
     const std::size_t q = plc_.facet_first_polygon(f);
     const auto loop = plc_.polygon(q);
@@ -481,11 +489,27 @@ void Conformer::build_patches() {
 
   // Components of near; a near-flat component that fails the projection test falls back to
   // its exact components.
-  std::vector<std::vector<u32>> comp(nf);
+  // The components as lists of facets by root, in facet order (CSR: one array, not one
+  // vector per facet).
+  std::vector<u32> comp_start(nf + 1, 0), comp_facets;
   for (std::size_t f = 0; f < nf; ++f) {
     if (plc_.facet_num_polygons(f) == 0) continue;
-    comp[near.find(u32(f))].push_back(u32(f));
+    ++comp_start[near.find(u32(f)) + 1];
   }
+  for (std::size_t r = 0; r < nf; ++r) comp_start[r + 1] += comp_start[r];
+  comp_facets.resize(comp_start[nf]);
+  {
+    std::vector<u32> fill(comp_start.begin(), comp_start.end() - 1);
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (plc_.facet_num_polygons(f) == 0) continue;
+      comp_facets[fill[near.find(u32(f))]++] = u32(f);
+    }
+  }
+  auto comp = [&](std::size_t r) {
+    return std::vector<u32>(comp_facets.begin() + comp_start[r],
+                            comp_facets.begin() + comp_start[r + 1]);
+  };
+  auto comp_size = [&](std::size_t r) { return std::size_t(comp_start[r + 1] - comp_start[r]); };
   facet_patch_.assign(nf, kNo);
   auto new_patch = [&](std::vector<u32> facets, bool general) {
     Patch p;
@@ -506,24 +530,27 @@ void Conformer::build_patches() {
   };
   // One allocation for the patches (fresh pages are expensive): one per component, more only
   // when a near-flat component falls back to its exact parts.
-  patches_.reserve(std::size_t(std::count_if(
-      comp.begin(), comp.end(), [](const std::vector<u32>& c) { return !c.empty(); })));
+  std::size_t components = 0, multi = 0;
+  for (std::size_t r = 0; r < nf; ++r) components += comp_size(r) > 0, multi += comp_size(r) > 1;
+  patches_.reserve(components);
+  locators_.reserve(multi);
   for (std::size_t r = 0; r < nf; ++r) {
-    if (comp[r].empty()) continue;
+    if (comp_size(r) == 0) continue;
     bool general = false;
-    if (comp[r].size() > 1) {
-      for (u32 f : comp[r]) {
-        if (exact.find(f) != exact.find(comp[r][0])) general = true;
+    if (comp_size(r) > 1) {
+      const u32 first = comp_facets[comp_start[r]];
+      for (u32 k = comp_start[r]; k < comp_start[r + 1]; ++k) {
+        if (exact.find(comp_facets[k]) != exact.find(first)) general = true;
       }
     }
     if (!general) {
-      new_patch(std::move(comp[r]), false);
+      new_patch(comp(r), false);
       continue;
     }
     // Near-flat: every facet within the angle of the average normal, and every input triangle
     // keeps its orientation in the projection (so the projection is injective).
     Patch trial;
-    trial.facets = comp[r];
+    trial.facets = comp(r);
     trial.proj.general = true;
     const auto normal = make_patch_projection(trial);
     FacetLocator trial_loc;
@@ -543,11 +570,11 @@ void Conformer::build_patches() {
       if (geom::orient2d(a, b, c) != Sign::Positive) ok = false;
     }
     if (ok) {
-      new_patch(std::move(comp[r]), true);
+      new_patch(std::move(trial.facets), true);
       continue;
     }
     std::map<u32, std::vector<u32>> sub;
-    for (u32 f : comp[r]) sub[exact.find(f)].push_back(f);
+    for (u32 f : trial.facets) sub[exact.find(f)].push_back(f);
     for (auto& [root, facets] : sub) new_patch(std::move(facets), false);
   }
 
@@ -620,6 +647,12 @@ void Conformer::build_patches() {
     }
     edge_patch_start_.push_back(u32(edge_patch_.size()));
   }
+  {
+    // Each patch's list in one allocation (with room for a few splits).
+    std::vector<u32> count(patches_.size(), 0);
+    for (u32 k : edge_patch_) ++count[k & ~kToggleBit];
+    for (u32 pid = 0; pid < patches_.size(); ++pid) patches_[pid].segs.reserve(count[pid] + 2);
+  }
   for (u32 e = 0; e + 1 < edge_patch_start_.size(); ++e) {
     for (u32 k = edge_patch_start_[e]; k < edge_patch_start_[e + 1]; ++k) {
       const u32 pid = edge_patch_[k] & ~kToggleBit;
@@ -647,8 +680,51 @@ void Conformer::build_patches() {
 
 // --- triangulation ----------------------------------------------------------------------------
 
+void Conformer::carry_memos(Patch& p) {
+  const std::size_t nt = p.tri.size() / 3, old = old_memo_.size();
+  p.memo.assign(nt, SafeMemo{});
+  if (old == 0) return;
+  // Safe verdicts of triangles that are still there (same vertices in the same order, so the
+  // same test): the verdict depends on the points, not on the rest of the triangulation.
+  auto key = [](const u32* v) { return (std::uint64_t(v[0]) << 32) | v[1]; };
+  if (old <= 8) {
+    for (std::size_t t = 0; t < nt; ++t) {
+      const u32* v = &p.tri[3 * t];
+      for (std::size_t k = 0; k < old; ++k) {
+        const u32* w = &old_tri_[3 * k];
+        if (v[0] == w[0] && v[1] == w[1] && v[2] == w[2]) {
+          p.memo[t] = old_memo_[k];
+          break;
+        }
+      }
+    }
+    return;
+  }
+  old_keys_.clear();
+  for (std::size_t k = 0; k < old; ++k) {
+    if (old_memo_[k].since == kNo) continue;
+    old_keys_.push_back({key(&old_tri_[3 * k]), old_tri_[3 * k + 2], u32(k)});
+  }
+  std::sort(old_keys_.begin(), old_keys_.end(), [](const OldKey& x, const OldKey& y) {
+    return x.k != y.k ? x.k < y.k : x.c < y.c;
+  });
+  for (std::size_t t = 0; t < nt; ++t) {
+    const u32* v = &p.tri[3 * t];
+    const OldKey q{key(v), v[2], 0};
+    auto it = std::lower_bound(old_keys_.begin(), old_keys_.end(), q,
+                               [](const OldKey& x, const OldKey& y) {
+                                 return x.k != y.k ? x.k < y.k : x.c < y.c;
+                               });
+    if (it != old_keys_.end() && it->k == q.k && it->c == q.c) p.memo[t] = old_memo_[it->index];
+  }
+}
+
 void Conformer::triangulate(u32 pid) {
   Patch& p = patches_[pid];
+  // The old triangles and their last tests, for carry_memos().
+  old_tri_.assign(p.tri.begin(), p.tri.end());
+  old_memo_.swap(p.memo);
+  if (old_memo_.size() != p.tri.size() / 3) old_memo_.clear();
   p.memo.clear();
   ++stamp_now_;
   // Scratch buffers are members: most patches are tiny and re-triangulated often.
@@ -689,6 +765,7 @@ void Conformer::triangulate(u32 pid) {
         }
       }
       p.tri_facet.assign(1, p.facets[0]);
+      carry_memos(p);
       p.dirty = false;
       p.checked = false;
       return;
@@ -707,10 +784,11 @@ void Conformer::triangulate(u32 pid) {
                 ? " (patch of " + std::to_string(p.facets.size()) + " coplanar facets)"
                 : std::string());
   };
-  surface::Cdt2dResult cdt;
+  surface::Cdt2dResult& cdt = tri_cdt_;
   try {
-    cdt = surface::cdt2d(
-        xy, segs, p.holes_mode ? std::span<const double>(p.hole_xy) : std::span<const double>());
+    surface::cdt2d_into(
+        xy, segs, p.holes_mode ? std::span<const double>(p.hole_xy) : std::span<const double>(),
+        surface::Cdt2dOptions{}, cdt);
   } catch (const surface::Cdt2dError& e) {
     throw ConformingError(where() + ": triangulation failed: " + e.what());
   }
@@ -776,6 +854,7 @@ void Conformer::triangulate(u32 pid) {
   }
   p.tri_facet.assign(kept, p.facets[0]);
   if (p.facets.size() > 1) assign_facets(p, 0);
+  carry_memos(p);
   p.dirty = false;
   p.checked = false;
 }
@@ -1277,12 +1356,20 @@ bool Conformer::adopt_extra_point(u32 pid, u32 t) {
 
 void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
                                     std::vector<u32>& splits) {
-  std::vector<std::vector<char>> used(patches_.size());
-  std::vector<u32> stack;
+  // Per candidate patch, its triangles' marks: a slice of one array (scratch kept between
+  // calls; fresh memory is expensive).
+  std::vector<u32>& first = used_first_;
+  first.resize(patches_.size(), kNo);
+  used_.clear();
+  for (auto [pid, t] : candidates) {
+    if (first[pid] != kNo) continue;
+    first[pid] = u32(used_.size());
+    used_.resize(used_.size() + patches_[pid].tri.size() / 3, 0);
+  }
+  std::vector<u32>& stack = used_stack_;
   for (auto [pid, t] : candidates) {
     Patch& p = patches_[pid];
-    auto& u = used[pid];
-    if (u.empty()) u.assign(p.tri.size() / 3, 0);
+    char* u = used_.data() + first[pid];
     if (u[t]) continue;
     if (out_.num_extra_points > 0 && adopt_extra_point(pid, t)) {
       u[t] = 1;
@@ -1375,6 +1462,7 @@ void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& cand
       }
     }
   }
+  for (auto [pid, t] : candidates) first[pid] = kNo;
 }
 
 void Conformer::local_pass() {
@@ -1396,9 +1484,9 @@ void Conformer::local_pass() {
     }
     candidates.clear();
     // Only patches changed, or with a new point within the reach of their tests, are tested
-    // again.
+    // again (after a few new points only: the reach box does not hold the wide searches'
+    // spheres, so a patch skipped after many new points could miss a change they would see).
     const std::size_t np = xyz_.size() / 3;
-    const bool few_new = np - checked_points_ <= 512;
     for (int k = 0; k < 3; ++k) {
       new_lo_[k] = std::numeric_limits<double>::infinity();
       new_hi_[k] = -std::numeric_limits<double>::infinity();
@@ -1409,30 +1497,13 @@ void Conformer::local_pass() {
         new_hi_[k] = std::max(new_hi_[k], xyz_[3 * i + k]);
       }
     }
-    // The new points in a small uniform grid over their box, so that a patch looks only at
-    // the cells its reach box meets (patches x new points would dominate on large inputs).
-    for (int k = 0; k < 3; ++k) {
-      new_cell_size_[k] = np > checked_points_ ? (new_hi_[k] - new_lo_[k]) / kNewCells : 0.0;
-      if (!(new_cell_size_[k] > 0)) new_cell_size_[k] = 1.0;
-    }
-    new_cell_start_.assign(kNewCells * kNewCells * kNewCells + 1, 0);
-    new_cell_points_.resize(np - checked_points_);
-    if (few_new) {
-      auto cell_index = [&](std::size_t i) {
-        const double* x = &xyz_[3 * i];
-        return (new_cell_of(x[0], 0) * kNewCells + new_cell_of(x[1], 1)) * kNewCells +
-               new_cell_of(x[2], 2);
-      };
-      for (std::size_t i = checked_points_; i < np; ++i) ++new_cell_start_[cell_index(i) + 1];
-      for (std::size_t c = 0; c + 1 < new_cell_start_.size(); ++c)
-        new_cell_start_[c + 1] += new_cell_start_[c];
-      std::vector<u32> fill(new_cell_start_.begin(), new_cell_start_.end() - 1);
-      for (std::size_t i = checked_points_; i < np; ++i)
-        new_cell_points_[fill[cell_index(i)]++] = u32(i);
-    }
+    // The new points in a uniform grid over their box, so that a patch looks only at the
+    // cells its reach box meets (patches x new points would dominate on large inputs).
+    new_xyz_.assign(xyz_.begin() + 3 * std::ptrdiff_t(checked_points_), xyz_.end());
+    if (np > checked_points_) new_grid_.build(new_xyz_, new_lo_, new_hi_);
     for (u32 pid = 0; pid < patches_.size(); ++pid) {
       Patch& p = patches_[pid];
-      if (p.checked && few_new) {
+      if (p.checked && np - checked_points_ <= kFewNewPoints) {
         bool overlap = true;
         for (int k = 0; k < 3; ++k) {
           overlap = overlap && new_lo_[k] <= p.reach_hi[k] && new_hi_[k] >= p.reach_lo[k];
@@ -1452,15 +1523,16 @@ void Conformer::local_pass() {
         p.reach_lo[k] = std::numeric_limits<double>::infinity();
         p.reach_hi[k] = -std::numeric_limits<double>::infinity();
       }
-      // Triangles found Safe at the previous test (same triangulation, no new point where
-      // their verdict was decided) are Safe again without a search.
+      // Triangles found Safe at the previous test (the same triangle, kept by a
+      // re-triangulation or not; no new point where their verdict was decided) are Safe again
+      // without a search, however many points were added.
       const std::size_t nt = p.tri.size() / 3;
       if (p.memo.size() != nt) p.memo.assign(nt, SafeMemo{});
       for (u32 t = 0; t < nt; ++t) {
         const u32* v = &p.tri[3 * t];
         SafeMemo& memo = p.memo[t];
         Local verdict = Local::Safe;
-        if (!(few_new && memo.since == checked_points_ && memo_still_safe(v, memo))) {
+        if (!(memo.since == checked_points_ && memo_still_safe(v, memo))) {
           verdict = triangle_safe(v[0], v[1], v[2], memo);
         }
         memo.since = verdict == Local::Safe ? u32(np) : kNo;

@@ -78,7 +78,8 @@ struct Patch {
   std::vector<u32> adj;   ///< 3 per triangle, 3t'+e' or kNo
   std::vector<u32> tseg;  ///< 3 per triangle, subsegment id on that edge or kNo
   std::vector<u32> tri_facet;
-  std::vector<SafeMemo> memo;  ///< per triangle, the last local test (cleared when re-triangulated)
+  std::vector<SafeMemo> memo;  ///< per triangle, the last local test (kept for triangles a
+                               ///< re-triangulation keeps)
   std::array<double, 3> reach_lo{0, 0, 0}, reach_hi{0, 0, 0};
   std::size_t steiner = 0;  ///< facet Steiner points inserted into this patch
   u32 locator = kNo;        ///< its FacetLocator (more than one facet), else kNo
@@ -120,6 +121,7 @@ class PointGrid {
   double inv_h_ = 1;
   int dims_[3] = {1, 1, 1};
   std::vector<u32> start_, ids_;
+  std::vector<u32> cell_of_, fill_;  ///< scratch of build()
   std::size_t n_ = 0;
 };
 
