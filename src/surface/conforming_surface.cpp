@@ -722,9 +722,13 @@ void Conformer::carry_memos(Patch& p) {
 void Conformer::triangulate(u32 pid) {
   Patch& p = patches_[pid];
   // The old triangles and their last tests, for carry_memos().
+  // Copies, so each patch keeps its own arrays' memory.
   old_tri_.assign(p.tri.begin(), p.tri.end());
-  old_memo_.swap(p.memo);
-  if (old_memo_.size() != p.tri.size() / 3) old_memo_.clear();
+  if (p.memo.size() == p.tri.size() / 3) {
+    old_memo_.assign(p.memo.begin(), p.memo.end());
+  } else {
+    old_memo_.clear();
+  }
   p.memo.clear();
   ++stamp_now_;
   // Scratch buffers are members: most patches are tiny and re-triangulated often.
