@@ -48,6 +48,7 @@ struct Cavity {
   std::vector<TetId> tets;
   std::vector<std::array<VertexId, 4>> star;  ///< slot `apex[i]` is the new point's
   std::vector<int> apex;
+  std::vector<TetId> owner;  ///< the cavity tet whose face star tet i stands on
   /// The star tet that decided the last evaluation (tried first by the next one).
   mutable std::size_t hot = 0;
 };
@@ -119,6 +120,7 @@ bool boundary(const Context& ctx, Cavity& c) {
   const TetMesh& m = ctx.mesh();
   c.star.clear();
   c.apex.clear();
+  c.owner.clear();
   c.hot = 0;
   std::vector<VertexId> on_boundary, all;
   for (const TetId t : c.tets) {
@@ -134,6 +136,7 @@ bool boundary(const Context& ctx, Cavity& c) {
         if (k != f) on_boundary.push_back(q[k]);
       c.star.push_back(q);
       c.apex.push_back(f);
+      c.owner.push_back(t);
     }
   }
   std::sort(on_boundary.begin(), on_boundary.end());
@@ -248,8 +251,9 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
   std::vector<int> best_apex;
   std::size_t best_old_bad = 0;
   // The best star of one cavity, kept when it beats the best so far.
-  auto try_cavity = [&](Cavity& c) {
-    if (!boundary(ctx, c)) return;
+  // The star of the best point of cavity c (its boundary computed), kept when it beats the
+  // best so far.
+  auto evaluate = [&](const Cavity& c, geom::Vec3 x, double step) {
     double old_min = 180;
     std::size_t old_bad = 0;
     for (const TetId u : c.tets) {
@@ -257,15 +261,29 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       old_min = std::min(old_min, a);
       old_bad += a < target;
     }
+    double value = search_value(m, c, x, step);
+    compass_search(m, c, step, x, value);
+    std::size_t below = 0;
+    if (!(value > old_min) || !(value > best)) return;
+    star_worst(m, c, x, target, &below);
+    if (below > old_bad + extra_bad) return;
+    best = value;
+    best_x = x;
+    best_tets = c.tets;
+    best_star = c.star;
+    best_apex = c.apex;
+    best_old_bad = old_bad;
+  };
+  auto try_cavity = [&](const Cavity& c0) {
     // Starting points: the centroid of the cavity's vertices and of the bad tet.
     std::vector<VertexId> vs;
     double edge = 0;
     int edges = 0;
-    for (const TetId u : c.tets)
+    for (const TetId u : c0.tets)
       for (int k = 0; k < 4; ++k) vs.push_back(m.vertex(u, k));
     std::sort(vs.begin(), vs.end());
     vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-    for (const TetId u : c.tets)
+    for (const TetId u : c0.tets)
       for (const auto& e : geom::kTetEdges) {
         edge += geom::distance(m.point(m.vertex(u, e[0])), m.point(m.vertex(u, e[1])));
         ++edges;
@@ -276,19 +294,26 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       for (int k = 0; k < 3; ++k) starts[0][k] += m.point(v)[k] / double(vs.size());
     for (int i = 0; i < 4; ++i)
       for (int k = 0; k < 3; ++k) starts[1][k] += m.point(m.vertex(t, i))[k] / 4;
-    for (geom::Vec3 x : starts) {
-      double value = search_value(m, c, x, kFirstStep * edge);
-      compass_search(m, c, kFirstStep * edge, x, value);
-      std::size_t below = 0;
-      if (!(value > old_min) || !(value > best)) continue;
-      star_worst(m, c, x, target, &below);
-      if (below > old_bad + extra_bad) continue;
-      best = value;
-      best_x = x;
-      best_tets = c.tets;
-      best_star = c.star;
-      best_apex = c.apex;
-      best_old_bad = old_bad;
+    for (const geom::Vec3& x : starts) {
+      // As it is, and carved until the start point sees every boundary face: the tets behind
+      // a face it does not see leave the cavity (never the bad tet itself), so the search
+      // starts inside the kernel of what is left.
+      Cavity c;
+      c.tets = c0.tets;
+      if (!boundary(ctx, c)) continue;
+      evaluate(c, x, kFirstStep * edge);
+      for (std::size_t round = 0; round < c0.tets.size(); ++round) {
+        std::vector<TetId> hidden;
+        for (std::size_t i = 0; i < c.star.size(); ++i)
+          if (star_tet_angle(m, c, i, x) <= 0) hidden.push_back(c.owner[i]);
+        if (hidden.empty()) {
+          if (round > 0) evaluate(c, x, kFirstStep * edge);
+          break;
+        }
+        if (contains(hidden, t)) break;
+        std::erase_if(c.tets, [&](TetId u) { return contains(hidden, u); });
+        if (!boundary(ctx, c)) break;
+      }
     }
   };
   // Cavities: the tet with one, two, three layers of face neighbours; the tet with the tets
