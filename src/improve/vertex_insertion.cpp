@@ -289,11 +289,30 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
         ++edges;
       }
     edge /= edges;
-    geom::Vec3 starts[2]{};
+    std::vector<geom::Vec3> starts(2, geom::Vec3{});
     for (const VertexId v : vs)
       for (int k = 0; k < 3; ++k) starts[0][k] += m.point(v)[k] / double(vs.size());
     for (int i = 0; i < 4; ++i)
       for (int k = 0; k < 3; ++k) starts[1][k] += m.point(m.vertex(t, i))[k] / 4;
+    // Above each surface face of the bad tet, into the domain by a third of its mean edge
+    // (where a tet on that face would want its apex).
+    for (int f = 0; f < 4; ++f) {
+      if (!ctx.is_surface_face(t, f)) continue;
+      const auto& fv = kFaceVertex[f];
+      const double *a = m.point(m.vertex(t, fv[0])), *b = m.point(m.vertex(t, fv[1])),
+                   *d = m.point(m.vertex(t, fv[2])), *o = m.point(m.vertex(t, f));
+      geom::Vec3 n = geom::cross(geom::sub(b, a), geom::sub(d, a));
+      const double len = geom::norm(n);
+      if (!(len > 0)) continue;
+      const double side = geom::dot(n, geom::sub(o, a)) > 0 ? 1 : -1;
+      double tet_edge = 0;
+      for (const auto& e : geom::kTetEdges)
+        tet_edge += geom::distance(m.point(m.vertex(t, e[0])), m.point(m.vertex(t, e[1]))) / 6;
+      geom::Vec3 x{};
+      for (int k = 0; k < 3; ++k)
+        x[k] = (a[k] + b[k] + d[k]) / 3 + side * n[k] / len * tet_edge / 3;
+      starts.push_back(x);
+    }
     for (const geom::Vec3& x : starts) {
       // As it is, and carved until the start point sees every boundary face: the tets behind
       // a face it does not see leave the cavity (never the bad tet itself), so the search
