@@ -9,15 +9,15 @@
 ///
 /// Inside the kernel the vertices are numbered along the Hilbert curve (internal id k = k-th
 /// distinct point on the curve, whatever its BRIO round) with a private copy of their
-/// coordinates in that order, so that the points touched by one insertion sit close together in
-/// memory. Simulation of Simplicity always receives the input indices, so the tie-breaking (and
-/// hence the result) does not depend on the insertion order. The tets are renumbered to input
-/// indices at the end.
+/// coordinates in that order (32-byte records that also hold the local-numbering tag and the
+/// input index), so that the points touched by one insertion sit close together in memory.
+/// Simulation of Simplicity always receives the input indices, so the tie-breaking (and hence
+/// the result) does not depend on the insertion order. The tets are renumbered to input indices
+/// at the end. docs/delaunay.md has the measurements behind these choices.
 ///
-/// Memory (per tet at the peak, ~39 bytes for uniform points): 16 vertex ids + 16 adjacency +
-/// 1 flag byte per slot, slots reserved once for 6.85 tets per point; per point 24 bytes of
-/// curve-ordered coordinates, 4 + 4 for the curve order and the insertion sequence, 4 for
-/// duplicate_of and 4 for the vertex hints (which double as local-numbering tags).
+/// Memory (per tet at the peak, ~40 bytes for uniform points): 16 vertex ids + 16 adjacency +
+/// 1 flag byte per slot, slots reserved once for 6.85 tets per point; per point 32 bytes of
+/// vertex record, 4 + 4 for the curve order and the insertion sequence, 4 for duplicate_of.
 
 #include "delmesh/delaunay/delaunay.hpp"
 
@@ -713,7 +713,11 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
   std::vector<KernelPoint> pts;
   reserve_huge(pts, m + 1);
   pts.resize(m + 1);
+  // A gather in curve order from the input order: one cache (and, for large inputs, TLB) miss
+  // per point, requested well ahead.
+  constexpr std::size_t kGatherAhead = 16;
   for (std::size_t i = 0; i < m; ++i) {
+    if (i + kGatherAhead < m) __builtin_prefetch(&xyz[3 * std::size_t(order[i + kGatherAhead])]);
     KernelPoint& q = pts[i];
     std::memcpy(q.c, &xyz[3 * std::size_t(order[i])], 3 * sizeof(double));
     q.tag = 0;
