@@ -52,6 +52,8 @@ TEST(Improve, RejectsATargetOutOfRange) {
 TEST(Improve, SwitchesSeedProgressAndBudget) {
   const fs::path p = data("tetgen-tests/tetgen/example.poly");
   REQUIRE_DATA(p);
+  // Vertex insertion alone is covered by VertexInsertion.TheDriverUsesItWhenNothingElseHelps
+  // (on this mesh it would search for every bad tet, seconds under the sanitizers).
   for (int only = 0; only < 5; ++only) {
     ImproveOptions o;
     o.flips = only == 0;
@@ -59,6 +61,7 @@ TEST(Improve, SwitchesSeedProgressAndBudget) {
     o.multi_face_removal = only == 2;
     o.smoothing = only == 3;
     o.perturbation = only == 4;
+    o.vertex_insertion = false;
     SCOPED_TRACE(only);
     const ImproveStats s = improve_and_check(p, 1.414, o);
     if (only != 0 && only != 1) {
@@ -79,6 +82,7 @@ TEST(Improve, SwitchesSeedProgressAndBudget) {
     if (only != 4) {
       EXPECT_EQ(s.perturbed, 0u);
     }
+    EXPECT_EQ(s.inserted, 0u);
   }
   Refined a = refined(p, 1.414);
   MeshResult b = a.result;
