@@ -157,11 +157,11 @@ bool PointGrid::visit_box(const double lo[3], const double hi[3], F&& f) const {
   }
   for (int z = a[2]; z <= b[2]; ++z) {
     for (int y = a[1]; y <= b[1]; ++y) {
+      // The cells of a row are consecutive in ids_: one run, in cell order.
       const std::size_t row = (std::size_t(z) * dims_[1] + y) * dims_[0];
-      for (std::size_t cell = row + a[0]; cell <= row + b[0]; ++cell) {
-        for (u32 k = start_[cell]; k < start_[cell + 1]; ++k) {
-          if (!f(ids_[k])) return false;
-        }
+      const u32 end = start_[row + b[0] + 1];
+      for (u32 k = start_[row + a[0]]; k < end; ++k) {
+        if (!f(ids_[k])) return false;
       }
     }
   }
@@ -186,11 +186,11 @@ bool PointGrid::visit_cells_of_both(const double lo[3], const double hi[3], cons
   }
   for (int z = a[2]; z <= b[2]; ++z) {
     for (int y = a[1]; y <= b[1]; ++y) {
+      // The cells of a row are consecutive in ids_: one run, in cell order.
       const std::size_t row = (std::size_t(z) * dims_[1] + y) * dims_[0];
-      for (std::size_t cell = row + a[0]; cell <= row + b[0]; ++cell) {
-        for (u32 k = start_[cell]; k < start_[cell + 1]; ++k) {
-          if (!f(ids_[k])) return false;
-        }
+      const u32 end = start_[row + b[0] + 1];
+      for (u32 k = start_[row + a[0]]; k < end; ++k) {
+        if (!f(ids_[k])) return false;
       }
     }
   }
