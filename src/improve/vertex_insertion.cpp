@@ -7,9 +7,12 @@
 // tet is emptied and filled with the star of a point placed where that star's worst dihedral
 // angle is largest. Here the cavities tried are the bad tet with one, two or three layers of
 // its neighbours across faces inside its region, and the bad tet with the tets around its
-// edges (plus one layer), never across a surface face; the point is found by a compass
-// search that maximises the star's smallest dihedral angle, starting from the centroid of the
-// cavity's vertices and of the bad tet. Every star tet is tested with exact orientation, and
+// edges (plus one layer), never across a surface face. The point is found by a compass
+// search that maximises the star's smallest dihedral angle, from three kinds of start: the
+// centroid of the cavity's vertices, the centroid of the bad tet, and a point above each of the
+// bad tet's surface faces; for each start the cavity is first carved (the tets behind any
+// boundary face the start does not see leave it, never the bad tet), so the search begins
+// inside the kernel of the star-shaped cavity that is left. Every star tet is tested with exact orientation, and
 // the star of a point that sees every boundary face of the cavity from inside fills the cavity
 // exactly, so the new tets are a valid triangulation with the old boundary (replace_tets
 // checks the face matching once more before anything changes).
@@ -18,7 +21,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 #include "delmesh/geom/constructions.hpp"
@@ -185,49 +187,21 @@ double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double
   return worst;
 }
 
-/// What the compass search maximises: the star's smallest dihedral angle where every star tet
-/// is positively oriented; elsewhere the (negative or zero) smallest signed distance of x to
-/// the planes of the boundary faces, over `scale` minus one, so that a search starting outside
-/// the cavity's kernel walks into it.
-double search_value(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double scale,
-                    double cutoff = 0) {
-  const double worst = star_worst(m, c, x, 0, nullptr, cutoff);
-  if (worst > 0) return worst;
-  double least = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < c.star.size(); ++i) {
-    std::array<const double*, 4> p;
-    std::array<const double*, 3> f;
-    int j = 0;
-    for (int k = 0; k < 4; ++k) {
-      p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
-      if (k != c.apex[i]) f[j++] = p[k];
-    }
-    // Signed distance of x from the face's plane, positive on the side where the star tet is
-    // positively oriented: the tet's determinant over twice the face's area.
-    const double len = geom::norm(geom::cross(geom::sub(f[1], f[0]), geom::sub(f[2], f[0])));
-    if (!(len > 0)) return -2;
-    const double det = geom::dot(geom::sub(p[1], p[0]),
-                                 geom::cross(geom::sub(p[2], p[0]), geom::sub(p[3], p[0])));
-    least = std::min(least, det / len);
-  }
-  return std::min(least / scale, 0.0) - 1;
-}
-
-/// Compass search for the point whose star is best, from `x` (its value `value`).
+/// Compass search for the point whose star is best, from `x` (its value `value` > 0, so every
+/// trial point where a star tet is not positively oriented, value 0, is refused).
 void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& x,
                     double& value) {
   static constexpr double kDirs[14][3] = {
       {1, 0, 0},   {-1, 0, 0},  {0, 1, 0},   {0, -1, 0},  {0, 0, 1},    {0, 0, -1},
       {1, 1, 1},   {1, 1, -1},  {1, -1, 1},  {1, -1, -1}, {-1, 1, 1},   {-1, 1, -1},
       {-1, -1, 1}, {-1, -1, -1}};
-  const double scale = step;
   const double last = step * kLastStep;
   while (step > last) {
     bool moved = false;
     for (const auto& d : kDirs) {
       const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
-      const double v = search_value(m, c, y, scale, value);
+      const double v = star_worst(m, c, y, 0, nullptr, value);
       if (v > value) {
         value = v;
         x = y;
@@ -261,7 +235,8 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       old_min = std::min(old_min, a);
       old_bad += a < target;
     }
-    double value = search_value(m, c, x, step);
+    double value = star_worst(m, c, x, 0, nullptr);
+    if (!(value > 0)) return;
     compass_search(m, c, step, x, value);
     std::size_t below = 0;
     if (!(value > old_min) || !(value > best)) return;
@@ -320,13 +295,12 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       Cavity c;
       c.tets = c0.tets;
       if (!boundary(ctx, c)) continue;
-      evaluate(c, x, kFirstStep * edge);
       for (std::size_t round = 0; round < c0.tets.size(); ++round) {
         std::vector<TetId> hidden;
         for (std::size_t i = 0; i < c.star.size(); ++i)
           if (star_tet_angle(m, c, i, x) <= 0) hidden.push_back(c.owner[i]);
         if (hidden.empty()) {
-          if (round > 0) evaluate(c, x, kFirstStep * edge);
+          evaluate(c, x, kFirstStep * edge);
           break;
         }
         if (contains(hidden, t)) break;
