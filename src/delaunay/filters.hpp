@@ -214,8 +214,24 @@ inline int insphere_filter_rows(const double* a, const double* b, const double* 
   const v4d L = (X * X + Y * Y) + Z * Z;
   const v4d Q = L * __builtin_shufflevector(T, T, 1, 2, 3, 0);  // L0T1 L1T2 L2T3 L3T0
   const double det = (Q[3] - Q[2]) + (Q[1] - Q[0]);
-  if (det > static_bound) return -1;
-  if (-det > static_bound) return 1;
+  if (det > static_bound) [[likely]]
+    return -1;
+  if (-det > static_bound) [[likely]]
+    return 1;
+  {
+    // The local stage inline (it is the one that decides clustered points; the call costs as
+    // much as the test): the same bound as in insphere_semi_static.
+    const v4d aX = X < 0 ? -X : X, aY = Y < 0 ? -Y : Y, aZ = Z < 0 ? -Z : Z;
+    const double m0 = std::max(std::max(aX[0], aX[1]), std::max(aX[2], aX[3]));
+    const double m1 = std::max(std::max(aY[0], aY[1]), std::max(aY[2], aY[3]));
+    const double m2 = std::max(std::max(aZ[0], aZ[1]), std::max(aZ[2], aZ[3]));
+    const double i = m0 * m1 * m2 * (m0 * m0 + m1 * m1 + m2 * m2);
+    if (i >= kMinPermanent && i < 0x1p+900) {
+      const double local = 24.0 * kInsphereBound * kStaticSlack * i;
+      if (det > local) return -1;
+      if (-det > local) return 1;
+    }
+  }
   const double ae[3] = {X[0], Y[0], Z[0]}, be[3] = {X[1], Y[1], Z[1]};
   const double ce[3] = {X[2], Y[2], Z[2]}, de[3] = {X[3], Y[3], Z[3]};
   return insphere_semi_static(det, ae, be, ce, de);
