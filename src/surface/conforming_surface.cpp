@@ -616,6 +616,14 @@ void Conformer::build_patches() {
   std::vector<std::pair<u32, u32>> vertex_patch;
   for (u32 pid = 0; pid < patches_.size(); ++pid) {
     std::vector<u32> vs;
+    std::size_t uses_of_vertices = 0;
+    for (u32 f : patches_[pid].facets) {
+      for (std::size_t q = plc_.facet_first_polygon(f);
+           q < plc_.facet_first_polygon(f) + plc_.facet_num_polygons(f); ++q) {
+        uses_of_vertices += plc_.polygon(q).size();
+      }
+    }
+    vs.reserve(uses_of_vertices);  // one allocation
     for (u32 f : patches_[pid].facets) {
       for (std::size_t q = plc_.facet_first_polygon(f);
            q < plc_.facet_first_polygon(f) + plc_.facet_num_polygons(f); ++q) {
@@ -624,7 +632,9 @@ void Conformer::build_patches() {
     }
     std::sort(vs.begin(), vs.end());
     vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
-    for (u32 v : vs) vertex_patch.push_back({v, pid});
+    if (!seg_keys.empty()) {  // only free segments look their patches up
+      for (u32 v : vs) vertex_patch.push_back({v, pid});
+    }
     patches_[pid].points = std::move(vs);
   }
   std::sort(vertex_patch.begin(), vertex_patch.end());
