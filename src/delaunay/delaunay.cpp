@@ -73,8 +73,8 @@ struct BoundaryFace {
   VertexId v[4];
   FaceId outside;
   std::uint32_t face;
-  TetId tet;                ///< the new tet's slot
-  std::uint8_t local[3];    ///< local numbers of the face's vertices, in kFaceVertex order
+  TetId tet;              ///< the new tet's slot
+  std::uint8_t local[3];  ///< local numbers of the face's vertices, in kFaceVertex order
 };
 
 /// For a new tet with its apex at position f and a face g != f: the other two positions of face
@@ -391,16 +391,23 @@ class Kernel {
   }
 
   /// Number of tet slots in use.
-  std::size_t slots() const { return slots_; }
+  std::size_t slots() const {
+    return slots_;
+  }
 
  private:
-  const double* point(VertexId v) const { return pts_[v].c; }
+  const double* point(VertexId v) const {
+    return pts_[v].c;
+  }
   /// Vertex v, or for kGhost the extra slot (its tag, and coordinates kFar/3 so that a face on
   /// it is never the nearest).
-  KernelPoint& vertex_or_ghost(VertexId v) { return pts_[v == kGhost ? ghost_slot_ : v]; }
+  KernelPoint& vertex_or_ghost(VertexId v) {
+    return pts_[v == kGhost ? ghost_slot_ : v];
+  }
 
   /// Sign of orient3d(a,b,c,p): filtered, exact on uncertainty.
-  [[gnu::always_inline]] int orient(const double* a, const double* b, const double* c, const double* p) {
+  [[gnu::always_inline]] int orient(const double* a, const double* b, const double* c,
+                                    const double* p) {
     const double ad[3] = {a[0] - p[0], a[1] - p[1], a[2] - p[2]};
     const double bd[3] = {b[0] - p[0], b[1] - p[1], b[2] - p[2]};
     const double cd[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
@@ -421,9 +428,8 @@ class Kernel {
     const int s = detail::insphere_filter_rows(a, b, c, d, p, bounds_.insphere);
     if (s != 0) return s > 0;
     ++stats_.exact_insphere_calls;
-    return geom::insphere_sos(a, b, c, d, p, pts_[v[0]].input, pts_[v[1]].input,
-                              pts_[v[2]].input, pts_[v[3]].input,
-                              pts_[k].input) == Sign::Positive;
+    return geom::insphere_sos(a, b, c, d, p, pts_[v[0]].input, pts_[v[1]].input, pts_[v[2]].input,
+                              pts_[v[3]].input, pts_[k].input) == Sign::Positive;
   }
 
   /// Conflict of tet t with p. A ghost (a,b,c,∞) is in conflict when p is strictly beyond the
@@ -738,9 +744,8 @@ DelaunayResult delaunay(std::span<const double> xyz, const DelaunayOptions& opti
     }
     if (options.progress) options.progress(m, m);
     stats.peak_bytes = mesh.tet_vertices.capacity() * sizeof(VertexId) +
-                       mesh.tet_adjacent.capacity() * sizeof(FaceId) +
-                       mesh.tet_flags.capacity() + pts.capacity() * sizeof(KernelPoint) +
-                       order.capacity() * sizeof(VertexId) +
+                       mesh.tet_adjacent.capacity() * sizeof(FaceId) + mesh.tet_flags.capacity() +
+                       pts.capacity() * sizeof(KernelPoint) + order.capacity() * sizeof(VertexId) +
                        sequence.capacity() * sizeof(std::uint32_t) +
                        result.duplicate_of.capacity() * sizeof(VertexId) + kernel.buffer_bytes();
     kernel.finish();

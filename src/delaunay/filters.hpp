@@ -103,8 +103,7 @@ inline int orient3d_filter(const double* ad, const double* bd, const double* cd,
 
 /// The 4x4 determinant of rows (x, y, z, x²+y²+z²) of a-p ... d-p, expanded along the lift
 /// column. It is negative when p is inside the sphere of a positively oriented abcd.
-inline double insphere_det(const double* ae, const double* be, const double* ce,
-                           const double* de) {
+inline double insphere_det(const double* ae, const double* be, const double* ce, const double* de) {
   const double ab = ae[0] * be[1] - be[0] * ae[1], bc = be[0] * ce[1] - ce[0] * be[1];
   const double cd = ce[0] * de[1] - de[0] * ce[1], da = de[0] * ae[1] - ae[0] * de[1];
   const double ac = ae[0] * ce[1] - ce[0] * ae[1], bd = be[0] * de[1] - de[0] * be[1];
@@ -147,10 +146,9 @@ inline double insphere_det(const double* ae, const double* be, const double* ce,
   const double blift = be[0] * be[0] + be[1] * be[1] + be[2] * be[2];
   const double clift = ce[0] * ce[0] + ce[1] * ce[1] + ce[2] * ce[2];
   const double dlift = de[0] * de[0] + de[1] * de[1] + de[2] * de[2];
-  const double perm = (cdp * bez + bdp * cez + bcp * dez) * alift +
-                      (dap * cez + acp * dez + cdp * aez) * blift +
-                      (abp * dez + bdp * aez + dap * bez) * clift +
-                      (bcp * aez + acp * bez + abp * cez) * dlift;
+  const double perm =
+      (cdp * bez + bdp * cez + bcp * dez) * alift + (dap * cez + acp * dez + cdp * aez) * blift +
+      (abp * dez + bdp * aez + dap * bez) * clift + (bcp * aez + acp * bez + abp * cez) * dlift;
   const double bound = kInsphereBound * perm;
   if (!(perm >= kMinPermanent)) return 0;
   if (det > bound) return -1;
@@ -161,8 +159,8 @@ inline double insphere_det(const double* ae, const double* be, const double* ce,
 /// Filtered sign of insphere(a, b, c, d, p) in delmesh's convention (> 0 iff p is inside the
 /// sphere of the positively oriented tet abcd) from the differences a-p ... d-p.
 /// Returns +1 / -1 when certain, 0 when the exact stage must decide.
-inline int insphere_filter(const double* ae, const double* be, const double* ce,
-                           const double* de, double static_bound = kNoStaticBound) {
+inline int insphere_filter(const double* ae, const double* be, const double* ce, const double* de,
+                           double static_bound = kNoStaticBound) {
   const double det = insphere_det(ae, be, ce, de);
   if (det > static_bound) return -1;
   if (-det > static_bound) return 1;
@@ -183,8 +181,8 @@ inline int insphere_filter(const double* ae, const double* be, const double* ce,
 ///   L  = (X·X + Y·Y) + Z·Z                     = the lifts
 ///   det = (L3·T0 − L2·T3) + (L1·T2 − L0·T1)
 /// with rot1(v) = (v1, v2, v3, v0), rot2(v) = (v2, v3, v0, v1).
-inline int insphere_filter_rows(const double* a, const double* b, const double* c,
-                                const double* d, const double* p, double static_bound) {
+inline int insphere_filter_rows(const double* a, const double* b, const double* c, const double* d,
+                                const double* p, double static_bound) {
   typedef double v4d __attribute__((vector_size(32)));
   v4d r0, r1, r2, r3;
   __builtin_memcpy(&r0, a, sizeof r0);

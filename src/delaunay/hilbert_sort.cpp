@@ -117,9 +117,9 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
     for (int k = 0; k < 3; ++k) {
       const double v = xyz[3 * i + k];
       if (!geom::coordinate_in_range(v)) {
-        throw InvalidInputError(std::isfinite(v)
-                                    ? "delaunay: coordinate outside the exact range of the predicates"
-                                    : "delaunay: non-finite coordinate");
+        throw InvalidInputError(
+            std::isfinite(v) ? "delaunay: coordinate outside the exact range of the predicates"
+                             : "delaunay: non-finite coordinate");
       }
       lo[k] = std::min(lo[k], v);
       hi[k] = std::max(hi[k], v);
@@ -129,9 +129,9 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
   // on the index bits orders by curve and, among equal cells, by input index. The grid is
   // coarsened if both would not fit (only beyond 2^22 points).
   const int index_bits = std::max(1, static_cast<int>(std::bit_width(n - 1)));
-  const int bits = std::min(
-      std::clamp((static_cast<int>(std::bit_width(n)) + 2) / 3 + 6, 10, kHilbertBits),
-      (64 - index_bits) / 3);
+  const int bits =
+      std::min(std::clamp((static_cast<int>(std::bit_width(n)) + 2) / 3 + 6, 10, kHilbertBits),
+               (64 - index_bits) / 3);
   const std::uint32_t max_cell = (1u << bits) - 1;
   const double scale = extent > 0 ? max_cell / extent : 0.0;
   const std::uint64_t index_mask = (std::uint64_t{1} << index_bits) - 1;
@@ -232,7 +232,8 @@ SpatialOrder brio_hilbert_order(std::span<const double> xyz, std::uint64_t seed,
   for (int r = 0; r < rounds; ++r) start[r + 1] += start[r];
   detail::reserve_huge(out.insertion, m);
   out.insertion.resize(m);
-  for (std::size_t i = 0; i < m; ++i) out.insertion[start[round[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < m; ++i)
+    out.insertion[start[round[i]]++] = static_cast<std::uint32_t>(i);
   return out;
 }
 

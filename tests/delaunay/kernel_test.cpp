@@ -89,7 +89,8 @@ TEST(DelaunayKernel, FivePointsOutsideHull) {
 
 TEST(DelaunayKernel, CubeCornersCospherical) {
   std::vector<double> xyz;
-  for (int i = 0; i < 8; ++i) xyz.insert(xyz.end(), {double(i & 1), double(i >> 1 & 1), double(i >> 2)});
+  for (int i = 0; i < 8; ++i)
+    xyz.insert(xyz.end(), {double(i & 1), double(i >> 1 & 1), double(i >> 2)});
   const DelaunayResult r = delaunay(xyz);
   expect_valid(r);
   EXPECT_NEAR(real_volume(r.mesh), 1.0, 1e-14);
@@ -100,8 +101,8 @@ TEST(DelaunayKernel, CubeCornersCospherical) {
 
 TEST(DelaunayKernel, CoplanarPointOnHullFace) {
   // Points in the plane of hull faces exercise the coplanar ghost rule.
-  const std::vector<double> xyz = {0, 0, 0, 2, 0, 0, 0, 2, 0, 0, 0, 2, 1, 1, 0, 3, 3, 0, 0.5, 0, 0,
-                                   -1, -1, 0, 1, 0, 1, 4, 0, 0};
+  const std::vector<double> xyz = {0, 0, 0, 2,   0, 0, 0,  2,  0, 0, 0, 2, 1, 1, 0,
+                                   3, 3, 0, 0.5, 0, 0, -1, -1, 0, 1, 0, 1, 4, 0, 0};
   const DelaunayResult r = delaunay(xyz);
   expect_valid(r);
 }
@@ -370,7 +371,8 @@ TEST(DelaunayFilters, AgreeWithExactPredicates) {
     if (trial % 2 == 1) {
       // Near-degenerate: the last point close to the plane / sphere of the others, rounded.
       const double t = u(rng), s = u(rng);
-      for (int k = 0; k < 3; ++k) q[3][k] = q[0][k] + t * (q[1][k] - q[0][k]) + s * (q[2][k] - q[0][k]);
+      for (int k = 0; k < 3; ++k)
+        q[3][k] = q[0][k] + t * (q[1][k] - q[0][k]) + s * (q[2][k] - q[0][k]);
       if (trial % 4 == 3) {
         for (int k = 0; k < 3; ++k) q[4][k] = q[0][k] + t * (q[3][k] - q[0][k]);
       }
