@@ -218,15 +218,15 @@ class Driver {
       if (no_insertion_.count(key)) return false;
       if (!insert_vertex(ctx_, t, extra, options_.min_dihedral_degrees, changed_, &cavity_bad)) {
         no_insertion_.insert(key);
-      } else {
-        moves_.resize(m.num_vertices(), 0);
-        std::size_t star_bad = 0;
-        for (std::size_t i = first; i < changed_.size(); ++i)
-          star_bad += min_dihedral(m, changed_[i]) < options_.min_dihedral_degrees;
-        bad_bound_ = bad_bound_ + star_bad - std::min(cavity_bad, bad_bound_ + star_bad);
-        ++stats_.inserted;
-        return true;
+        return false;
       }
+      moves_.resize(m.num_vertices(), 0);
+      std::size_t star_bad = 0;
+      for (std::size_t i = first; i < changed_.size(); ++i)
+        star_bad += min_dihedral(m, changed_[i]) < options_.min_dihedral_degrees;
+      bad_bound_ = bad_bound_ + star_bad - std::min(cavity_bad, bad_bound_ + star_bad);
+      ++stats_.inserted;
+      return true;
     }
     return false;
   }

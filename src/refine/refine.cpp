@@ -195,6 +195,14 @@ class Refiner {
   const double* pt(VertexId v) const { return m_.point(v); }
   bool is_surface(FaceId f) const { return r_.face_marker[f] != kNoFaceMarker; }
   bool is_outside(TetId t) const { return m_.tet_region[t] == kOutsideRegion; }
+  /// The queued tet is still live, inside, and the one that was queued (same vertices).
+  bool still_queued_tet(const QueueItem& item) const {
+    const TetId t = item.tet;
+    if (t >= m_.num_tet_slots() || m_.is_deleted(t) || is_outside(t)) return false;
+    for (int i = 0; i < 4; ++i)
+      if (m_.vertex(t, i) != item.v[i]) return false;
+    return true;
+  }
   /// Edge k is a live subsegment (both ends must be subsegment ends, a cheap test first).
   bool may_be_segment(std::uint64_t k) const {
     const VertexId a = key_lo(k), b = key_hi(k);
@@ -1362,6 +1370,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     new_keys.push_back({tri_key(v[0], v[1], v[2]), ti});
   }
   std::sort(new_keys.begin(), new_keys.end());
+  std::vector<std::uint8_t> new_key_found(new_keys.size(), 0);  // a face of a new tet
   std::uint32_t new_segs[2] = {kNone, kNone};
   if (kind == Kind::Segment) {
     const std::uint32_t old = seg_index_.at(split_seg);
@@ -1448,7 +1457,10 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
         const Key3 k = face_key(fid);
         const auto it = std::lower_bound(new_keys.begin(), new_keys.end(),
                                          std::make_pair(k, std::uint32_t{0}));
-        if (it != new_keys.end() && it->first == k) ti = it->second;
+        if (it != new_keys.end() && it->first == k) {
+          ti = it->second;
+          new_key_found[static_cast<std::size_t>(it - new_keys.begin())] = 1;
+        }
       }
       r_.face_marker[fid] = ti == kNone ? kNoFaceMarker : facet_marker_[r_.surface_facet[ti]];
       if (g == s.f) {
@@ -1480,16 +1492,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     }
   }
   // The new subfacets and subsegments must be faces and edges of the star.
-  if (!new_tris.empty()) {
-    std::vector<Key3> star_faces;
-    for (const auto& pf : pfaces) star_faces.push_back(face_key(pf.second));
-    std::sort(star_faces.begin(), star_faces.end());
-    for (std::uint32_t ti : new_tris) {
-      const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
-      if (!std::binary_search(star_faces.begin(), star_faces.end(), tri_key(v[0], v[1], v[2])))
-        mark_missing(ti);
-    }
-  }
+  for (std::size_t i = 0; i < new_keys.size(); ++i)
+    if (!new_key_found[i]) mark_missing(new_keys[i].second);
   if (kind == Kind::Segment) {
     std::sort(new_edges.begin(), new_edges.end());
     for (std::uint32_t si : new_segs) {
@@ -2018,10 +2022,7 @@ bool Refiner::run() {
       const QueueItem item = slivers_.top();
       slivers_.pop();
       const TetId t = item.tet;
-      if (t >= m_.num_tet_slots() || m_.is_deleted(t) || is_outside(t)) continue;
-      bool same = true;
-      for (int i = 0; i < 4; ++i) same &= m_.vertex(t, i) == item.v[i];
-      if (!same) continue;
+      if (!still_queued_tet(item)) continue;
       std::string why;
       split_tet(t, &why, /*sliver=*/true);
       continue;
@@ -2029,10 +2030,7 @@ bool Refiner::run() {
     const QueueItem item = tets_.top();
     tets_.pop();
     const TetId t = item.tet;
-    if (t >= m_.num_tet_slots() || m_.is_deleted(t) || is_outside(t)) continue;
-    bool same = true;
-    for (int i = 0; i < 4; ++i) same &= m_.vertex(t, i) == item.v[i];
-    if (!same || badness(t) <= 1) continue;
+    if (!still_queued_tet(item) || badness(t) <= 1) continue;
     std::string why;
     const std::size_t queued = seg_queue_.size() + tri_queue_.size() + miss_queue_.size();
     if (split_tet(t, &why)) {
