@@ -95,6 +95,59 @@ bool triangles_2d(const P2* p, const P2* q) {
   return point_in_triangle_2d(p[0], q[0], q[1], q[2]) || point_in_triangle_2d(q[0], p[0], p[1], p[2]);
 }
 
+/// The sign of orient3d(a, b, c, d) when geom::orient3d's floating-point filter decides it,
+/// else 0 (undecided: the exact stage would be needed, as for every zero). The same filter and
+/// bound as the predicate, so a decided sign is the exact one.
+int orient3d_filtered(const double* a, const double* b, const double* c, const double* d) {
+  const double px = b[0] - a[0], py = b[1] - a[1], pz = b[2] - a[2];
+  const double qx = c[0] - a[0], qy = c[1] - a[1], qz = c[2] - a[2];
+  const double rx = d[0] - a[0], ry = d[1] - a[1], rz = d[2] - a[2];
+  const double det = (px * (qy * rz - qz * ry) - py * (qx * rz - qz * rx)) + pz * (qx * ry - qy * rx);
+  const double mx = std::max({std::fabs(px), std::fabs(qx), std::fabs(rx)});
+  const double my = std::max({std::fabs(py), std::fabs(qy), std::fabs(ry)});
+  const double mz = std::max({std::fabs(pz), std::fabs(qz), std::fabs(rz)});
+  const double bound = geom::detail::kOrient3dBound * mx * my * mz;
+  return static_cast<int>(det > bound) - static_cast<int>(det < -bound);
+}
+
+/// A cheap proof that triangles p and q (vertex indices, coordinates `pt`) meet at most in their
+/// shared vertices and their shared edge; false when it finds none (then the full test decides).
+///
+/// Project both on the coordinate plane dropping axis k, where p does not degenerate, so the
+/// projection is one-to-one on p. If the line through an edge uv of one triangle has that
+/// triangle's third vertex strictly on one side and every vertex of the other triangle strictly
+/// on the other side or equal (as an index) to u or v, the projections meet only in the hull H
+/// of the shared vertices on that line; a common point x of the 3D triangles projects into the
+/// projection of H, and as H lies in p and the projection is one-to-one on p, x lies in H: a
+/// shared vertex or the shared edge. All signs are exact orient2d on unrounded coordinates.
+/// Neighbours in a surface mesh (a shared edge with the apexes on opposite sides, two wedges
+/// of one fan) are almost always separated by one of their edges, coplanar or not, where the
+/// 3D test would prove orient3d zeros in exact arithmetic.
+bool separated_in_projection(const double* points, const std::uint32_t* p, const std::uint32_t* q,
+                             int k) {
+  P2 a[3], b[3];
+  for (int i = 0; i < 3; ++i) {
+    a[i] = project(points + 3 * std::size_t(p[i]), k);
+    b[i] = project(points + 3 * std::size_t(q[i]), k);
+  }
+  // Edge (i, i+1) of triangle t (0: p, 1: q) against the other triangle.
+  auto separates = [&](const P2* t, const std::uint32_t* tv, const P2* o, const std::uint32_t* ov,
+                       int i) {
+    const int j = (i + 1) % 3, w = (i + 2) % 3;
+    const Sign s = o2(t[i], t[j], t[w]);
+    if (s == Sign::Zero) return false;
+    for (int m = 0; m < 3; ++m) {
+      if (ov[m] == tv[i] || ov[m] == tv[j]) continue;
+      if (o2(t[i], t[j], o[m]) != -s) return false;
+    }
+    return true;
+  };
+  for (int i = 0; i < 3; ++i) {
+    if (separates(a, p, b, q, i) || separates(b, q, a, p, i)) return true;
+  }
+  return false;
+}
+
 /// Closed segment st against closed triangle abc (non-degenerate), 3D, given the sides of s
 /// and t of the plane abc: os = orient3d(a, b, c, s), ot = orient3d(a, b, c, t).
 bool segment_triangle(const double* s, const double* t, const double* a, const double* b,
@@ -141,8 +194,8 @@ bool disjoint_triangles_meet(const double* const* p, const double* const* q) {
 
 }  // namespace
 
-bool triangles_intersect_improperly(const double* points, const std::uint32_t* p,
-                                    const std::uint32_t* q) {
+bool triangles_intersect_improperly_exact(const double* points, const std::uint32_t* p,
+                                          const std::uint32_t* q) {
   auto pt = [points](std::uint32_t v) { return points + 3 * std::size_t(v); };
   // Which vertices are shared: match[i] = index in q of p[i], or -1.
   int match[3], shared = 0;
@@ -188,6 +241,32 @@ bool triangles_intersect_improperly(const double* points, const std::uint32_t* p
   return o2(pa, pb, project(c, k)) == o2(pa, pb, project(d, k));
 }
 
+bool triangles_intersect_improperly(const double* points, const std::uint32_t* p,
+                                    const std::uint32_t* q) {
+  auto pt = [points](std::uint32_t v) { return points + 3 * std::size_t(v); };
+  int shared = 0;
+  for (int i = 0; i < 3; ++i) shared += (p[i] == q[0]) + (p[i] == q[1]) + (p[i] == q[2]);
+  // Plane sides decided by the floating-point filter alone: one triangle strictly on one side
+  // of the other's plane, except for shared vertices (which lie on it), meets that plane, and
+  // so the other triangle, only in shared vertices.
+  auto off_plane = [&](const std::uint32_t* t, const std::uint32_t* o) {
+    int side = 0;
+    for (int m = 0; m < 3; ++m) {
+      if (o[m] == t[0] || o[m] == t[1] || o[m] == t[2]) continue;
+      const int s = orient3d_filtered(pt(t[0]), pt(t[1]), pt(t[2]), pt(o[m]));
+      if (s == 0 || (side != 0 && s != side)) return false;
+      side = s;
+    }
+    return side != 0;
+  };
+  if (shared < 3) {
+    if (off_plane(q, p) || off_plane(p, q)) return false;
+    const double *a = pt(p[0]), *b = pt(p[1]), *c = pt(p[2]);
+    if (separated_in_projection(points, p, q, projection_axis(a, b, c))) return false;
+  }
+  return triangles_intersect_improperly_exact(points, p, q);
+}
+
 namespace {
 
 struct Box {
@@ -205,7 +284,8 @@ class AabbTree {
  public:
   static constexpr std::uint32_t kLeaf = 4;
 
-  AabbTree(const std::vector<Box>& boxes) : boxes_(boxes), order_(boxes.size()) {
+  AabbTree(const std::vector<Box>& boxes)
+      : boxes_(boxes), order_(boxes.size()), leaf_first_(boxes.size()) {
     for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
     centers_.resize(boxes.size());
     for (std::size_t i = 0; i < boxes.size(); ++i)
@@ -219,38 +299,63 @@ class AabbTree {
     for (std::size_t i = 0; i < boxes.size(); ++i) sorted_[i] = boxes[order_[i]];
   }
 
-  /// Triangles in leaf order (spatially coherent): querying in this order keeps the tree's
-  /// upper levels and the leaf boxes in cache.
-  const std::vector<std::uint32_t>& order() const { return order_; }
-  const Box& sorted_box(std::size_t k) const { return sorted_[k]; }
-
-  /// Calls visit(j) for every triangle j > `after` whose box overlaps `q` (subtrees holding
-  /// only triangles up to `after` are skipped).
+  /// Calls visit(i, j) once for every unordered pair of triangles i != j whose boxes overlap,
+  /// by a simultaneous descent of the tree against itself (a node pair is split only while the
+  /// two boxes overlap; a node against itself splits into its two children against themselves
+  /// and against each other).
   template <class F>
-  void query(const Box& q, std::uint32_t after, F&& visit) const {
+  void overlapping_pairs(F&& visit) {
     if (nodes_.empty()) return;
-    std::uint32_t stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-      const Node& n = nodes_[stack[--top]];
-      if (n.max_id <= after || !overlap(n.box, q)) continue;
-      if (n.count > 0) {
-        for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
-          if (order_[i] > after && overlap(sorted_[i], q)) visit(order_[i]);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>& stack = pair_stack_;
+    stack.clear();
+    stack.push_back({0, 0});
+    auto leaf_pairs = [&](const Node& x, const Node& y) {
+      for (std::uint32_t i = x.first; i < x.first + x.count; ++i) {
+        const Box& bi = sorted_[i];
+        for (std::uint32_t j = y.first; j < y.first + y.count; ++j)
+          if (overlap(bi, sorted_[j])) visit(i, j);
+      }
+    };
+    while (!stack.empty()) {
+      const auto [a, b] = stack.back();
+      stack.pop_back();
+      const Node& x = nodes_[a];
+      if (a == b) {
+        if (x.count > 0) {
+          for (std::uint32_t i = x.first; i < x.first + x.count; ++i)
+            for (std::uint32_t j = i + 1; j < x.first + x.count; ++j)
+              if (overlap(sorted_[i], sorted_[j])) visit(i, j);
+        } else {
+          stack.push_back({x.first, x.first});
+          stack.push_back({x.first + 1, x.first + 1});
+          stack.push_back({x.first, x.first + 1});
+        }
+        continue;
+      }
+      const Node& y = nodes_[b];
+      if (!overlap(x.box, y.box)) continue;
+      if (x.count > 0 && y.count > 0) {
+        leaf_pairs(x, y);
+      } else if (y.count > 0 || (x.count == 0 && x.size >= y.size)) {
+        stack.push_back({x.first, b});
+        stack.push_back({x.first + 1, b});
       } else {
-        stack[top++] = n.first;
-        stack[top++] = n.first + 1;
+        stack.push_back({a, y.first});
+        stack.push_back({a, y.first + 1});
       }
     }
   }
+
+  /// Position k's triangle id, and the first position of the leaf holding position k.
+  std::uint32_t id_at(std::uint32_t k) const { return order_[k]; }
+  std::uint32_t leaf_first(std::uint32_t k) const { return leaf_first_[k]; }
 
  private:
   struct Node {
     Box box;
     std::uint32_t first = 0;   ///< leaf: first position in order_; inner: left child (right = +1)
     std::uint32_t count = 0;   ///< leaf: number of triangles; inner: 0
-    std::uint32_t max_id = 0;  ///< the largest triangle index below the node
+    std::uint32_t size = 0;    ///< the number of triangles below the node
   };
 
   void build(std::uint32_t id, std::uint32_t begin, std::uint32_t end) {
@@ -267,10 +372,11 @@ class AabbTree {
       }
     }
     nodes_[id].box = box;
-    nodes_[id].max_id = *std::max_element(order_.begin() + begin, order_.begin() + end);
+    nodes_[id].size = end - begin;
     if (end - begin <= kLeaf) {
       nodes_[id].first = begin;
       nodes_[id].count = end - begin;
+      for (std::uint32_t i = begin; i < end; ++i) leaf_first_[i] = begin;
       return;
     }
     int axis = 0;
@@ -296,6 +402,8 @@ class AabbTree {
   std::vector<Box> sorted_;  ///< boxes_[order_[k]], contiguous per leaf
   std::vector<std::array<double, 3>> centers_;
   std::vector<Node> nodes_;
+  std::vector<std::uint32_t> leaf_first_;  ///< per position: the first position of its leaf
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pair_stack_;
 };
 
 }  // namespace
@@ -319,17 +427,30 @@ std::size_t find_intersecting_triangles(
     }
   }
   AabbTree tree(boxes);
+  // Intersecting pairs are rare (an input that fails), but reported in one fixed order: by the
+  // leaf position of the smaller id, then the leaves of the larger id from the last to the
+  // first, then its position (the order of one query per triangle, in leaf order, for the
+  // triangles of larger id, walking the tree's right children first).
+  struct Hit {
+    std::uint32_t pos_i, leaf_j, pos_j;
+  };
+  std::vector<Hit> hits;
   std::size_t tested = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::uint32_t i = tree.order()[k];
-    tree.query(tree.sorted_box(k), i, [&](std::uint32_t j) {
-      if (group[i] == group[j]) return;
-      ++tested;
-      if (triangles_intersect_improperly(points, &triangles[3 * std::size_t(i)],
-                                         &triangles[3 * std::size_t(j)]))
-        report(i, j);
-    });
-  }
+  tree.overlapping_pairs([&](std::uint32_t ki, std::uint32_t kj) {
+    std::uint32_t i = tree.id_at(ki), j = tree.id_at(kj);
+    if (i > j) std::swap(i, j), std::swap(ki, kj);
+    if (group[i] == group[j]) return;
+    ++tested;
+    if (triangles_intersect_improperly(points, &triangles[3 * std::size_t(i)],
+                                       &triangles[3 * std::size_t(j)]))
+      hits.push_back({ki, tree.leaf_first(kj), kj});
+  });
+  std::sort(hits.begin(), hits.end(), [](const Hit& x, const Hit& y) {
+    if (x.pos_i != y.pos_i) return x.pos_i < y.pos_i;
+    if (x.leaf_j != y.leaf_j) return x.leaf_j > y.leaf_j;
+    return x.pos_j < y.pos_j;
+  });
+  for (const Hit& h : hits) report(tree.id_at(h.pos_i), tree.id_at(h.pos_j));
   return tested;
 }
 
