@@ -96,8 +96,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 /// Region tag of the tets outside the domain (outside the surface, or in a volume hole) while
 /// refining; they are dropped at the end.
 constexpr std::int32_t kOutsideRegion = std::numeric_limits<std::int32_t>::min();
-/// Fraction of the local size floor (see Refiner::floor_) below which no point is inserted.
+/// Fraction of the local spacing (Refiner::h_) below which no point is inserted.
 constexpr double kFloorFraction = 1.0 / 32;
+/// The same fraction near a small input angle, where the bound cannot be met: refinement
+/// cascading towards the apex stops three halvings earlier (docs/refine.md, "the size floor").
+constexpr double kApexFloorFraction = 1.0 / 4;
 /// A lost subfacet or subsegment is split down to this fraction of the usual floor.
 constexpr double kRecoveryFloorFactor = 1.0 / 16;
 /// A point closer than this fraction of its expected insertion radius to a vertex is rejected
@@ -249,6 +252,8 @@ class Refiner {
   /// Badness of live tet t: > 1 means bad.
   double badness(TetId t, double* ratio_out = nullptr) const;
   double tet_floor(TetId t) const;
+  /// The spacing a point splitting the element with vertices vs inherits.
+  double point_spacing(std::initializer_list<VertexId> vs, std::int32_t region) const;
   double point_floor(std::initializer_list<VertexId> vs, std::int32_t region) const;
   /// p lies strictly inside the diametral sphere of subsegment s (on it too when `closed`:
   /// a split point on the sphere, e.g. on the subsegment itself, splits the subsegment).
@@ -318,7 +323,7 @@ class Refiner {
            Cavity& cav, const std::vector<TetId>& forced);
   VertexId commit(const double* p, Kind kind, const Cavity& cav,
                   const std::vector<std::uint32_t>& removed, std::uint64_t split_seg,
-                  double floor_h);
+                  double floor_h, std::int32_t apex);
   /// Tets on both sides of the replaced subfacets that are faces now (appended to forced).
   void force_replaced(const std::vector<std::uint32_t>& removed, std::vector<TetId>& forced);
   void set_removed_keys(const std::vector<std::uint32_t>& removed);
@@ -382,6 +387,7 @@ class Refiner {
   }
   std::vector<int> facet_marker_;    ///< marker per facet index
   std::vector<double> h_;            ///< per vertex: inherited initial local spacing
+  std::vector<std::int32_t> apex_;   ///< per vertex: small angle within whose reach it lies, or -1
   /// Per vertex: the target edge length (RefineOptions::vertex_size; +inf where none), new
   /// vertices interpolate it from the element they split (next_size_).
   std::vector<double> size_;
@@ -404,9 +410,14 @@ class Refiner {
   /// Small input angles (below kSmallAngle), for the reports: between two subsegments at a
   /// vertex (a == b) or between two facets along an edge (a, b).
   struct SmallAngle {
-    VertexId a, b;
+    VertexId a, b;  ///< the apex vertex (a == b) or the edge along which two facets meet
     double degrees;
+    double reach;  ///< distance from the apex within which the angle governs the spacing
   };
+  /// Distance from p to the apex of a small angle (its vertex, or its edge).
+  double apex_distance(const SmallAngle& sa, const double* p) const;
+  /// The small angle near p that one of the vertices vs is tagged with, or -1.
+  std::int32_t apex_near(const double* p, std::initializer_list<VertexId> vs) const;
   std::vector<SmallAngle> small_angles_;
   std::unordered_map<std::int32_t, double> region_max_volume_;
   std::size_t initial_vertices_ = 0;
@@ -523,10 +534,18 @@ void Refiner::compute_floors() {
 
 /// Smallest angle between input features at each initial vertex: between two subsegments
 /// incident to it, and between two surface triangles of different facets sharing an edge at it
-/// (the angle between their half-planes). For the reports only.
+/// (the angle between their half-planes). Angles below kSmallAngle are listed for the reports,
+/// and their apexes tagged for the size floor (apex_).
 void Refiner::compute_input_angles() {
   const std::size_t n = m_.num_vertices();
   input_angle_.assign(n, 180.0);
+  apex_.assign(n, -1);
+  // An apex is tagged with the small angle of the longest reach among those at it.
+  auto tag_apex = [&](VertexId v, double reach) {
+    const std::int32_t k = apex_[v];
+    if (k < 0 || small_angles_[static_cast<std::size_t>(k)].reach < reach)
+      apex_[v] = static_cast<std::int32_t>(small_angles_.size());
+  };
   std::vector<std::vector<VertexId>> seg_nb(n);
   for (std::size_t i = 0; i + 1 < r_.segments.size(); i += 2) {
     seg_nb[r_.segments[i]].push_back(r_.segments[i + 1]);
@@ -540,7 +559,11 @@ void Refiner::compute_input_angles() {
         const double c = geom::dot(a, b) / (geom::norm(a) * geom::norm(b));
         const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
         input_angle_[v] = std::min(input_angle_[v], ang);
-        if (ang < kSmallAngle) small_angles_.push_back({v, v, ang});
+        if (ang < kSmallAngle) {
+          const double reach = std::max(geom::norm(a), geom::norm(b));
+          tag_apex(v, reach);
+          small_angles_.push_back({v, v, ang, reach});
+        }
       }
   }
   // Facet pairs along surface edges: edge -> (triangle, apex) list.
@@ -564,7 +587,12 @@ void Refiner::compute_input_angles() {
         const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
         input_angle_[a] = std::min(input_angle_[a], ang);
         input_angle_[b] = std::min(input_angle_[b], ang);
-        if (ang < kSmallAngle) small_angles_.push_back({a, b, ang});
+        if (ang < kSmallAngle) {
+          const double reach = std::sqrt(ee);
+          tag_apex(a, reach);
+          tag_apex(b, reach);
+          small_angles_.push_back({a, b, ang, reach});
+        }
       }
   }
 }
@@ -706,10 +734,9 @@ double Refiner::badness(TetId t, double* ratio_out) const {
   return bad;
 }
 
-/// The size floor near a set of vertices: a fraction of their largest inherited spacing, and
-/// of the edge of a regular tet of the region's volume bound. A fixed positive function of the
-/// initial mesh and the options, so the packing argument bounds the number of points.
-double Refiner::point_floor(std::initializer_list<VertexId> vs, std::int32_t region) const {
+/// The largest inherited spacing of a set of vertices, capped by the edge of a regular tet of
+/// the region's volume bound and by the size targets.
+double Refiner::point_spacing(std::initializer_list<VertexId> vs, std::int32_t region) const {
   double h = 0;
   for (VertexId v : vs) h = std::max(h, h_[v]);
   if (sized_) {
@@ -721,7 +748,34 @@ double Refiner::point_floor(std::initializer_list<VertexId> vs, std::int32_t reg
   auto it = region_max_volume_.find(region);
   if (it != region_max_volume_.end() && (mv < 0 || it->second < mv)) mv = it->second;
   if (mv > 0) h = std::min(h, std::cbrt(6.0 * std::sqrt(2.0) * mv));
-  return kFloorFraction * h;
+  return h;
+}
+
+/// The size floor near a set of vertices: a fraction of their spacing, a larger one when one of
+/// them lies near a small input angle. A fixed positive function of the initial mesh and the
+/// options, so the packing argument bounds the number of points.
+double Refiner::point_floor(std::initializer_list<VertexId> vs, std::int32_t region) const {
+  bool apex = false;
+  for (VertexId v : vs) apex = apex || apex_[v] >= 0;
+  return (apex ? kApexFloorFraction : kFloorFraction) * point_spacing(vs, region);
+}
+
+double Refiner::apex_distance(const SmallAngle& sa, const double* p) const {
+  const Vec3 ab = geom::sub(pt(sa.b), pt(sa.a)), ap = geom::sub(p, pt(sa.a));
+  const double l2 = geom::norm2(ab);
+  const double t = l2 > 0 ? std::clamp(geom::dot(ap, ab) / l2, 0.0, 1.0) : 0.0;
+  return geom::norm(geom::sub(ap, geom::scale(ab, t)));
+}
+
+std::int32_t Refiner::apex_near(const double* p, std::initializer_list<VertexId> vs) const {
+  for (VertexId v : vs) {
+    const std::int32_t k = apex_[v];
+    if (k >= 0) {
+      const SmallAngle& sa = small_angles_[static_cast<std::size_t>(k)];
+      if (apex_distance(sa, p) <= sa.reach) return k;
+    }
+  }
+  return -1;
 }
 
 double Refiner::tet_floor(TetId t) const {
@@ -1313,9 +1367,10 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
 
 VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
                          const std::vector<std::uint32_t>& removed, std::uint64_t split_seg,
-                         double floor_h) {
+                         double floor_h, std::int32_t apex) {
   const VertexId pid = m_.add_vertex(p);
   h_.push_back(floor_h);
+  apex_.push_back(apex);
   size_.push_back(next_size_);
   input_angle_.push_back(180.0);
   seg_vertex_.push_back(kind == Kind::Segment);
@@ -1703,8 +1758,8 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   }
   const std::int32_t region = m_.tet_region[start] == kOutsideRegion ? 0 : m_.tet_region[start];
   next_size_ = size_at(m.data(), {a, b});
-  commit(m.data(), Kind::Segment, cav, removed, s,
-         point_floor({a, b}, region) / kFloorFraction);
+  commit(m.data(), Kind::Segment, cav, removed, s, point_spacing({a, b}, region),
+         apex_near(m.data(), {a, b}));
   push_new_tets();
   return true;
 }
@@ -1802,7 +1857,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   const std::int32_t region = m_.tet_region[start] == kOutsideRegion ? 0 : m_.tet_region[start];
   next_size_ = size_at(cc.data(), {a, b, c});
   commit(cc.data(), Kind::Facet, cav, removed, ~std::uint64_t{0},
-         point_floor({a, b, c}, region) / kFloorFraction);
+         point_spacing({a, b, c}, region), apex_near(cc.data(), {a, b, c}));
   push_new_tets();
   return true;
 }
@@ -1827,7 +1882,7 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
     if (cav.failure || cav.nearest < std::max(floor, kTooClose * s.radius)) return false;
     next_size_ = size_at(s.center.data(), {a, b, c, d});
     commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
-           point_floor({a, b, c, d}, m_.tet_region[t]) / kFloorFraction);
+           point_spacing({a, b, c, d}, m_.tet_region[t]), apex_near(s.center.data(), {a, b, c, d}));
     ++st_.sliver_points;
     push_new_tets();
     return true;
@@ -1873,7 +1928,7 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
   const std::int32_t region = m_.tet_region[t];
   next_size_ = size_at(s.center.data(), {a, b, c, d});
   commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
-         point_floor({a, b, c, d}, region) / kFloorFraction);
+         point_spacing({a, b, c, d}, region), apex_near(s.center.data(), {a, b, c, d}));
   push_new_tets();
   return true;
 }
@@ -1884,11 +1939,7 @@ std::string Refiner::angle_note(const double* p) const {
   const SmallAngle* best = nullptr;
   double bd = std::numeric_limits<double>::infinity();
   for (const SmallAngle& sa : small_angles_) {
-    // distance from p to the vertex or to the segment ab
-    const Vec3 ab = geom::sub(pt(sa.b), pt(sa.a)), ap = geom::sub(p, pt(sa.a));
-    const double l2 = geom::norm2(ab);
-    const double t = l2 > 0 ? std::clamp(geom::dot(ap, ab) / l2, 0.0, 1.0) : 0.0;
-    const double d = geom::norm(geom::sub(ap, geom::scale(ab, t)));
+    const double d = apex_distance(sa, p);
     if (d < bd) {
       bd = d;
       best = &sa;
