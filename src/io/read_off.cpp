@@ -33,20 +33,34 @@ Plc read_off(const std::string& path) {
   const std::uint64_t nv = in.count(t, "the vertex count");
   const std::uint64_t nf = in.count(t + 1, "the face count");
   Plc plc;
+  // Room for every announced item (capped by what the file can hold), triangles assumed: the
+  // arrays grow in place instead of being copied into fresh memory as they double.
   plc.points.reserve(3 * in.reserve_hint(nv));
+  plc.facet_markers.reserve(in.reserve_hint(nf));
+  plc.facet_polygon_offsets.reserve(in.reserve_hint(nf) + 1);
+  plc.facet_hole_offsets.reserve(in.reserve_hint(nf) + 1);
+  plc.polygon_offsets.reserve(in.reserve_hint(nf) + 1);
+  plc.polygon_vertices.reserve(3 * in.reserve_hint(nf));
+  // The messages name the item; they are built only when something is wrong (the checks come
+  // first, then the TokenLines call that throws with that message).
+  auto vertex_name = [&](std::uint64_t i) {
+    return "vertex " + std::to_string(i + 1) + " of " + std::to_string(nv);
+  };
   for (std::uint64_t i = 0; i < nv; ++i) {
-    in.require_next("vertex " + std::to_string(i + 1) + " of " + std::to_string(nv));
-    in.require_tokens(3, "3 coordinates `x y z`");
+    if (!in.next()) in.require_next(vertex_name(i));
+    if (in.size() < 3) in.require_tokens(3, "3 coordinates `x y z`");
     plc.add_point(in.coordinate(0), in.coordinate(1), in.coordinate(2));
   }
-  plc.facet_markers.reserve(in.reserve_hint(nf));
+  auto face_name = [&](std::uint64_t f) {
+    return "face " + std::to_string(f + 1) + " of " + std::to_string(nf);
+  };
   std::vector<std::uint32_t> loop;
   for (std::uint64_t f = 0; f < nf; ++f) {
-    const std::string which = "face " + std::to_string(f + 1) + " of " + std::to_string(nf);
-    in.require_next(which);
-    std::uint64_t n = in.count(0, "the number of vertices of " + which);
-    if (n < 3) in.fail(which + " has " + std::to_string(n) + " vertices, expected at least 3");
-    in.require_tokens(n + 1, std::to_string(n) + " vertex indices after the count");
+    if (!in.next()) in.require_next(face_name(f));
+    std::uint64_t n = 0;
+    if (!detail::parse_uint(in[0], n)) in.count(0, "the number of vertices of " + face_name(f));
+    if (n < 3) in.fail(face_name(f) + " has " + std::to_string(n) + " vertices, expected at least 3");
+    if (in.size() < n + 1) in.require_tokens(n + 1, std::to_string(n) + " vertex indices after the count");
     loop.clear();
     for (std::uint64_t k = 0; k < n; ++k)
       loop.push_back(plc_detail::vertex_index(in, 1 + k, 0, nv));

@@ -285,18 +285,16 @@ class AabbTree {
   static constexpr std::uint32_t kLeaf = 4;
 
   AabbTree(const std::vector<Box>& boxes)
-      : boxes_(boxes), order_(boxes.size()), leaf_first_(boxes.size()) {
-    for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
-    centers_.resize(boxes.size());
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-      for (int k = 0; k < 3; ++k) centers_[i][k] = 0.5 * boxes[i].lo[k] + 0.5 * boxes[i].hi[k];
+      : boxes_(boxes), items_(boxes.size()), sorted_(boxes.size()), leaf_first_(boxes.size()) {
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      for (int k = 0; k < 3; ++k) items_[i].c[k] = 0.5 * boxes[i].lo[k] + 0.5 * boxes[i].hi[k];
+      items_[i].id = static_cast<std::uint32_t>(i);
+    }
     nodes_.reserve(2 * boxes.size() / kLeaf + 2);
     if (!boxes.empty()) {
       nodes_.emplace_back();
       build(0, 0, static_cast<std::uint32_t>(boxes.size()));
     }
-    sorted_.resize(boxes.size());
-    for (std::size_t i = 0; i < boxes.size(); ++i) sorted_[i] = boxes[order_[i]];
   }
 
   /// Calls visit(i, j) once for every unordered pair of triangles i != j whose boxes overlap,
@@ -347,46 +345,52 @@ class AabbTree {
   }
 
   /// Position k's triangle id, and the first position of the leaf holding position k.
-  std::uint32_t id_at(std::uint32_t k) const { return order_[k]; }
+  std::uint32_t id_at(std::uint32_t k) const { return items_[k].id; }
   std::uint32_t leaf_first(std::uint32_t k) const { return leaf_first_[k]; }
 
  private:
   struct Node {
     Box box;
-    std::uint32_t first = 0;   ///< leaf: first position in order_; inner: left child (right = +1)
+    std::uint32_t first = 0;   ///< leaf: first position in items_; inner: left child (right = +1)
     std::uint32_t count = 0;   ///< leaf: number of triangles; inner: 0
     std::uint32_t size = 0;    ///< the number of triangles below the node
   };
 
+  /// Splits [begin, end) at the median centre along the axis of widest centre spread. The
+  /// centres travel with their ids (one contiguous array, no indirection); a node's box is the
+  /// union of its children's, filled in after them.
   void build(std::uint32_t id, std::uint32_t begin, std::uint32_t end) {
-    Box box = boxes_[order_[begin]];
-    Box cbox;
-    for (int k = 0; k < 3; ++k) cbox.lo[k] = cbox.hi[k] = centers_[order_[begin]][k];
-    for (std::uint32_t i = begin; i < end; ++i) {
-      const Box& b = boxes_[order_[i]];
-      for (int k = 0; k < 3; ++k) {
-        box.lo[k] = std::min(box.lo[k], b.lo[k]);
-        box.hi[k] = std::max(box.hi[k], b.hi[k]);
-        cbox.lo[k] = std::min(cbox.lo[k], centers_[order_[i]][k]);
-        cbox.hi[k] = std::max(cbox.hi[k], centers_[order_[i]][k]);
-      }
-    }
-    nodes_[id].box = box;
     nodes_[id].size = end - begin;
     if (end - begin <= kLeaf) {
+      Box box = boxes_[items_[begin].id];
+      for (std::uint32_t i = begin; i < end; ++i) {
+        const Box& b = boxes_[items_[i].id];
+        sorted_[i] = b;
+        leaf_first_[i] = begin;
+        for (int k = 0; k < 3; ++k) {
+          box.lo[k] = std::min(box.lo[k], b.lo[k]);
+          box.hi[k] = std::max(box.hi[k], b.hi[k]);
+        }
+      }
+      nodes_[id].box = box;
       nodes_[id].first = begin;
       nodes_[id].count = end - begin;
-      for (std::uint32_t i = begin; i < end; ++i) leaf_first_[i] = begin;
       return;
+    }
+    double lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = items_[begin].c[k];
+    for (std::uint32_t i = begin + 1; i < end; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        lo[k] = std::min(lo[k], items_[i].c[k]);
+        hi[k] = std::max(hi[k], items_[i].c[k]);
+      }
     }
     int axis = 0;
     for (int k = 1; k < 3; ++k)
-      if (cbox.hi[k] - cbox.lo[k] > cbox.hi[axis] - cbox.lo[axis]) axis = k;
+      if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
     const std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                     [&](std::uint32_t a, std::uint32_t b) {
-                       return centers_[a][axis] < centers_[b][axis];
-                     });
+    std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
+                     [axis](const Item& a, const Item& b) { return a.c[axis] < b.c[axis]; });
     // Children are a consecutive pair, so an inner node stores one index.
     const auto left = static_cast<std::uint32_t>(nodes_.size());
     nodes_.emplace_back();
@@ -395,12 +399,23 @@ class AabbTree {
     nodes_[id].count = 0;
     build(left, begin, mid);
     build(left + 1, mid, end);
+    Box box = nodes_[left].box;
+    const Box& r = nodes_[left + 1].box;
+    for (int k = 0; k < 3; ++k) {
+      box.lo[k] = std::min(box.lo[k], r.lo[k]);
+      box.hi[k] = std::max(box.hi[k], r.hi[k]);
+    }
+    nodes_[id].box = box;
   }
 
+  struct Item {
+    double c[3];  ///< the centre of the triangle's box
+    std::uint32_t id;
+  };
+
   const std::vector<Box>& boxes_;
-  std::vector<std::uint32_t> order_;
-  std::vector<Box> sorted_;  ///< boxes_[order_[k]], contiguous per leaf
-  std::vector<std::array<double, 3>> centers_;
+  std::vector<Item> items_;  ///< the triangles in leaf order
+  std::vector<Box> sorted_;  ///< boxes_[items_[k].id], contiguous per leaf
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leaf_first_;  ///< per position: the first position of its leaf
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pair_stack_;

@@ -66,59 +66,59 @@ FaceId find_face(TetMesh& dt, VertexId a, VertexId b, VertexId c, std::vector<Te
 
 namespace {
 
-/// Open-addressing hash map from a sorted vertex triple to a triangle index (linear probing,
-/// no deletion), sized to at most half full.
-class TriangleTable {
+/// The surface triangles by their smallest vertex (CSR over the vertices): a face {a, b, c}
+/// with a < b < c is looked up among the few triangles whose smallest vertex is a. Three words
+/// per triangle and one per vertex, in place of a hash table at most half full.
+class TriangleIndex {
  public:
-  explicit TriangleTable(std::size_t n) {
-    std::size_t cap = 16;
-    while (cap < 2 * n + 16) cap *= 2;
-    mask_ = cap - 1;
-    keys_.assign(3 * cap, kNone);
-    values_.assign(cap, kNone);
-  }
-  /// Inserts; returns the index already stored for the triple, or kNone when it was new.
-  std::uint32_t insert(VertexId a, VertexId b, VertexId c, std::uint32_t value) {
-    sort3(a, b, c);
-    for (std::size_t s = slot(a, b, c);; s = (s + 1) & mask_) {
-      if (values_[s] == kNone) {
-        keys_[3 * s] = a;
-        keys_[3 * s + 1] = b;
-        keys_[3 * s + 2] = c;
-        values_[s] = value;
-        return kNone;
+  /// Indexes the triangles; `duplicate` is set to {j, i} for the first triangle i (in order)
+  /// that repeats an earlier one j, else left alone.
+  TriangleIndex(std::span<const std::uint32_t> triangles, std::size_t num_vertices,
+                std::array<std::uint32_t, 2>& duplicate) {
+    const std::size_t n = triangles.size() / 3;
+    start_.assign(num_vertices + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      VertexId a = triangles[3 * i], b = triangles[3 * i + 1], c = triangles[3 * i + 2];
+      sort3(a, b, c);
+      ++start_[a + 1];
+    }
+    for (std::size_t v = 0; v < num_vertices; ++v) start_[v + 1] += start_[v];
+    entries_.resize(n);
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      VertexId a = triangles[3 * i], b = triangles[3 * i + 1], c = triangles[3 * i + 2];
+      sort3(a, b, c);
+      if (duplicate[0] == kNone) {
+        const std::uint32_t j = find(a, b, c, fill[a]);
+        if (j != kNone) duplicate = {j, static_cast<std::uint32_t>(i)};
       }
-      if (keys_[3 * s] == a && keys_[3 * s + 1] == b && keys_[3 * s + 2] == c) return values_[s];
+      entries_[fill[a]++] = {b, c, static_cast<std::uint32_t>(i)};
     }
   }
+  /// The triangle {a, b, c} (any order), or kNone.
   std::uint32_t find(VertexId a, VertexId b, VertexId c) const {
     sort3(a, b, c);
-    for (std::size_t s = slot(a, b, c);; s = (s + 1) & mask_) {
-      if (values_[s] == kNone) return kNone;
-      if (keys_[3 * s] == a && keys_[3 * s + 1] == b && keys_[3 * s + 2] == c) return values_[s];
-    }
+    return find(a, b, c, start_[a + 1]);
   }
 
  private:
+  struct Entry {
+    VertexId b, c;
+    std::uint32_t triangle;
+  };
   static void sort3(VertexId& a, VertexId& b, VertexId& c) {
     if (a > b) std::swap(a, b);
     if (b > c) std::swap(b, c);
     if (a > b) std::swap(a, b);
   }
-  std::size_t slot(VertexId a, VertexId b, VertexId c) const {
-    // The triple folded, then the finalizer of MurmurHash3 (every input bit reaches the low
-    // bits used for the slot).
-    std::uint64_t h = (std::uint64_t(a) << 32 | b) ^ (std::uint64_t(c) * 0x9E3779B97F4A7C15ull);
-    h ^= h >> 33;
-    h *= 0xFF51AFD7ED558CCDull;
-    h ^= h >> 33;
-    h *= 0xC4CEB9FE1A85EC53ull;
-    h ^= h >> 33;
-    return static_cast<std::size_t>(h) & mask_;
+  /// Sorted a < b < c, among the entries of a before position `end`.
+  std::uint32_t find(VertexId a, VertexId b, VertexId c, std::uint32_t end) const {
+    for (std::uint32_t k = start_[a]; k < end; ++k)
+      if (entries_[k].b == b && entries_[k].c == c) return entries_[k].triangle;
+    return kNone;
   }
-  std::size_t mask_ = 0;
-  std::vector<VertexId> keys_;
-  std::vector<std::uint32_t> values_;
+  std::vector<std::uint32_t> start_;
+  std::vector<Entry> entries_;
 };
 
 /// The tets whose closure holds q: walk to one (visibility walk, exact orient3d), then collect
@@ -213,15 +213,12 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
   std::vector<TetId> stack;
   std::vector<FaceId> tri_face(ntri, kNone);
   {
-    TriangleTable table(ntri);
-    for (std::size_t i = 0; i < ntri; ++i) {
-      const std::uint32_t j = table.insert(triangles[3 * i], triangles[3 * i + 1],
-                                           triangles[3 * i + 2], static_cast<std::uint32_t>(i));
-      if (j != kNone)
-        throw MeshError(MeshError::Kind::Surface, "surface triangles " + std::to_string(j) +
-                                                      " and " + std::to_string(i) +
-                                                      " are the same triangle");
-    }
+    std::array<std::uint32_t, 2> duplicate = {kNone, kNone};
+    const TriangleIndex table(triangles, dt.num_vertices(), duplicate);
+    if (duplicate[0] != kNone)
+      throw MeshError(MeshError::Kind::Surface, "surface triangles " + std::to_string(duplicate[0]) +
+                                                    " and " + std::to_string(duplicate[1]) +
+                                                    " are the same triangle");
     for (TetId t = 0; t < slots; ++t) {
       if (dt.is_deleted(t) || dt.is_ghost(t)) continue;
       const VertexId* v = &dt.tet_vertices[4 * std::size_t(t)];

@@ -20,7 +20,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 /// Insert fill: the tetrahedralization itself, with every tet outside the regions deleted.
-void insert_fill(TetMesh& dt, const Classification& c, TetMesh& out,
+void insert_fill(TetMesh& dt, Classification& c, TetMesh& out,
                  std::vector<std::uint32_t>& face_tri) {
   out = std::move(dt);
   const std::size_t slots = out.num_tet_slots();
@@ -34,7 +34,7 @@ void insert_fill(TetMesh& dt, const Classification& c, TetMesh& out,
     }
     out.tet_region[t] = c.cell_region[cell];
   }
-  face_tri = c.face_triangle;
+  face_tri = std::move(c.face_triangle);  // not needed after the fill
 }
 
 /// Front fill: the same points and no tets; the surface triangles oriented into the regions
@@ -193,6 +193,43 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
   }
 }
 
+/// Whether some tet of the star of a (its tets around a, from a's vertex hint) has the vertex
+/// b: a search of the star that stops at the first such tet. `stack` and `seen` are scratch;
+/// kTetMarked is cleared.
+bool has_edge(TetMesh& m, VertexId a, VertexId b, std::vector<TetId>& stack,
+              std::vector<TetId>& seen) {
+  if (a >= m.vertex_tet.size()) return false;
+  const TetId h = m.vertex_tet[a];
+  if (h == kNone || m.is_deleted(h)) return false;
+  const VertexId* hv = &m.tet_vertices[4 * std::size_t(h)];
+  if (hv[0] != a && hv[1] != a && hv[2] != a && hv[3] != a) return false;
+  bool found = false;
+  stack.assign(1, h);
+  seen.assign(1, h);
+  m.tet_flags[h] |= kTetMarked;
+  while (!stack.empty() && !found) {
+    const TetId t = stack.back();
+    stack.pop_back();
+    const VertexId* tv = &m.tet_vertices[4 * std::size_t(t)];
+    if (tv[0] == b || tv[1] == b || tv[2] == b || tv[3] == b) {
+      found = true;
+      break;
+    }
+    for (int f = 0; f < 4; ++f) {
+      if (tv[f] == a) continue;  // the face opposite a does not hold it
+      const FaceId n = m.adjacent(t, f);
+      if (n == kNone) continue;
+      const TetId u = n >> 2;
+      if (m.tet_flags[u] & kTetMarked) continue;
+      m.tet_flags[u] |= kTetMarked;
+      seen.push_back(u);
+      stack.push_back(u);
+    }
+  }
+  for (const TetId t : seen) m.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
+  return found;
+}
+
 /// Shared end of both fills: open the faces towards deleted tets, compact the tets, keep only
 /// the used vertices (in their order), and fill the result's arrays.
 void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSurface& s,
@@ -262,15 +299,11 @@ void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSu
   // Feature subsegments that are edges of the mesh (the conforming surface makes every one an
   // edge of the tetrahedralization; those outside the regions are dropped with their tets).
   res.segments.clear();
+  std::vector<TetId> stack, seen;
   for (std::size_t i = 0; 2 * i < s.segments.size(); ++i) {
     VertexId a = new_id[s.segments[2 * i]], b = new_id[s.segments[2 * i + 1]];
     if (a == kNone || b == kNone) continue;
-    bool edge = false;
-    for (const TetId t : vertex_star(m, a)) {
-      const VertexId* tv = &m.tet_vertices[4 * std::size_t(t)];
-      edge = edge || tv[0] == b || tv[1] == b || tv[2] == b || tv[3] == b;
-    }
-    if (!edge) continue;
+    if (!has_edge(m, a, b, stack, seen)) continue;
     if (a > b) std::swap(a, b);
     res.segments.push_back(a);
     res.segments.push_back(b);

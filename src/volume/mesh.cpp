@@ -3,6 +3,7 @@
 #include "delmesh/volume/mesh.hpp"
 
 #include <chrono>
+#include <numeric>
 #include <string>
 
 #include "delmesh/delaunay/delaunay.hpp"
@@ -33,14 +34,28 @@ MeshResult mesh(const Plc& plc, const MeshOptions& options) {
     throw MeshError(MeshError::Kind::InvalidInput, std::string("invalid input: ") + e.what(),
                     e.report());
   }
-  MergedPlc merged = merge_duplicate_vertices(plc);
   volume_detail::InputMaps maps;
-  std::vector<std::uint32_t> kept;
-  Plc clean = remove_duplicate_facets(merged.plc, &kept);
-  maps.caller_facet = std::move(kept);
-  maps.caller_point = std::move(merged.old_to_new);
+  // The check counted every exact duplicate vertex and repeated facet: without any, merging and
+  // removing would copy the input unchanged (two copies of every array, in fresh memory).
+  Plc cleaned;
+  const Plc* clean_ptr = &plc;
+  if (res.input_report.count(PlcProblemKind::DuplicateVertex) == 0 &&
+      res.input_report.count(PlcProblemKind::DuplicateFacet) == 0) {
+    maps.caller_facet.resize(plc.num_facets());
+    std::iota(maps.caller_facet.begin(), maps.caller_facet.end(), 0u);
+    maps.caller_point.resize(plc.num_points());
+    std::iota(maps.caller_point.begin(), maps.caller_point.end(), 0u);
+  } else {
+    MergedPlc merged = merge_duplicate_vertices(plc);
+    std::vector<std::uint32_t> kept;
+    cleaned = remove_duplicate_facets(merged.plc, &kept);
+    clean_ptr = &cleaned;
+    maps.caller_facet = std::move(kept);
+    maps.caller_point = std::move(merged.old_to_new);
+    res.stats.merged_duplicates = merged.num_merged;
+  }
+  const Plc& clean = *clean_ptr;
   maps.caller_facet_marker = plc.facet_markers;
-  res.stats.merged_duplicates = merged.num_merged;
   res.stats.removed_facets = plc.num_facets() - clean.num_facets();
   res.stats.check_seconds = seconds_since(t0);
 
