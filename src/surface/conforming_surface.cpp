@@ -163,6 +163,7 @@ class Conformer {
   void build_vertex_tets(const TetMesh& m);
   bool is_edge(u32 a, u32 b) const;
   bool is_face(u32 a, u32 b, u32 c) const;
+  u32 face_of(u32 a, u32 b, u32 c) const;
   bool try_flip(u32 pid, u32 t, u32 e);
   void exact_rounds();
   void write_output();
@@ -1610,6 +1611,22 @@ bool Conformer::is_face(u32 a, u32 b, u32 c) const {
   return false;
 }
 
+/// The face 4t+f holding {a, b, c} in the first tet of a's list that has b and c (the lists
+/// are in tet order: the real tet of smaller id), or kNo.
+u32 Conformer::face_of(u32 a, u32 b, u32 c) const {
+  for (u32 k = vt_start_[a]; k < vt_start_[a + 1]; ++k) {
+    const u32 t = vt_tets_[k];
+    const VertexId* v = &dt_->tet_vertices[4 * std::size_t(t)];
+    const bool hb = v[0] == b || v[1] == b || v[2] == b || v[3] == b;
+    const bool hc = v[0] == c || v[1] == c || v[2] == c || v[3] == c;
+    if (!(hb && hc)) continue;
+    for (u32 f = 0; f < 4; ++f) {
+      if (v[f] != a && v[f] != b && v[f] != c) return 4 * t + f;
+    }
+  }
+  return kNo;
+}
+
 bool Conformer::try_flip(u32 pid, u32 t, u32 e) {
   Patch& p = patches_[pid];
   const u32 ad = p.adj[3 * t + e];
@@ -1748,9 +1765,18 @@ void Conformer::exact_rounds() {
 void Conformer::write_output() {
   out_.triangles.clear();
   out_.triangle_facet.clear();
+  out_.triangle_face.clear();
+  std::size_t nt = 0;
+  for (const Patch& p : patches_) nt += p.tri.size() / 3;
+  out_.triangles.reserve(3 * nt);
+  out_.triangle_facet.reserve(nt);
+  out_.triangle_face.reserve(nt);
   for (const Patch& p : patches_) {
     for (std::size_t t = 0; 3 * t < p.tri.size(); ++t) {
       const u32* v = &p.tri[3 * t];
+      // The last round's tetrahedralization (dt_) is out_.delaunay.mesh, where every triangle
+      // was just found.
+      out_.triangle_face.push_back(face_of(v[0], v[1], v[2]));
       if (p.proj.flip) {
         out_.triangles.insert(out_.triangles.end(), {v[0], v[2], v[1]});
       } else {

@@ -201,7 +201,8 @@ std::uint32_t cell_of_point(const TetMesh& dt, const Classification& c, const do
 }  // namespace
 
 Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
-                        std::span<const std::uint32_t> triangle_facet, const Plc& plc) {
+                        std::span<const std::uint32_t> triangle_facet, const Plc& plc,
+                        std::span<const std::uint32_t> triangle_face) {
   Classification c;
   const std::size_t slots = dt.num_tet_slots();
   const std::size_t ntri = triangles.size() / 3;
@@ -212,7 +213,31 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
   // hashed by their sorted vertex triple and every face of a real tet is looked up once.
   std::vector<TetId> stack;
   std::vector<FaceId> tri_face(ntri, kNone);
-  {
+  if (triangle_face.size() == ntri) {
+    // The faces are known: the same entries as the lookup below makes.
+    for (std::size_t i = 0; i < ntri; ++i) {
+      const FaceId F = triangle_face[i];
+      if (F == kNone || F >= 4 * slots || dt.is_deleted(F >> 2)) continue;  // reported below
+      {
+        const auto& fv = kFaceVertex[F & 3];
+        const VertexId* v = &dt.tet_vertices[4 * std::size_t(F >> 2)];
+        bool holds = true;
+        for (int k = 0; k < 3; ++k) {
+          const VertexId x = triangles[3 * i + k];
+          holds = holds && (v[fv[0]] == x || v[fv[1]] == x || v[fv[2]] == x);
+        }
+        if (!holds) continue;
+      }
+      if (c.face_triangle[F] != kNone)
+        throw MeshError(MeshError::Kind::Surface, "surface triangles " +
+                                                      std::to_string(c.face_triangle[F]) + " and " +
+                                                      std::to_string(i) + " are the same triangle");
+      c.face_triangle[F] = static_cast<std::uint32_t>(i);
+      tri_face[i] = F;
+      const FaceId G = dt.tet_adjacent[F];
+      if (G != kNone) c.face_triangle[G] = static_cast<std::uint32_t>(i);
+    }
+  } else {
     std::array<std::uint32_t, 2> duplicate = {kNone, kNone};
     const TriangleIndex table(triangles, dt.num_vertices(), duplicate);
     if (duplicate[0] != kNone)

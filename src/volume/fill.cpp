@@ -350,7 +350,7 @@ void classify_and_fill(ConformingSurface& s, const Plc& plc, const InputMaps& ma
   for (std::size_t i = 0; i < caller_facet.size(); ++i)
     caller_facet[i] = maps.caller_facet[s.triangle_facet[i]];
   TetMesh& dt = s.delaunay.mesh;
-  Classification c = classify(dt, s.triangles, caller_facet, plc);
+  Classification c = classify(dt, s.triangles, caller_facet, plc, s.triangle_face);
   res.warnings.insert(res.warnings.end(), c.warnings.begin(), c.warnings.end());
   if (std::none_of(c.cell_kind.begin(), c.cell_kind.end(),
                    [](CellKind k) { return k == CellKind::Region; }))

@@ -46,9 +46,12 @@ FaceId find_face(TetMesh& mesh, VertexId a, VertexId b, VertexId c, std::vector<
 /// Classify the tets of `dt` (a Delaunay tetrahedralization closed by ghosts in which every
 /// triangle of `triangles` is a face). `triangle_facet` gives each triangle's facet index in the
 /// caller's Plc (used to number unseeded cells); `plc` supplies the volume holes and region
-/// seeds. The scratch flag kTetMarked is used and cleared.
+/// seeds. `triangle_face`, when it has one entry per triangle, gives each triangle's face 4t+f
+/// seen from the real tet of smaller id on its sides (ConformingSurface::triangle_face); else
+/// the faces are looked up. The scratch flag kTetMarked is used and cleared.
 Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
-                        std::span<const std::uint32_t> triangle_facet, const Plc& plc);
+                        std::span<const std::uint32_t> triangle_facet, const Plc& plc,
+                        std::span<const std::uint32_t> triangle_face = {});
 
 /// What mesh() knows about the input besides the conforming surface.
 struct InputMaps {

@@ -194,6 +194,23 @@ inline void verify(const Plc& plc, const ConformingSurface& s, double plane_tole
     std::sort(k.begin(), k.end());
     EXPECT_TRUE(seen.insert(k).second) << "triangle " << t << " repeated";
     if (!faces.count(k)) ++missing;
+    // triangle_face: a face of a real tet with these vertices, the one of smaller id.
+    ASSERT_EQ(s.triangle_face.size(), nt);
+    {
+      const std::uint32_t F = s.triangle_face[t];
+      ASSERT_LT(F, 4 * mesh.num_tet_slots()) << "triangle " << t;
+      const delmesh::TetId ft = F >> 2;
+      EXPECT_FALSE(mesh.is_deleted(ft) || mesh.is_ghost(ft)) << "triangle " << t;
+      const auto* v = &mesh.tet_vertices[4 * std::size_t(ft)];
+      Key3 fk{v[delmesh::kFaceVertex[F & 3][0]], v[delmesh::kFaceVertex[F & 3][1]],
+              v[delmesh::kFaceVertex[F & 3][2]]};
+      std::sort(fk.begin(), fk.end());
+      EXPECT_EQ(fk, k) << "triangle " << t;
+      const std::uint32_t G = mesh.tet_adjacent[F];
+      if (G != delmesh::kNone && !mesh.is_ghost(G >> 2)) {
+        EXPECT_LT(ft, G >> 2) << "triangle " << t << ": not the tet of smaller id";
+      }
+    }
     const std::uint32_t f = s.triangle_facet[t];
     ASSERT_LT(f, plc.num_facets());
     const double* a = &s.points[3 * std::size_t(s.triangles[3 * t])];

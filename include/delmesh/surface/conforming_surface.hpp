@@ -101,6 +101,9 @@ struct ConformingSurface {
   /// `delaunay.mesh`; no triangle appears twice.
   std::vector<std::uint32_t> triangles;
   std::vector<std::uint32_t> triangle_facet;  ///< Plc facet index per triangle
+  /// Per triangle, the face 4t+f of `delaunay.mesh` it lies on, seen from the real (non-ghost)
+  /// tet of smaller id on its two sides (the exact rounds find it when they check the face).
+  std::vector<std::uint32_t> triangle_face;
   /// Feature edges after splitting (2 point indices each, smaller first, sorted): every one is
   /// an edge of `delaunay.mesh`. Includes the pieces of Plc::segments not on any facet.
   std::vector<std::uint32_t> segments;
