@@ -487,54 +487,70 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
   // --- non-manifold vertices: the (vertex, facet) incidences around a vertex, joined when two
   // facets share an edge at it, must form one fan ----------------------------------------------
   {
-    std::vector<std::uint64_t> inc;
-    inc.reserve(2 * edges.size());
+    // Per vertex (CSR), the facets of the edge uses ending there, with their edge group; the
+    // uses of one edge group are consecutive in each list (edges is sorted by edge).
+    const std::size_t np = plc.num_points();
+    struct End {
+      std::uint32_t facet, group;
+    };
+    std::vector<std::uint32_t> start(np + 1, 0);
     for (const EdgeUse& e : edges) {
-      inc.push_back((e.key & 0xFFFFFFFF00000000ull) | e.facet);
-      inc.push_back((e.key << 32) | e.facet);
+      ++start[(e.key >> 32) + 1];
+      ++start[(e.key & 0xFFFFFFFFu) + 1];
     }
-    std::sort(inc.begin(), inc.end());
-    inc.erase(std::unique(inc.begin(), inc.end()), inc.end());
-    std::vector<std::uint32_t> parent(inc.size());
-    std::iota(parent.begin(), parent.end(), 0u);
+    for (std::size_t v = 0; v < np; ++v) start[v + 1] += start[v];
+    std::vector<End> ends(start[np]);
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      std::uint32_t group = 0;
+      for (std::size_t i = 0; i < edges.size(); ++i) {
+        if (i > 0 && edges[i].key != edges[i - 1].key) ++group;
+        ends[fill[edges[i].key >> 32]++] = {edges[i].facet, group};
+        ends[fill[edges[i].key & 0xFFFFFFFFu]++] = {edges[i].facet, group};
+      }
+    }
+    // Per vertex: its distinct facets (sorted), joined by a small union-find when one edge
+    // group holds both; the fans are the roots.
+    std::vector<std::uint32_t> facets, parent, roots;
     auto find = [&](std::uint32_t x) {
       while (parent[x] != x) x = parent[x] = parent[parent[x]];
       return x;
     };
-    auto id = [&](std::uint64_t v, std::uint32_t f) {
-      return static_cast<std::uint32_t>(
-          std::lower_bound(inc.begin(), inc.end(), (v << 32) | f) - inc.begin());
-    };
-    for (std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i;
-      while (j < edges.size() && edges[j].key == edges[i].key) ++j;
-      const std::uint64_t a = edges[i].key >> 32, b = edges[i].key & 0xFFFFFFFFu;
-      for (std::size_t k = i + 1; k < j; ++k) {
-        parent[find(id(a, edges[k].facet))] = find(id(a, edges[i].facet));
-        parent[find(id(b, edges[k].facet))] = find(id(b, edges[i].facet));
+    for (std::uint32_t v = 0; v < np; ++v) {
+      const std::uint32_t b0 = start[v], b1 = start[v + 1];
+      if (b0 == b1) continue;
+      facets.clear();
+      for (std::uint32_t k = b0; k < b1; ++k) facets.push_back(ends[k].facet);
+      std::sort(facets.begin(), facets.end());
+      facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
+      if (facets.size() == 1) continue;  // one fan
+      parent.resize(facets.size());
+      std::iota(parent.begin(), parent.end(), 0u);
+      auto local_id = [&](std::uint32_t f) {
+        return static_cast<std::uint32_t>(std::lower_bound(facets.begin(), facets.end(), f) -
+                                          facets.begin());
+      };
+      for (std::uint32_t k = b0; k < b1;) {
+        std::uint32_t j = k + 1;
+        const std::uint32_t head = local_id(ends[k].facet);
+        for (; j < b1 && ends[j].group == ends[k].group; ++j)
+          parent[find(local_id(ends[j].facet))] = find(head);
+        k = j;
       }
-      i = j;
-    }
-    std::vector<std::uint32_t> roots;
-    for (std::size_t i = 0; i < inc.size();) {
-      std::size_t j = i;
-      while (j < inc.size() && (inc[j] >> 32) == (inc[i] >> 32)) ++j;
       roots.clear();
-      for (std::size_t k = i; k < j; ++k) roots.push_back(find(static_cast<std::uint32_t>(k)));
+      for (std::uint32_t x = 0; x < facets.size(); ++x) roots.push_back(find(x));
       std::sort(roots.begin(), roots.end());
       const auto fans = static_cast<std::size_t>(std::unique(roots.begin(), roots.end()) - roots.begin());
       if (fans > 1) {
-        const auto v = static_cast<std::uint32_t>(inc[i] >> 32);
         PlcProblem p;
         p.kind = PlcProblemKind::NonManifoldVertex;
         p.vertices[0] = v;
-        p.facets[0] = static_cast<std::uint32_t>(inc[i] & 0xFFFFFFFFu);
+        p.facets[0] = facets[0];
         p.value = static_cast<double>(fans);
         p.message = "vertex " + fmt_vertex(plc, v) + " joins " + std::to_string(fans) +
                     " separate fans of facets";
         add(std::move(p));
       }
-      i = j;
     }
   }
 
