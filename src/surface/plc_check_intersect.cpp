@@ -284,17 +284,37 @@ class AabbTree {
  public:
   static constexpr std::uint32_t kLeaf = 4;
 
-  AabbTree(const std::vector<Box>& boxes)
-      : boxes_(boxes), items_(boxes.size()), sorted_(boxes.size()), leaf_first_(boxes.size()) {
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-      for (int k = 0; k < 3; ++k) items_[i].c[k] = 0.5 * boxes[i].lo[k] + 0.5 * boxes[i].hi[k];
+  /// The tree over the boxes of `triangles` (3 vertex indices each into `points`). Boxes are
+  /// computed where needed (the centres first, the leaves' boxes at the end), not stored per
+  /// triangle.
+  AabbTree(const double* points, const std::vector<std::uint32_t>& triangles)
+      : points_(points), triangles_(triangles), items_(triangles.size() / 3),
+        sorted_(items_.size()), leaf_first_(items_.size()) {
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+      const Box b = box_of(i);
+      for (int k = 0; k < 3; ++k) items_[i].c[k] = 0.5 * b.lo[k] + 0.5 * b.hi[k];
       items_[i].id = static_cast<std::uint32_t>(i);
     }
-    nodes_.reserve(2 * boxes.size() / kLeaf + 2);
-    if (!boxes.empty()) {
+    nodes_.reserve(2 * items_.size() / kLeaf + 2);
+    if (!items_.empty()) {
       nodes_.emplace_back();
-      build(0, 0, static_cast<std::uint32_t>(boxes.size()));
+      build(0, 0, static_cast<std::uint32_t>(items_.size()));
     }
+  }
+
+  /// The bounding box of triangle t.
+  Box box_of(std::size_t t) const {
+    const double* a = points_ + 3 * std::size_t(triangles_[3 * t]);
+    Box b;
+    for (int k = 0; k < 3; ++k) b.lo[k] = b.hi[k] = a[k];
+    for (int c = 1; c < 3; ++c) {
+      const double* p = points_ + 3 * std::size_t(triangles_[3 * t + c]);
+      for (int k = 0; k < 3; ++k) {
+        b.lo[k] = std::min(b.lo[k], p[k]);
+        b.hi[k] = std::max(b.hi[k], p[k]);
+      }
+    }
+    return b;
   }
 
   /// Calls visit(i, j) once for every unordered pair of triangles i != j whose boxes overlap,
@@ -362,10 +382,10 @@ class AabbTree {
   void build(std::uint32_t id, std::uint32_t begin, std::uint32_t end) {
     nodes_[id].size = end - begin;
     if (end - begin <= kLeaf) {
-      Box box = boxes_[items_[begin].id];
+      for (std::uint32_t i = begin; i < end; ++i) sorted_[i] = box_of(items_[i].id);
+      Box box = sorted_[begin];
       for (std::uint32_t i = begin; i < end; ++i) {
-        const Box& b = boxes_[items_[i].id];
-        sorted_[i] = b;
+        const Box& b = sorted_[i];
         leaf_first_[i] = begin;
         for (int k = 0; k < 3; ++k) {
           box.lo[k] = std::min(box.lo[k], b.lo[k]);
@@ -413,9 +433,10 @@ class AabbTree {
     std::uint32_t id;
   };
 
-  const std::vector<Box>& boxes_;
+  const double* points_;
+  const std::vector<std::uint32_t>& triangles_;
   std::vector<Item> items_;  ///< the triangles in leaf order
-  std::vector<Box> sorted_;  ///< boxes_[items_[k].id], contiguous per leaf
+  std::vector<Box> sorted_;  ///< box_of(items_[k].id), contiguous per leaf
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leaf_first_;  ///< per position: the first position of its leaf
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pair_stack_;
@@ -427,21 +448,7 @@ std::size_t find_intersecting_triangles(
     const double* points, const std::vector<std::uint32_t>& triangles,
     const std::vector<std::uint32_t>& group,
     const std::function<void(std::uint32_t, std::uint32_t)>& report) {
-  const std::size_t n = triangles.size() / 3;
-  std::vector<Box> boxes(n);
-  for (std::size_t t = 0; t < n; ++t) {
-    const double* a = points + 3 * std::size_t(triangles[3 * t]);
-    Box& b = boxes[t];
-    for (int k = 0; k < 3; ++k) b.lo[k] = b.hi[k] = a[k];
-    for (int c = 1; c < 3; ++c) {
-      const double* p = points + 3 * std::size_t(triangles[3 * t + c]);
-      for (int k = 0; k < 3; ++k) {
-        b.lo[k] = std::min(b.lo[k], p[k]);
-        b.hi[k] = std::max(b.hi[k], p[k]);
-      }
-    }
-  }
-  AabbTree tree(boxes);
+  AabbTree tree(points, triangles);
   // Intersecting pairs are rare (an input that fails), but reported in one fixed order: by the
   // leaf position of the smaller id, then the leaves of the larger id from the last to the
   // first, then its position (the order of one query per triangle, in leaf order, for the
