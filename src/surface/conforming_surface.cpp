@@ -75,6 +75,14 @@ struct EdgeUse {
 
 // --- PointGrid --------------------------------------------------------------------------------
 
+void PointGrid::reserve(std::size_t points) {
+  // build() makes at most 2 n + 64 cells.
+  start_.reserve(2 * points + 65);
+  fill_.reserve(2 * points + 65);
+  ids_.reserve(points);
+  cell_of_.reserve(points);
+}
+
 void PointGrid::build(const std::vector<double>& xyz, const double lo[3], const double hi[3]) {
   n_ = xyz.size() / 3;
   double ext[3];
@@ -283,6 +291,11 @@ void Conformer::init_points() {
   local_.reserve(room);
   stamp_.assign(xyz_.size() / 3, 0);
   local_.assign(xyz_.size() / 3, 0);
+  // The local pass rebuilds its grids as points are added (address space only: pages are
+  // touched when used).
+  grid_.reserve(room);
+  new_grid_.reserve(room);
+  new_xyz_.reserve(3 * room);
   adopted_.assign(out_.num_extra_points, 0);
 }
 
@@ -687,6 +700,10 @@ void Conformer::build_patches() {
   }
   out_.stats.patches = patches_.size();
   out_.stats.feature_edges = edge_ends_.size() / 2;
+  // Subsegments: one more per segment split, at most one per point the arrays have room for.
+  const std::size_t subs_room = subs_.size() + (xyz_.capacity() - xyz_.size()) / 3;
+  seg_grid_.reserve(subs_room);
+  seg_mid_.reserve(3 * subs_room);
 }
 
 // --- triangulation ----------------------------------------------------------------------------

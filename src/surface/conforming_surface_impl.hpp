@@ -102,6 +102,9 @@ struct Subseg {
 class PointGrid {
  public:
   void build(const std::vector<double>& xyz, const double lo[3], const double hi[3]);
+  /// Room for builds over up to `points` points: the arrays, rebuilt as points are added, then
+  /// stay in memory already touched instead of moving to fresh pages at each larger size.
+  void reserve(std::size_t points);
   /// Calls f(point id) for points possibly within `radius` of `c` (a superset), until f
   /// returns false. Returns false when stopped early.
   template <class F>
