@@ -155,7 +155,7 @@ class Conformer {
   void apply_splits(std::vector<u32>& subsegs);
   void check_limit();
   void xy_of(const Patch& p, u32 v, double* xy) const {
-    p.proj.apply(&xyz_[3 * std::size_t(v)], xy);
+    p.proj.apply(frames_, &xyz_[3 * std::size_t(v)], xy);
   }
   // local pass
   void rebuild_grids();
@@ -183,6 +183,10 @@ class Conformer {
   std::vector<double>& xyz_;
 
   std::vector<Patch> patches_;
+  std::vector<Frame> frames_;  ///< of the general projections
+  // Projected hole seeds of the holes-mode patches with holes (CSR; Patch::holes).
+  std::vector<double> hole_xy_;
+  std::vector<std::size_t> hole_start_{0};
   std::vector<FacetLocator> locators_;
   std::vector<u32> facet_patch_;
   std::vector<Subseg> subs_;
@@ -392,11 +396,14 @@ std::array<double, 3> Conformer::make_patch_projection(Patch& p) {
     geom::Vec3 e1 = geom::cross(axis, u);
     e1 = geom::scale(e1, 1 / geom::norm(e1));
     const geom::Vec3 e2 = geom::cross(u, e1);
-    p.proj.e1 = e1;
-    p.proj.e2 = e2;
     const u32 v0 = plc_.polygon(plc_.facet_first_polygon(p.facets[0]))[0];
-    p.proj.origin = {xyz_[3 * std::size_t(v0)], xyz_[3 * std::size_t(v0) + 1],
-                     xyz_[3 * std::size_t(v0) + 2]};
+    Frame f;
+    f.e1 = e1;
+    f.e2 = e2;
+    f.origin = {xyz_[3 * std::size_t(v0)], xyz_[3 * std::size_t(v0) + 1],
+                xyz_[3 * std::size_t(v0) + 2]};
+    p.proj.frame = u32(frames_.size());
+    frames_.push_back(f);
     p.proj.flip = false;
   }
   return n;
@@ -686,11 +693,14 @@ void Conformer::build_patches() {
   for (auto& p : patches_) {
     if (!p.holes_mode) continue;
     const u32 f = p.facets[0];
+    if (plc_.facet_num_holes(f) == 0) continue;
     for (std::size_t h = 0; h < plc_.facet_num_holes(f); ++h) {
       double xy[2];
-      p.proj.apply(plc_.facet_hole(f, h), xy);
-      p.hole_xy.insert(p.hole_xy.end(), xy, xy + 2);
+      p.proj.apply(frames_, plc_.facet_hole(f, h), xy);
+      hole_xy_.insert(hole_xy_.end(), xy, xy + 2);
     }
+    p.holes = u32(hole_start_.size() - 1);
+    hole_start_.push_back(hole_xy_.size());
   }
   // Feature edges that must be Gabriel in the local pass: the free segments (no triangle
   // brings them).
@@ -819,7 +829,11 @@ void Conformer::triangulate(u32 pid) {
   surface::Cdt2dResult& cdt = tri_cdt_;
   try {
     surface::cdt2d_into(
-        xy, segs, p.holes_mode ? std::span<const double>(p.hole_xy) : std::span<const double>(),
+        xy, segs,
+        p.holes_mode && p.holes != kNo
+            ? std::span<const double>(hole_xy_.data() + hole_start_[p.holes],
+                                      hole_start_[p.holes + 1] - hole_start_[p.holes])
+            : std::span<const double>(),
         surface::Cdt2dOptions{}, cdt);
   } catch (const surface::Cdt2dError& e) {
     throw ConformingError(where() + ": triangulation failed: " + e.what());
@@ -1416,7 +1430,7 @@ void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& cand
       if (std::abs(cc[k]) < geom::kMinNonzeroCoordinate) cc[k] = 0;
     }
     double q[2];
-    p.proj.apply(cc.data(), q);
+    p.proj.apply(frames_, cc.data(), q);
     u32 crossed = kNo;
     const u32 s = walk(p, t, q, crossed);
     if (s == kNo) {

@@ -19,25 +19,33 @@ inline constexpr u32 kNo = surface::kNoIndex;
 /// High bit of a patch's subsegment entry: the subsegment toggles inside/outside parity.
 inline constexpr u32 kToggleBit = 0x80000000u;
 
+/// The orthonormal frame of a tilted patch's plane: xy = ((p - origin)·e1, (p - origin)·e2),
+/// rounded.
+struct Frame {
+  std::array<double, 3> origin{0, 0, 0}, e1{1, 0, 0}, e2{0, 1, 0};
+};
+
 /// How a patch maps 3D points to its 2D plane.
 struct Projection {
-  /// Near-flat or tilted patch: (p - origin)·e1, (p - origin)·e2, rounded.
-  std::array<double, 3> origin{0, 0, 0}, e1{1, 0, 0}, e2{0, 1, 0};
+  /// Near-flat or tilted patch (`general`): its Frame, an index into the frames of the patches.
+  u32 frame = kNo;
   /// Exact projection: drop coordinate `axis`, keep ((axis+1)%3, (axis+2)%3).
   int axis = 2;
   bool general = false;
   /// True when counterclockwise in 2D is clockwise around the patch's reference normal.
   bool flip = false;
 
-  void apply(const double* p, double* xy) const {
+  /// `frames` holds the Frame of a general projection.
+  void apply(const std::vector<Frame>& frames, const double* p, double* xy) const {
     if (!general) {
       xy[0] = p[(axis + 1) % 3];
       xy[1] = p[(axis + 2) % 3];
       return;
     }
-    const double d[3] = {p[0] - origin[0], p[1] - origin[1], p[2] - origin[2]};
-    xy[0] = d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2];
-    xy[1] = d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2];
+    const Frame& f = frames[frame];
+    const double d[3] = {p[0] - f.origin[0], p[1] - f.origin[1], p[2] - f.origin[2]};
+    xy[0] = d[0] * f.e1[0] + d[1] * f.e1[1] + d[2] * f.e1[2];
+    xy[1] = d[0] * f.e2[0] + d[1] * f.e2[1] + d[2] * f.e2[2];
   }
 };
 
@@ -70,7 +78,7 @@ struct SafeMemo {
 struct Patch {
   std::vector<u32> facets;
   Projection proj;
-  std::vector<double> hole_xy;  ///< projected hole seeds (holes mode)
+  u32 holes = kNo;  ///< holes mode with hole points: its projected seeds (an index), else kNo
   std::vector<u32> segs;        ///< subsegment ids, kToggleBit when crossing it flips parity
   std::vector<u32> points;  ///< vertices of the facets and interior points (input, extra, Steiner)
   // Current triangulation.
