@@ -43,7 +43,13 @@ struct P2 {
 };
 P2 project(const double* p, int k) { return {{p[(k + 1) % 3], p[(k + 2) % 3]}}; }
 
-Sign o2(const P2& a, const P2& b, const P2& c) { return orient2d(a.v, b.v, c.v); }
+/// orient2d, except that three points on one axis-parallel line give zero at once (the
+/// predicate would prove the zero in its exact stage; such lines are common in CAD inputs).
+Sign o2(const P2& a, const P2& b, const P2& c) {
+  if ((a.v[0] == b.v[0] && a.v[0] == c.v[0]) || (a.v[1] == b.v[1] && a.v[1] == c.v[1]))
+    return Sign::Zero;
+  return orient2d(a.v, b.v, c.v);
+}
 
 /// A coordinate axis whose projection of the (non-degenerate) triangle abc has non-zero area.
 int projection_axis(const double* a, const double* b, const double* c) {
