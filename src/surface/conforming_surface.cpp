@@ -145,6 +145,7 @@ class Conformer {
   // triangulation
   void triangulate(u32 pid);
   void carry_memos(Patch& p);
+  void carry_facets(Patch& p);
   void triangulate_dirty();
   void assign_facets(Patch& p, std::size_t first_tri);
   void build_locator(const Patch& p, FacetLocator& loc);
@@ -208,7 +209,8 @@ class Conformer {
   std::vector<char> tri_keep_;
   std::vector<signed char> tri_state_;
   surface::Cdt2dResult tri_cdt_;
-  std::vector<u32> old_tri_;  // carry_memos()
+  std::vector<u32> old_tri_;  // carry_memos(), carry_facets()
+  std::vector<u32> old_tri_facet_;
   std::vector<SafeMemo> old_memo_;
   struct OldKey {
     std::uint64_t k;
@@ -757,11 +759,45 @@ void Conformer::carry_memos(Patch& p) {
   }
 }
 
+/// The facet of each triangle of a patch of several facets: kept from the last triangulation
+/// for a triangle that is still there (the same vertices in the same order, so the same
+/// centroid and the same answer from locate_facet), looked up for the others.
+void Conformer::carry_facets(Patch& p) {
+  const std::size_t nt = p.tri.size() / 3, old = old_tri_.size() / 3;
+  if (old == 0 || old_tri_facet_.size() != old) {
+    assign_facets(p, 0);
+    return;
+  }
+  auto key = [](const u32* v) { return (std::uint64_t(v[0]) << 32) | v[1]; };
+  auto less = [](const OldKey& x, const OldKey& y) { return x.k != y.k ? x.k < y.k : x.c < y.c; };
+  old_keys_.clear();
+  for (std::size_t k = 0; k < old; ++k) {
+    old_keys_.push_back({key(&old_tri_[3 * k]), old_tri_[3 * k + 2], u32(k)});
+  }
+  std::sort(old_keys_.begin(), old_keys_.end(), less);
+  for (std::size_t t = 0; t < nt; ++t) {
+    const u32* v = &p.tri[3 * t];
+    const OldKey q{key(v), v[2], 0};
+    auto it = std::lower_bound(old_keys_.begin(), old_keys_.end(), q, less);
+    if (it != old_keys_.end() && it->k == q.k && it->c == q.c) {
+      p.tri_facet[t] = old_tri_facet_[it->index];
+      continue;
+    }
+    double a[2], b[2], c[2];
+    xy_of(p, v[0], a);
+    xy_of(p, v[1], b);
+    xy_of(p, v[2], c);
+    const double centroid[2] = {(a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3};
+    p.tri_facet[t] = locate_facet(p, centroid);
+  }
+}
+
 void Conformer::triangulate(u32 pid) {
   Patch& p = patches_[pid];
   // The old triangles and their last tests, for carry_memos().
   // Copies, so each patch keeps its own arrays' memory.
   old_tri_.assign(p.tri.begin(), p.tri.end());
+  if (p.facets.size() > 1) old_tri_facet_.assign(p.tri_facet.begin(), p.tri_facet.end());
   if (p.memo.size() == p.tri.size() / 3) {
     old_memo_.assign(p.memo.begin(), p.memo.end());
   } else {
@@ -899,7 +935,7 @@ void Conformer::triangulate(u32 pid) {
     }
   }
   p.tri_facet.assign(kept, p.facets[0]);
-  if (p.facets.size() > 1) assign_facets(p, 0);
+  if (p.facets.size() > 1) carry_facets(p);
   carry_memos(p);
   p.dirty = false;
   p.checked = false;
