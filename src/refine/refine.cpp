@@ -99,8 +99,8 @@ constexpr std::int32_t kOutsideRegion = std::numeric_limits<std::int32_t>::min()
 /// Fraction of the local spacing (Refiner::h_) below which no point is inserted.
 constexpr double kFloorFraction = 1.0 / 32;
 /// The same fraction near a small input angle, where the bound cannot be met: refinement
-/// cascading towards the apex stops three halvings earlier (docs/refine.md, "the size floor").
-constexpr double kApexFloorFraction = 1.0 / 4;
+/// cascading towards the apex stops four halvings earlier (docs/refine.md, "the size floor").
+constexpr double kApexFloorFraction = 1.0 / 2;
 /// A lost subfacet or subsegment is split down to this fraction of the usual floor.
 constexpr double kRecoveryFloorFactor = 1.0 / 16;
 /// A point closer than this fraction of its expected insertion radius to a vertex is rejected
@@ -560,7 +560,7 @@ void Refiner::compute_input_angles() {
         const double ang = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
         input_angle_[v] = std::min(input_angle_[v], ang);
         if (ang < kSmallAngle) {
-          const double reach = std::max(geom::norm(a), geom::norm(b));
+          const double reach = std::min(geom::norm(a), geom::norm(b));
           tag_apex(v, reach);
           small_angles_.push_back({v, v, ang, reach});
         }
@@ -1868,6 +1868,18 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
   const double floor = tet_floor(t);
   if (!std::isfinite(s.radius)) {
     *why = "flat tet";
+    return false;
+  }
+  // No vertex is nearer the centre than the tet's own (empty sphere), so a centre at the
+  // tet's vertices closer than the floor is refused before any search, and nothing (an
+  // encroached subsegment or subfacet) is split on behalf of a tet that small.
+  if (s.radius < floor) {
+    if (sliver) return false;
+    ++st_.rejected;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "circumcentre within %.3g of a vertex (size floor %.3g)",
+                  s.radius, floor);
+    *why = buf;
     return false;
   }
   FaceId hit = kNone;
