@@ -3,9 +3,11 @@
 /// `#vertices #faces #edges` (on the header line or the next), one vertex `x y z ...` per line,
 /// then one face `n v1 .. vn [colour]` per line, 0-based. `#` starts a comment.
 
+#include <cmath>
 #include <string>
 #include <vector>
 
+#include "delmesh/geom/predicates.hpp"
 #include "delmesh/io/read_plc.hpp"
 #include "io/read_plc_util.hpp"
 
@@ -46,10 +48,18 @@ Plc read_off(const std::string& path) {
   auto vertex_name = [&](std::uint64_t i) {
     return "vertex " + std::to_string(i + 1) + " of " + std::to_string(nv);
   };
+  // A valid coordinate is parsed once; anything else goes to TokenLines::coordinate, which
+  // throws the reader's usual message.
+  auto coordinate = [&](std::size_t k) {
+    double x = 0;
+    if (detail::parse_double(in[k], x) && std::isfinite(x) && geom::coordinate_in_range(x)) return x;
+    return in.coordinate(k);
+  };
   for (std::uint64_t i = 0; i < nv; ++i) {
     if (!in.next()) in.require_next(vertex_name(i));
     if (in.size() < 3) in.require_tokens(3, "3 coordinates `x y z`");
-    plc.add_point(in.coordinate(0), in.coordinate(1), in.coordinate(2));
+    const double x = coordinate(0), y = coordinate(1), z = coordinate(2);
+    plc.add_point(x, y, z);
   }
   auto face_name = [&](std::uint64_t f) {
     return "face " + std::to_string(f + 1) + " of " + std::to_string(nf);

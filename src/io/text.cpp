@@ -127,12 +127,13 @@ double parse_coordinate(std::string_view token, const std::string& file, std::si
 
 void check_coordinate(double value, const std::string& file, std::size_t line,
                       const std::string& where) {
-  char text[40];
+  if (std::isfinite(value) && geom::coordinate_in_range(value)) return;
+  char text[40];  // the message's spelling of the value
   std::snprintf(text, sizeof text, "%.17g", value);
   if (!std::isfinite(value)) {
     throw ReadError(file, line, where + "coordinate " + text + " is not a finite number");
   }
-  if (!geom::coordinate_in_range(value)) {
+  {
     char range[120];
     std::snprintf(range, sizeof range, "0 or %.3g <= |x| <= %.3g", geom::kMinNonzeroCoordinate,
                   geom::kMaxCoordinate);
