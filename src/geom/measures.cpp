@@ -150,7 +150,11 @@ double tet_longest_edge(const double* a, const double* b, const double* c, const
 }
 
 double tet_radius_edge_ratio(const double* a, const double* b, const double* c, const double* d) {
-  return tet_quality(a, b, c, d).radius_edge_ratio;
+  // tet_quality's operations for the ratio alone (no face normals, no angles): same value.
+  const auto f = detail::tet_frame(a, b, c, d);
+  const double l_min = std::sqrt(*std::min_element(f.l2, f.l2 + 6));
+  if (f.det == 0 || l_min == 0) return HUGE_VAL;
+  return norm(detail::tet_circumcenter_offset_scaled(f)) / l_min;
 }
 
 double tet_radius_ratio(const double* a, const double* b, const double* c, const double* d) {
