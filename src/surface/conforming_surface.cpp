@@ -467,16 +467,17 @@ void Conformer::build_patches() {
   facet_triples_.assign(nf, {0, 0, 0});
   facet_has_triple_.assign(nf, 0);
   std::vector<char> joinable(nf, 0);
-  std::vector<std::array<double, 3>> fnormal(nf);
+  const double angle = opt_.feature_angle_degrees;
+  // Facet normals serve only the feature angle's joins and their projection test.
+  std::vector<std::array<double, 3>> fnormal(angle > 0 ? nf : 0);
   for (std::size_t f = 0; f < nf; ++f) {
     facet_has_triple_[f] = facet_triple(u32(f), facet_triples_[f]);
     joinable[f] =
         plc_.facet_num_polygons(f) == 1 && plc_.facet_num_holes(f) == 0 && facet_has_triple_[f];
-    if (plc_.facet_num_polygons(f) > 0) {
+    if (angle > 0 && plc_.facet_num_polygons(f) > 0) {
       fnormal[f] = surface::newell_normal(xyz_, plc_.polygon(plc_.facet_first_polygon(f)));
     }
   }
-  const double angle = opt_.feature_angle_degrees;
   const double cos_angle = std::cos(angle * 3.14159265358979323846 / 180);
 
   // Join edges: exactly two facets, both joinable, equal markers, not an input segment,
@@ -601,8 +602,20 @@ void Conformer::build_patches() {
     for (auto& [root, facets] : sub) new_patch(std::move(facets), false);
   }
 
-  // Feature edges: every edge group that is not a join edge inside one patch.
+  // Feature edges: every edge group that is not a join edge inside one patch. The arrays get
+  // room for one edge per group (and the subsegments for the splits to come) at once.
+  {
+    std::size_t groups = 0;
+    for (std::size_t i = 0; i < uses.size(); ++i) groups += i == 0 || uses[i].key != uses[i - 1].key;
+    groups += seg_keys.size();
+    edge_ends_.reserve(2 * groups);
+    edge_splits_.reserve(groups);
+    edge_patch_start_.reserve(groups + 1);
+    edge_patch_.reserve(uses.size() + seg_keys.size());
+    subs_.reserve(groups + (xyz_.capacity() - xyz_.size()) / 3);
+  }
   edge_patch_start_.push_back(0);
+  std::vector<std::pair<u32, u32>> pc;  // per edge: patches with the parity of their facets
   auto add_edge = [&](u32 a, u32 b) {
     edge_ends_.push_back(std::min(a, b));
     edge_ends_.push_back(std::max(a, b));
@@ -618,7 +631,7 @@ void Conformer::build_patches() {
       const u32 a = u32(uses[i].key >> 32), b = u32(uses[i].key & 0xFFFFFFFFu);
       add_edge(a, b);
       // patches with the parity of their facets on this edge
-      std::vector<std::pair<u32, u32>> pc;
+      pc.clear();
       for (std::size_t k = i; k < j; ++k) {
         const u32 pid = facet_patch_[uses[k].facet];
         if (pid == kNo) continue;
