@@ -436,8 +436,9 @@ void Conformer::make_input_triangles(const Patch& p, FacetLocator& loc) {
 
 void Conformer::build_patches() {
   const std::size_t nf = plc_.num_facets();
-  // Every loop edge of every facet.
+  // Every loop edge of every facet (at most one per polygon vertex).
   std::vector<EdgeUse> uses;
+  uses.reserve(plc_.polygon_vertices.size());
   for (std::size_t f = 0; f < nf; ++f) {
     for (std::size_t q = plc_.facet_first_polygon(f);
          q < plc_.facet_first_polygon(f) + plc_.facet_num_polygons(f); ++q) {
@@ -558,6 +559,7 @@ void Conformer::build_patches() {
   for (std::size_t r = 0; r < nf; ++r) components += comp_size(r) > 0, multi += comp_size(r) > 1;
   patches_.reserve(components);
   locators_.reserve(multi);
+  frames_.reserve(components + multi);  // a frame per patch at most, and per near-flat trial
   for (std::size_t r = 0; r < nf; ++r) {
     if (comp_size(r) == 0) continue;
     bool general = false;
