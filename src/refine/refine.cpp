@@ -19,6 +19,7 @@
 #include "delmesh/refine/refine.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,11 +35,13 @@
 #include "delmesh/geom/constructions.hpp"
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/geom/predicates.hpp"
+#include "refine/edge_index.hpp"
 
 namespace delmesh {
 namespace {
 
 using geom::Vec3;
+using refine_detail::EdgeIndex;
 using Key3 = std::array<VertexId, 3>;
 
 std::uint64_t edge_key(VertexId a, VertexId b) {
@@ -372,7 +375,7 @@ class Refiner {
   std::vector<std::array<std::int32_t, 2>> tri_side_;
   std::unordered_map<EdgeFacet, std::array<std::uint32_t, 2>, EdgeFacetHash> edge_tris_;
   std::vector<int> facet_axis_;  ///< per facet: the coordinate dropped by its projection
-  std::unordered_map<std::uint64_t, std::uint32_t> seg_index_;
+  EdgeIndex seg_index_;
   std::vector<std::uint8_t> seg_dead_;
   std::vector<std::uint8_t> seg_missing_;
   std::vector<std::vector<std::uint32_t>> seg_facets_;  ///< per subsegment: facets around it
@@ -507,6 +510,7 @@ void Refiner::build_maps() {
   seg_dead_.assign(ns, 0);
   seg_missing_.assign(ns, 0);
   seg_vertex_.assign(m_.num_vertices(), 0);
+  seg_index_.reserve(2 * std::size_t(ns));
   for (std::uint32_t i = 0; i < ns; ++i) {
     seg_index_.emplace(edge_key(r_.segments[2 * i], r_.segments[2 * i + 1]), i);
     seg_vertex_[r_.segments[2 * i]] = seg_vertex_[r_.segments[2 * i + 1]] = 1;
@@ -688,9 +692,9 @@ void Refiner::build_surface() {
   for (std::uint32_t i = 0; i < nt; ++i) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
     for (int k = 0; k < 3; ++k) {
-      const auto it = seg_index_.find(edge_key(v[k], v[(k + 1) % 3]));
-      if (it == seg_index_.end()) continue;
-      auto& list = seg_facets_[it->second];
+      const std::uint32_t* it = seg_index_.find(edge_key(v[k], v[(k + 1) % 3]));
+      if (!it) continue;
+      auto& list = seg_facets_[*it];
       if (std::find(list.begin(), list.end(), r_.surface_facet[i]) == list.end())
         list.push_back(r_.surface_facet[i]);
     }
@@ -900,9 +904,9 @@ void Refiner::mark_missing(std::uint32_t ti) {
 }
 
 void Refiner::mark_segment_missing(std::uint64_t s) {
-  const auto it = seg_index_.find(s);
-  if (it == seg_index_.end() || seg_missing_[it->second]) return;
-  seg_missing_[it->second] = 1;
+  const std::uint32_t* it = seg_index_.find(s);
+  if (!it || seg_missing_[*it]) return;
+  seg_missing_[*it] = 1;
   ++pending_missing_;
   ++st_.lost_subsegments;
   seg_queue_.push_back({s, key_lo(s), 0});
@@ -1659,9 +1663,9 @@ void Refiner::relabel() {
 // --- splits ------------------------------------------------------------------------------------
 
 bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::string* why) {
-  const auto sit = seg_index_.find(s);
-  if (sit == seg_index_.end()) return false;
-  const std::uint32_t si = sit->second;
+  const std::uint32_t* sit = seg_index_.find(s);
+  if (!sit) return false;
+  const std::uint32_t si = *sit;
   const bool lost = seg_missing_[si] != 0;
   const VertexId a = key_lo(s), b = key_hi(s);
   const double len = geom::distance(pt(a), pt(b));
@@ -2033,9 +2037,9 @@ bool Refiner::run() {
     if (!seg_queue_.empty()) {
       const SegItem it = seg_queue_.back();
       seg_queue_.pop_back();
-      const auto si = seg_index_.find(it.key);
-      if (si == seg_index_.end()) continue;
-      if (limit && !seg_missing_[si->second]) continue;
+      const std::uint32_t* si = seg_index_.find(it.key);
+      if (!si) continue;
+      if (limit && !seg_missing_[*si]) continue;
       level_ = it.level;
       split_segment(it.key, point_floor({key_lo(it.key), key_hi(it.key), it.v}, 0), 0, nullptr);
       level_ = 0;
