@@ -206,8 +206,10 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
   Classification c;
   const std::size_t slots = dt.num_tet_slots();
   const std::size_t ntri = triangles.size() / 3;
-  c.face_triangle.assign(4 * slots, kNone);
+  c.surface_faces.assign(slots, 0);
   c.tet_cell.assign(slots, kNone);
+  auto mark = [&](FaceId h) { c.surface_faces[h >> 2] |= static_cast<std::uint8_t>(1u << (h & 3)); };
+  auto marked = [&](FaceId h) { return (c.surface_faces[h >> 2] >> (h & 3)) & 1u; };
 
   // Surface triangles onto the faces of the tetrahedralization (both sides): the triangles are
   // hashed by their sorted vertex triple and every face of a real tet is looked up once.
@@ -228,14 +230,20 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
         }
         if (!holds) continue;
       }
-      if (c.face_triangle[F] != kNone)
-        throw MeshError(MeshError::Kind::Surface, "surface triangles " +
-                                                      std::to_string(c.face_triangle[F]) + " and " +
-                                                      std::to_string(i) + " are the same triangle");
-      c.face_triangle[F] = static_cast<std::uint32_t>(i);
+      if (marked(F)) {
+        // The earlier triangle on this face (from either side).
+        std::size_t j = 0;
+        while (j < i && !(tri_face[j] == F ||
+                          (tri_face[j] != kNone && dt.tet_adjacent[tri_face[j]] == F)))
+          ++j;
+        throw MeshError(MeshError::Kind::Surface, "surface triangles " + std::to_string(j) +
+                                                      " and " + std::to_string(i) +
+                                                      " are the same triangle");
+      }
+      mark(F);
       tri_face[i] = F;
       const FaceId G = dt.tet_adjacent[F];
-      if (G != kNone) c.face_triangle[G] = static_cast<std::uint32_t>(i);
+      if (G != kNone) mark(G);
     }
   } else {
     std::array<std::uint32_t, 2> duplicate = {kNone, kNone};
@@ -255,10 +263,10 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
         const std::uint32_t i = table.find(v[fv[0]], v[fv[1]], v[fv[2]]);
         if (i == kNone) continue;
         const FaceId F = 4 * t + static_cast<FaceId>(f);
-        c.face_triangle[F] = i;
+        mark(F);
         tri_face[i] = F;
         const FaceId G = dt.tet_adjacent[F];
-        if (G != kNone) c.face_triangle[G] = i;
+        if (G != kNone) mark(G);
       }
     }
   }
@@ -284,7 +292,7 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
       if (c.outside_cell == kNone && dt.is_ghost(t)) c.outside_cell = cell;
       for (int f = 0; f < 4; ++f) {
         const std::size_t h = 4 * std::size_t(t) + f;
-        if (c.face_triangle[h] != kNone) continue;
+        if (marked(static_cast<FaceId>(h))) continue;
         const FaceId n = dt.tet_adjacent[h];
         if (n == kNone) continue;
         const TetId u = n >> 2;
@@ -394,6 +402,7 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
       c.cell_attribute[order[n]] = static_cast<double>(n + 1);
     }
   }
+  c.triangle_face = std::move(tri_face);
   return c;
 }
 

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "delmesh/front/advance_front.hpp"
 #include "delmesh/front/regrid.hpp"
@@ -20,8 +21,20 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 /// Insert fill: the tetrahedralization itself, with every tet outside the regions deleted.
-void insert_fill(TetMesh& dt, Classification& c, TetMesh& out,
-                 std::vector<std::uint32_t>& face_tri) {
+/// A face handle of the fill's mesh and the surface triangle on it.
+using SurfaceFace = std::pair<FaceId, std::uint32_t>;
+
+void insert_fill(TetMesh& dt, const Classification& c, TetMesh& out,
+                 std::vector<SurfaceFace>& faces) {
+  // Both sides of every surface triangle.
+  faces.clear();
+  faces.reserve(2 * c.triangle_face.size());
+  for (std::size_t i = 0; i < c.triangle_face.size(); ++i) {
+    const FaceId F = c.triangle_face[i];
+    faces.push_back({F, static_cast<std::uint32_t>(i)});
+    const FaceId G = dt.tet_adjacent[F];
+    if (G != kNone) faces.push_back({G, static_cast<std::uint32_t>(i)});
+  }
   out = std::move(dt);
   const std::size_t slots = out.num_tet_slots();
   out.tet_region.assign(slots, 0);
@@ -34,7 +47,6 @@ void insert_fill(TetMesh& dt, Classification& c, TetMesh& out,
     }
     out.tet_region[t] = c.cell_region[cell];
   }
-  face_tri = std::move(c.face_triangle);  // not needed after the fill
 }
 
 /// Front fill: the same points and no tets; the surface triangles oriented into the regions
@@ -47,7 +59,7 @@ void insert_fill(TetMesh& dt, Classification& c, TetMesh& out,
 /// triangle with the same cell on both sides (a facet inside a region) is left out of the front;
 /// the fill makes it a face anyway (it is a Delaunay face) and it is found afterwards.
 void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
-                const Classification& c, TetMesh& out, std::vector<std::uint32_t>& face_tri) {
+                const Classification& c, TetMesh& out, std::vector<SurfaceFace>& faces) {
   out = TetMesh{};
   out.coords = dt.coords;
   const std::size_t nv = out.num_vertices();
@@ -128,7 +140,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
   // between them), so a flood fill over real tets from each front face finds its cell.
   const std::size_t slots = out.num_tet_slots();
   std::vector<std::uint32_t> cell_of(slots, kNone);
-  face_tri.assign(4 * slots, kNone);
+  faces.clear();
   std::vector<std::array<FaceId, 2>> tri_faces(ntri, {kNone, kNone});
   std::vector<TetId> stack;
   for (std::size_t k = 0; k < front.size(); ++k) {
@@ -136,7 +148,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     if (inner == kNone || out.is_ghost(inner >> 2))
       throw MeshError(MeshError::Kind::Fill, "front fill: front face of surface triangle " +
                                                  std::to_string(front_tri[k]) + " left open");
-    face_tri[inner] = front_tri[k];
+    faces.push_back({inner, front_tri[k]});
     auto& tf = tri_faces[front_tri[k]];
     (tf[0] == kNone ? tf[0] : tf[1]) = inner;
     const TetId r = inner >> 2;
@@ -188,8 +200,9 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     if (F == kNone || out.is_deleted(F >> 2))
       throw MeshError(MeshError::Kind::Fill, "front fill: surface triangle " + std::to_string(i) +
                                                  " inside a region is no face of the fill");
-    face_tri[F] = static_cast<std::uint32_t>(i);
-    if (out.tet_adjacent[F] != kNone) face_tri[out.tet_adjacent[F]] = static_cast<std::uint32_t>(i);
+    faces.push_back({F, static_cast<std::uint32_t>(i)});
+    if (out.tet_adjacent[F] != kNone)
+      faces.push_back({out.tet_adjacent[F], static_cast<std::uint32_t>(i)});
   }
 }
 
@@ -232,7 +245,7 @@ bool has_edge(TetMesh& m, VertexId a, VertexId b, std::vector<TetId>& stack,
 
 /// Shared end of both fills: open the faces towards deleted tets, compact the tets, keep only
 /// the used vertices (in their order), and fill the result's arrays.
-void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSurface& s,
+void finish(TetMesh& m, std::vector<SurfaceFace>& faces, const ConformingSurface& s,
             const Classification& c, const InputMaps& maps, MeshResult& res) {
   const std::size_t slots = m.num_tet_slots();
   for (TetId t = 0; t < slots; ++t) {
@@ -242,14 +255,25 @@ void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSu
       if (a != kNone && m.is_deleted(a >> 2)) a = kNone;
     }
   }
-  // The same order as TetMesh::compact: live slots, in slot order.
-  std::size_t next = 0;
-  for (TetId t = 0; t < slots; ++t) {
-    if (m.is_deleted(t)) continue;
-    for (int f = 0; f < 4; ++f) face_tri[4 * next + f] = face_tri[4 * std::size_t(t) + f];
-    ++next;
+  // The surface faces of the kept tets, renumbered as TetMesh::compact numbers the tets (live
+  // slots, in slot order). A face listed twice keeps its last entry, as if written in turn into
+  // a table over all faces.
+  std::stable_sort(faces.begin(), faces.end(),
+                   [](const SurfaceFace& x, const SurfaceFace& y) { return x.first < y.first; });
+  {
+    std::size_t k = 0, kept = 0;
+    TetId next = 0;
+    for (TetId t = 0; t < slots && k < faces.size(); ++t) {
+      const bool live = !m.is_deleted(t);
+      for (; k < faces.size() && (faces[k].first >> 2) == t; ++k) {
+        if (!live || (k + 1 < faces.size() && faces[k + 1].first == faces[k].first)) continue;
+        const SurfaceFace renumbered{4 * next + (faces[k].first & 3), faces[k].second};
+        faces[kept++] = renumbered;
+      }
+      next += live;
+    }
+    faces.resize(kept);
   }
-  face_tri.resize(4 * next);
   m.compact();
 
   const std::size_t nv = m.num_vertices();
@@ -270,11 +294,9 @@ void finish(TetMesh& m, std::vector<std::uint32_t>& face_tri, const ConformingSu
     m.vertex_tet[v] = static_cast<TetId>(i / 4);
   }
 
-  res.face_marker.assign(face_tri.size(), kNoFaceMarker);
-  for (std::size_t h = 0; h < face_tri.size(); ++h)
-    if (face_tri[h] != kNone)
-      res.face_marker[h] =
-          maps.caller_facet_marker[maps.caller_facet[s.triangle_facet[face_tri[h]]]];
+  res.face_marker.assign(4 * std::size_t(m.num_tet_slots()), kNoFaceMarker);
+  for (const auto& [h, i] : faces)
+    res.face_marker[h] = maps.caller_facet_marker[maps.caller_facet[s.triangle_facet[i]]];
 
   res.surface_triangles.clear();
   res.surface_facet.clear();
@@ -360,13 +382,13 @@ void classify_and_fill(ConformingSurface& s, const Plc& plc, const InputMaps& ma
 
   t0 = std::chrono::steady_clock::now();
   if (options.progress) options.progress("fill", 0, 0);
-  std::vector<std::uint32_t> face_tri;
+  std::vector<SurfaceFace> faces;
   if (options.fill == FillMethod::Front) {
-    front_fill(dt, s.triangles, c, res.mesh, face_tri);
+    front_fill(dt, s.triangles, c, res.mesh, faces);
   } else {
-    insert_fill(dt, c, res.mesh, face_tri);
+    insert_fill(dt, c, res.mesh, faces);
   }
-  finish(res.mesh, face_tri, s, c, maps, res);
+  finish(res.mesh, faces, s, c, maps, res);
   if (res.mesh.num_tet_slots() == 0)
     throw MeshError(MeshError::Kind::Empty, "no region to mesh: the regions hold no tetrahedron");
   res.stats.fill_seconds = seconds_since(t0);

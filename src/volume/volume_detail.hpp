@@ -25,8 +25,12 @@ enum class CellKind : std::uint8_t { Outside, Hole, Region };
 struct Classification {
   /// Per tet slot of the tetrahedralization: its cell, kNone for a deleted slot.
   std::vector<std::uint32_t> tet_cell;
-  /// Per face handle 4t+f of the tetrahedralization: the surface triangle lying on it, or kNone.
-  std::vector<std::uint32_t> face_triangle;
+  /// Per tet slot: bit f set when its face f lies on a surface triangle (a bit per face, not a
+  /// triangle index per face handle: the fills list the faces they keep, see finish()).
+  std::vector<std::uint8_t> surface_faces;
+  /// Per surface triangle: the face 4t+f of the tetrahedralization it lies on, from the real
+  /// tet of smaller id.
+  std::vector<FaceId> triangle_face;
   /// Per surface triangle (a,b,c): {cell behind it, cell in front of it}; the front side is the
   /// one its right-hand normal (b-a)x(c-a) points into.
   std::vector<std::array<std::uint32_t, 2>> triangle_cells;
