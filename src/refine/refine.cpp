@@ -453,7 +453,7 @@ class Refiner {
   std::vector<std::uint32_t> vstamp_;
   std::uint32_t stamp_ = 0;
   std::vector<EdgeUse> scratch_uses_;
-  std::map<std::array<VertexId, 4>, std::string> reasons_;
+  std::unordered_map<std::array<VertexId, 4>, std::string, TetKeyHash> reasons_;
   std::size_t inserted_ = 0;
   static constexpr std::size_t kNoBudget = ~std::size_t{0};
   std::size_t sliver_budget_ = kNoBudget;
