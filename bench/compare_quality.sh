@@ -14,7 +14,8 @@
 #              temporary directory, removed at the end), SVGDIR (when set, `delmesh quality
 #              --svg` draws each output's histograms into SVGDIR/INPUT.TOOL.svg).
 #
-# Runs: delmesh mesh IN --radius-edge R -o IN.delmesh.vtu; tetgen -pqR -Q (-pqRaA for a .poly,
+# Runs: delmesh mesh IN --radius-edge R -o IN.delmesh.vtu (refinement and improvement), the
+# same with --delaunay (row delmesh-dt: refinement alone, the mesh stays Delaunay); tetgen -pqR -Q (-pqRaA for a .poly,
 # so the region list's volume bounds apply to both) on a copy of IN in the
 # work directory (its IN.1.node/.1.ele are read back); gmsh -3 -algo hxt on a .geo that merges
 # an STL of the input's boundary (Merge, Surface Loop, Volume), which gmsh meshes keeping the
@@ -183,7 +184,7 @@ timed() {
 }
 
 rows=()
-row() { rows+=("$(printf '%-22s %-8s %10s %9s %9s %9s %9s %11s' "$@")"); }
+row() { rows+=("$(printf '%-22s %-10s %10s %9s %9s %9s %9s %11s' "$@")"); }
 
 for src in "${inputs[@]}"; do
   name=$(basename "$src")
@@ -196,6 +197,13 @@ for src in "${inputs[@]}"; do
   s=$(timed "$delmesh" mesh "$copy" --radius-edge "$ratio" -o "$out" --quiet)
   if [[ $s =~ ^[0-9] ]]; then read -r tets dmin p1 b10 re < <(measure "$out" "$stem.delmesh"); else tets=- dmin=- p1=- b10=- re=-; fi
   row "$name" delmesh "$tets" "$s" "$dmin" "$p1" "$b10" "$re"
+
+  # Refinement alone (the Delaunay mesh before improvement), for the time of that stage.
+  echo "$name: delmesh --delaunay..." >&2
+  out=$work/$stem.delmesh-dt.vtu
+  s=$(timed "$delmesh" mesh "$copy" --radius-edge "$ratio" --delaunay -o "$out" --quiet)
+  if [[ $s =~ ^[0-9] ]]; then read -r tets dmin p1 b10 re < <(measure "$out" "$stem.delmesh-dt"); else tets=- dmin=- p1=- b10=- re=-; fi
+  row "$name" delmesh-dt "$tets" "$s" "$dmin" "$p1" "$b10" "$re"
 
   echo "$name: tetgen..." >&2
   # A .poly's region list may carry volume bounds, which delmesh applies by default: TetGen
@@ -229,5 +237,5 @@ done
 echo
 echo "quality meshing, radius-edge bound $ratio ($(nproc) cores, $(uname -m)); seconds are wall time per run;"
 echo "quality by delmesh quality: min dihedral and 1st percentile in degrees, tets with min dihedral < 10"
-printf '%-22s %-8s %10s %9s %9s %9s %9s %11s\n' "input" "tool" "tets" "s" "min dih" "p1 dih" "<10 deg" "max r-e"
+printf '%-22s %-10s %10s %9s %9s %9s %9s %11s\n' "input" "tool" "tets" "s" "min dih" "p1 dih" "<10 deg" "max r-e"
 for r in "${rows[@]}"; do echo "$r"; done
