@@ -23,6 +23,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <queue>
 #include <set>
 #include <stdexcept>
@@ -48,6 +49,14 @@ constexpr int kVisitsPerPass = 4;
 constexpr int kMovesPerPass = 2;
 /// Smallest rise of the worst angle, degrees, that counts as the gain of a pass.
 constexpr double kMinAngleGain = 1e-3;
+/// Compound operations (run_compound): at most this many tried, each followed by this many
+/// passes.
+constexpr std::size_t kMaxCompound = 64;
+constexpr int kCompoundPasses = 2;
+/// A compound operation goes on to its passes only when the new star's worst angle is at least
+/// this fraction of the bad tet's (on the bunny and thingi10k 53429 every kept one started
+/// above 0.78; most of the others far below).
+constexpr double kCompoundStart = 0.75;
 
 struct Summary {
   double worst = 180;
@@ -71,6 +80,14 @@ Summary summarize(const TetMesh& m, double target) {
   return s;
 }
 
+/// An insertion that failed: the clock then, its budget then, and the vertices of the
+/// cavities it searched (sorted).
+struct Failure {
+  std::uint32_t clock = 0;
+  std::size_t extra = 0;
+  std::vector<VertexId> region;
+};
+
 class Driver {
  public:
   Driver(MeshResult& result, const ImproveOptions& options, ImproveStats& stats)
@@ -87,6 +104,7 @@ class Driver {
     stats_.min_dihedral_before = s.worst;
     stats_.below_before = s.below;
     stats_.bad_before = s.bad;
+    bad_ceiling_ = s.bad;
     stats_.tets_before = ctx_.mesh().num_live_tets();
     while (s.bad > 0 && stats_.passes < options_.max_passes && !out_of_time()) {
       bad_bound_ = s.bad;
@@ -99,6 +117,8 @@ class Driver {
       s = after;
       if (accepted == 0 || !gained) break;
     }
+    if (s.bad > 0 && options_.vertex_insertion && options_.compound && !out_of_time())
+      s = run_compound(s);
     if (out_of_time()) stats_.time_budget_reached = stats_.bad_before > 0 && s.bad > 0;
     stats_.min_dihedral_after = s.worst;
     stats_.below_after = s.below;
@@ -119,14 +139,19 @@ class Driver {
     if (a < options_.min_dihedral_degrees) queue_.push({a, t});
   }
 
-  /// One pass; returns the number of accepted operations.
-  std::size_t run_pass() {
+  /// One pass; returns the number of accepted operations. The queue starts with every bad tet,
+  /// or with the bad ones of `seeds` only (a local pass).
+  std::size_t run_pass(const std::vector<TetId>* seeds = nullptr) {
     const TetMesh& m = ctx_.mesh();
     queue_ = {};
     visits_.assign(m.num_tet_slots(), 0);
     moves_.assign(m.num_vertices(), 0);
     no_insertion_.clear();
-    for (TetId t = 0; t < m.num_tet_slots(); ++t) push_bad(t);
+    if (seeds) {
+      for (const TetId t : *seeds) push_bad(t);
+    } else {
+      for (TetId t = 0; t < m.num_tet_slots(); ++t) push_bad(t);
+    }
     std::size_t accepted = 0;
     while (!queue_.empty()) {
       if (out_of_time()) break;
@@ -146,10 +171,155 @@ class Driver {
       if (!improve_tet(t)) continue;
       ++accepted;
       if (visits_.size() < m.num_tet_slots()) visits_.resize(m.num_tet_slots(), 0);
+      stamp_changed();
       for (const TetId c : changed_) push_bad(c);
     }
     return accepted;
   }
+
+  /// The vertices of the tets an accepted operation made or changed get the new clock. The
+  /// removed tets' vertices are among them (every operation keeps the vertices of what it
+  /// replaces), so a tet whose neighbourhood holds no stamped vertex is as it was.
+  void stamp_changed() {
+    const TetMesh& m = ctx_.mesh();
+    ++clock_;
+    stamp_.resize(m.num_vertices(), 0);
+    for (const TetId c : changed_)
+      for (int i = 0; i < 4; ++i) stamp_[m.vertex(c, i)] = clock_;
+  }
+
+  /// Bad tets budget of a vertex insertion: the star may hold more bad tets than the cavity
+  /// as long as the mesh's count stays within the count before improvement (as for vertex
+  /// moves).
+  std::size_t insertion_extra() const {
+    return bad_ceiling_ > bad_bound_ ? bad_ceiling_ - bad_bound_ : 0;
+  }
+
+  /// What a compound operation may have to undo.
+  struct Snapshot {
+    TetMesh mesh;
+    std::vector<int> face_marker;
+    std::vector<Freedom> freedom;
+    std::vector<std::array<double, 3>> axis;
+    std::vector<std::array<VertexId, 2>> segment_neighbors;
+    ImproveStats stats;
+  };
+
+  Snapshot save() const {
+    return {ctx_.mesh(), ctx_.face_marker(),     ctx_.freedom,
+            ctx_.axis,   ctx_.segment_neighbors, stats_};
+  }
+
+  /// Put the mesh back as it was at `snap`. The vertices changed since `clock` get a new
+  /// clock, so no failure remembered in between is taken for the state restored.
+  void restore(Snapshot& snap, std::uint32_t clock) {
+    ctx_.mesh() = std::move(snap.mesh);
+    ctx_.face_marker() = std::move(snap.face_marker);
+    ctx_.freedom = std::move(snap.freedom);
+    ctx_.axis = std::move(snap.axis);
+    ctx_.segment_neighbors = std::move(snap.segment_neighbors);
+    stats_ = snap.stats;
+    ++clock_;
+    for (std::uint32_t& st : stamp_)
+      if (st > clock) st = clock_;
+    const std::size_t nv = ctx_.mesh().num_vertices();
+    if (smooth_failed_.size() > nv) smooth_failed_.resize(nv);
+  }
+
+  /// Compound operations on the tets still below the target once the passes stop (Klingner &
+  /// Shewchuk 2007 combine insertion with smoothing and topological operations and undo what
+  /// does not pay). For each such tet, worst first, the best star of a new vertex is inserted
+  /// even when its worst angle is below the cavity's (but not below kCompoundStart times
+  /// the tet's), then kCompoundPasses local passes from the star's bad tets follow (the new
+  /// vertex and its neighbours move, flips and insertions mend what the star left; what they
+  /// change joins the queue). The whole is kept when the mesh ends with fewer bad tets and no
+  /// worse worst angle, or a better worst angle and no more bad tets, and in both cases no
+  /// more tets below 5 and 10 degrees; otherwise the mesh is restored from a snapshot. Each
+  /// tet (by its vertices) is tried once, at most kMaxCompound in all. Where no new vertex
+  /// helps, e.g. where the input itself bounds the angle, an attempt costs one snapshot and
+  /// one search.
+  Summary run_compound(Summary s) {
+    const double target = options_.min_dihedral_degrees;
+    TetMesh& m = ctx_.mesh();
+    std::set<std::array<VertexId, 4>> tried;
+    // The bad tets, worst first, listed again after each kept operation (an undone one
+    // leaves the mesh, slots included, as it was).
+    struct Bad {
+      double angle;
+      TetId tet;
+      std::array<VertexId, 4> key;
+    };
+    std::vector<Bad> bad;
+    std::size_t next = 0;
+    auto list_bad = [&] {
+      bad.clear();
+      next = 0;
+      for (TetId t = 0; t < m.num_tet_slots(); ++t) {
+        if (m.is_deleted(t) || m.is_ghost(t)) continue;
+        const double a = min_dihedral(m, t);
+        if (!(a < target)) continue;
+        std::array<VertexId, 4> key;
+        for (int i = 0; i < 4; ++i) key[i] = m.vertex(t, i);
+        std::sort(key.begin(), key.end());
+        if (!tried.count(key)) bad.push_back({a, t, key});
+      }
+      std::sort(bad.begin(), bad.end(), [](const Bad& x, const Bad& y) {
+        return x.angle != y.angle ? x.angle < y.angle : x.key < y.key;
+      });
+    };
+    list_bad();
+    for (std::size_t attempt = 0; attempt < kMaxCompound && !out_of_time(); ++attempt) {
+      if (next == bad.size()) break;
+      const Bad b = bad[next++];
+      if (tried.count(b.key)) continue;
+      const TetId pick = b.tet;
+      const double pick_angle = b.angle;
+      tried.insert(b.key);
+      const std::uint32_t clock = clock_;
+      Snapshot snap = save();
+      changed_.clear();
+      std::size_t cavity_bad = 0;
+      if (!insert_vertex(ctx_, pick, 0, target, changed_, &cavity_bad, nullptr, false)) continue;
+      std::size_t star_bad = 0;
+      double star_worst = 180;
+      for (const TetId c : changed_) {
+        const double a = min_dihedral(m, c);
+        star_bad += a < target;
+        star_worst = std::min(star_worst, a);
+      }
+      stamp_changed();
+      if (star_worst < kCompoundStart * pick_angle) {  // too far below for the passes to mend
+        restore(snap, clock);
+        continue;
+      }
+      bad_bound_ = s.bad + star_bad - std::min(cavity_bad, s.bad + star_bad);
+      // Local passes, from the new star's bad tets.
+      const std::vector<TetId> seeds = changed_;
+      bad_ceiling_ = s.bad;  // the passes may not end above the count the whole must beat
+      for (int k = 0; k < kCompoundPasses && !out_of_time(); ++k) run_pass(&seeds);
+      const Summary after = summarize(m, target);
+      const bool kept = after.below[0] <= s.below[0] && after.below[1] <= s.below[1] &&
+                        ((after.bad < s.bad && after.worst >= s.worst) ||
+                         (after.bad <= s.bad && after.worst > s.worst + kMinAngleGain));
+      if (kept) {
+        s = after;
+        ++stats_.compound;
+        ++stats_.inserted;
+        list_bad();
+        continue;
+      }
+      restore(snap, clock);
+    }
+    return s;
+  }
+
+  /// True when none of the vertices a failed operation looked at has moved or changed tets
+  /// since: the operation, deterministic, would fail again.
+  bool unchanged_since(const Failure& f) const {
+    return std::all_of(f.region.begin(), f.region.end(),
+                       [&](VertexId v) { return stamp_of(v) <= f.clock; });
+  }
+  std::uint32_t stamp_of(VertexId v) const { return v < stamp_.size() ? stamp_[v] : 0; }
 
   /// The operations on tet t, in order; true when one was accepted.
   bool improve_tet(TetId t) {
@@ -194,7 +364,7 @@ class Driver {
     };
     if (options_.smoothing)
       for (const VertexId v : vs)
-        if (movable(v) && move_vertex(v, smooth_vertex)) {
+        if (movable(v) && smooth(v)) {
           ++stats_.smoothed;
           return true;
         }
@@ -205,19 +375,31 @@ class Driver {
           return true;
         }
     if (options_.vertex_insertion) {
-      // The star may hold more bad tets than the cavity as long as the mesh's count stays
-      // within the count before improvement (as for vertex moves).
-      const std::size_t extra =
-          stats_.bad_before > bad_bound_ ? stats_.bad_before - bad_bound_ : 0;
+      const std::size_t extra = insertion_extra();
       const std::size_t first = changed_.size();
       std::size_t cavity_bad = 0;
       // A tet no insertion could mend is not tried again in the same pass (the search is the
-      // costliest operation; the next pass, with its neighbours changed, tries again).
+      // costliest operation; the next pass, with its neighbours changed, tries again), nor in
+      // a later pass while its cavities are as they were and the budget is no larger.
       std::array<VertexId, 4> key = vs;
       std::sort(key.begin(), key.end());
       if (no_insertion_.count(key)) return false;
-      if (!insert_vertex(ctx_, t, extra, options_.min_dihedral_degrees, changed_, &cavity_bad)) {
+      const auto it = failed_insertion_.find(key);
+      if (it != failed_insertion_.end()) {
+        if (extra <= it->second.extra && unchanged_since(it->second)) {
+          no_insertion_.insert(key);
+          return false;
+        }
+        failed_insertion_.erase(it);
+      }
+      Failure failure{clock_, extra, {}};
+      if (!insert_vertex(ctx_, t, extra, options_.min_dihedral_degrees, changed_, &cavity_bad,
+                         &failure.region)) {
         no_insertion_.insert(key);
+        std::sort(failure.region.begin(), failure.region.end());
+        failure.region.erase(std::unique(failure.region.begin(), failure.region.end()),
+                             failure.region.end());
+        failed_insertion_.emplace(key, std::move(failure));
         return false;
       }
       moves_.resize(m.num_vertices(), 0);
@@ -228,6 +410,27 @@ class Driver {
       ++stats_.inserted;
       return true;
     }
+    return false;
+  }
+
+  /// smooth_vertex through move_vertex, skipped while v's star is as it was when smoothing
+  /// last found no better position for v (smoothing is deterministic).
+  bool smooth(VertexId v) {
+    const TetMesh& m = ctx_.mesh();
+    smooth_failed_.resize(m.num_vertices(), 0);
+    if (smooth_failed_[v] != 0) {
+      vertex_star(m, v, star_);
+      bool same = true;
+      for (const TetId u : star_)
+        for (int k = 0; k < 4; ++k) same = same && stamp_of(m.vertex(u, k)) < smooth_failed_[v];
+      if (same) return false;
+      smooth_failed_[v] = 0;
+    }
+    const std::size_t first = changed_.size();
+    if (move_vertex(v, smooth_vertex)) return true;
+    // move_vertex undoes a move refused for the mesh's count (changed_ back to `first`);
+    // only a move smoothing did not find is remembered.
+    if (!last_move_refused_ && changed_.size() == first) smooth_failed_[v] = clock_ + 1;
     return false;
   }
 
@@ -247,17 +450,19 @@ class Driver {
                                          m.coords[3 * std::size_t(v) + 1],
                                          m.coords[3 * std::size_t(v) + 2]};
     const std::size_t first = changed_.size();
+    last_move_refused_ = false;
     if (!move(ctx_, v, changed_)) return false;
     ++moves_[v];
     for (std::size_t i = first; i < changed_.size(); ++i)
       delta += min_dihedral(m, changed_[i]) < target;
     const auto bound = static_cast<std::ptrdiff_t>(bad_bound_) + delta;
-    if (bound <= static_cast<std::ptrdiff_t>(stats_.bad_before)) {
+    if (bound <= static_cast<std::ptrdiff_t>(bad_ceiling_)) {
       bad_bound_ = static_cast<std::size_t>(std::max<std::ptrdiff_t>(bound, 0));
       return true;
     }
     for (int k = 0; k < 3; ++k) m.coords[3 * std::size_t(v) + k] = where[k];
     changed_.resize(first);
+    last_move_refused_ = true;
     return false;
   }
 
@@ -273,6 +478,16 @@ class Driver {
   std::vector<TetId> star_;
   /// Tets (sorted vertices) where vertex insertion found nothing, this pass.
   std::set<std::array<VertexId, 4>> no_insertion_;
+  /// Failed insertions by the bad tet's sorted vertices, across passes.
+  std::map<std::array<VertexId, 4>, Failure> failed_insertion_;
+  std::vector<std::uint32_t> stamp_;  ///< per vertex: clock_ when its tets last changed
+  std::uint32_t clock_ = 0;           ///< accepted operations so far
+  /// Per vertex: 1 + clock_ when smoothing last failed on it, 0 when it did not.
+  std::vector<std::uint32_t> smooth_failed_;
+  /// The count of bad tets vertex moves and insertions may not push the mesh above: the count
+  /// before improvement in the passes, the count before the operation in a compound one.
+  std::size_t bad_ceiling_ = 0;
+  bool last_move_refused_ = false;  ///< the last move_vertex undid a move for the count
   /// Upper bound of the tets below the target (exact at the start of a pass; topological
   /// operations never raise the count, vertex moves add their star's change).
   std::size_t bad_bound_ = 0;

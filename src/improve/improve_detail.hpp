@@ -113,7 +113,13 @@ bool perturb_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed);
 /// star's smallest dihedral angle is largest (Klingner & Shewchuk 2007). Accepted only when
 /// that angle is above the cavity's and the star has at most `extra_bad` more tets below
 /// `target` than the cavity (*cavity_bad receives the cavity's count). The new vertex is Free.
+/// `looked_at`, when given, receives the vertices of every cavity searched (with repeats): the
+/// search depends on nothing else, so while none of them moves or changes tets, a failed
+/// search fails again. Without `require_gain` the best star found is inserted whatever its
+/// worst angle and count (the first step of a compound operation, which the caller undoes
+/// when the steps after it do not pay).
 bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
-                   std::vector<TetId>& changed, std::size_t* cavity_bad);
+                   std::vector<TetId>& changed, std::size_t* cavity_bad,
+                   std::vector<VertexId>* looked_at = nullptr, bool require_gain = true);
 
 }  // namespace delmesh::improve_detail

@@ -35,7 +35,7 @@ struct FaceEntry {
 
 bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
                   std::span<const std::array<VertexId, 4>> fresh, std::vector<TetId>& changed,
-                  double target) {
+                  double target, bool require_gain) {
   TetMesh& m = ctx.mesh();
   std::vector<int>& fm = ctx.face_marker();
   if (old_tets.empty() || fresh.empty()) return false;
@@ -55,10 +55,10 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
         Sign::Positive)
       return false;
     const double a = min_dihedral(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3]));
-    if (!(a > old_min)) return false;
+    if (require_gain && !(a > old_min)) return false;
     new_bad += a < target;
   }
-  if (new_bad > old_bad) return false;
+  if (require_gain && new_bad > old_bad) return false;
 
   // Faces: the old set's boundary (interior faces must not be surface faces), then the fresh.
   static thread_local std::vector<FaceEntry> faces;

@@ -25,11 +25,13 @@ namespace delmesh::improve_detail {
 /// exactly one other fresh tet or is a boundary face of the old set, each boundary face used
 /// once. With `target` > 0, also refused when more fresh tets than old ones have a smallest
 /// dihedral angle below `target` degrees (so the driver's count of bad tets never grows).
+/// Without `require_gain` neither quality test is made (a compound operation judges the
+/// result of several steps; orientation and face matching are still checked).
 /// The boundary faces keep their neighbours and markers; the new tets get the old region;
 /// vertex hints of their vertices point at them; they are appended to `changed`.
 bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
                   std::span<const std::array<VertexId, 4>> fresh, std::vector<TetId>& changed,
-                  double target = 0);
+                  double target = 0, bool require_gain = true);
 
 /// The tets around the edge (v(t,ia), v(t,ib)) of tet t, as a ring: tets[i] has the vertices
 /// a, b, ring[i], ring[i+1 mod n], and orient3d(a, b, ring[i], ring[i+1]) > 0 (the tet is

@@ -21,10 +21,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <vector>
 
 #include "delmesh/geom/constructions.hpp"
 #include "delmesh/geom/measures.hpp"
+#include "delmesh/geom/predicates.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/topology.hpp"
 
@@ -155,6 +157,14 @@ double star_tet_angle(const TetMesh& m, const Cavity& c, std::size_t i, const ge
   return min_dihedral(p[0], p[1], p[2], p[3]);
 }
 
+/// Whether x sees boundary face i of the cavity from inside: star tet i positively oriented
+/// (exact).
+bool sees(const TetMesh& m, const Cavity& c, std::size_t i, const geom::Vec3& x) {
+  std::array<const double*, 4> p;
+  for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
+  return geom::orient3d(p[0], p[1], p[2], p[3]) == Sign::Positive;
+}
+
 /// Smallest dihedral angle of the star of x over the cavity boundary (0 when a star tet is
 /// not positively oriented, exact), and how many star tets are below `target`. With a positive
 /// `cutoff`, the scan may stop at the first tet at or below it and return that tet's angle
@@ -187,8 +197,78 @@ double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double
   return worst;
 }
 
+/// The cosine of the smallest dihedral angle of tet p (the largest cosine over its six edges)
+/// as c |c| (monotone in c, so it ranks the same), from the outward face area vectors: the
+/// angle at the edge shared by the faces opposite k and l has cos = -n_k . n_l / (|n_k| |n_l|).
+/// No trigonometry and no square root, so the search below can rank many trial points
+/// cheaply. 2 when the tet is not positively oriented (exact orient3d) or a face has no area.
+double worst_signed_cos2(const std::array<const double*, 4>& p) {
+  if (geom::orient3d(p[0], p[1], p[2], p[3]) != Sign::Positive) return 2;
+  const geom::Vec3 ab = geom::sub(p[1], p[0]), ac = geom::sub(p[2], p[0]),
+                   ad = geom::sub(p[3], p[0]), bc = geom::sub(p[2], p[1]),
+                   bd = geom::sub(p[3], p[1]);
+  // n[k]: the area vector of the face opposite vertex k, turned away from vertex k.
+  geom::Vec3 n[4] = {geom::cross(bc, bd), geom::cross(ac, ad), geom::cross(ab, ad),
+                     geom::cross(ab, ac)};
+  const geom::Vec3 to_opposite[4] = {geom::scale(ab, -1), ab, ac, ad};  // p_k minus its face
+  double inv[4];
+  for (int k = 0; k < 4; ++k) {
+    if (geom::dot(n[k], to_opposite[k]) > 0) n[k] = geom::scale(n[k], -1);
+    const double l2 = geom::norm2(n[k]);
+    if (!(l2 > 0)) return 2;
+    inv[k] = 1 / l2;
+  }
+  double worst = -1;
+  for (int k = 0; k < 4; ++k)
+    for (int l = k + 1; l < 4; ++l) {
+      const double d = -geom::dot(n[k], n[l]);
+      worst = std::max(worst, d * std::abs(d) * inv[k] * inv[l]);
+    }
+  return worst;
+}
+
+/// Degrees of an angle given by c |c| of its cosine (0 above 1: not a valid tet).
+double angle_of_signed_cos2(double q) {
+  if (q > 1) return 0;
+  const double c = q < 0 ? -std::sqrt(std::min(-q, 1.0)) : std::sqrt(q);
+  return std::acos(c) * (180 / std::numbers::pi);
+}
+
+/// star_worst for the search: the same smallest angle up to rounding, from worst_signed_cos2 (one
+/// arc cosine per star instead of an angle per tet). With a positive `cutoff` the scan stops at
+/// the first tet whose angle is at or below it.
+double star_worst_fast(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double cutoff = 0) {
+  double cut = 2;
+  if (cutoff > 0) {
+    const double cc = std::cos(cutoff * (std::numbers::pi / 180));
+    cut = cc * std::abs(cc);
+  }
+  auto cosine = [&](std::size_t i) {
+    std::array<const double*, 4> p;
+    for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
+    return worst_signed_cos2(p);
+  };
+  if (cutoff > 0 && c.hot < c.star.size()) {
+    const double q = cosine(c.hot);
+    if (q >= cut) return angle_of_signed_cos2(q);
+  }
+  double worst = -1;
+  for (std::size_t i = 0; i < c.star.size(); ++i) {
+    const double q = cosine(i);
+    if (q > worst) {
+      worst = q;
+      if (q > 1 || q >= cut) {
+        c.hot = i;
+        return angle_of_signed_cos2(q);
+      }
+    }
+  }
+  return angle_of_signed_cos2(worst);
+}
+
 /// Compass search for the point whose star is best, from `x` (its value `value` > 0, so every
-/// trial point where a star tet is not positively oriented, value 0, is refused).
+/// trial point where a star tet is not positively oriented, value 0, is refused). The values
+/// are star_worst_fast's.
 void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& x,
                     double& value) {
   static constexpr double kDirs[14][3] = {
@@ -201,7 +281,7 @@ void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& 
     for (const auto& d : kDirs) {
       const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
-      const double v = star_worst(m, c, y, 0, nullptr, value);
+      const double v = star_worst_fast(m, c, y, value);
       if (v > value) {
         value = v;
         x = y;
@@ -215,7 +295,8 @@ void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& 
 }  // namespace
 
 bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
-                   std::vector<TetId>& changed, std::size_t* cavity_bad) {
+                   std::vector<TetId>& changed, std::size_t* cavity_bad,
+                   std::vector<VertexId>* looked_at, bool require_gain) {
   TetMesh& m = ctx.mesh();
   if (m.is_deleted(t) || m.is_ghost(t)) return false;
   geom::Vec3 best_x{};
@@ -235,13 +316,14 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       old_min = std::min(old_min, a);
       old_bad += a < target;
     }
-    double value = star_worst(m, c, x, 0, nullptr);
+    double value = star_worst_fast(m, c, x);
     if (!(value > 0)) return;
     compass_search(m, c, step, x, value);
+    // The point found is judged by the same measure as the tets it replaces.
     std::size_t below = 0;
-    if (!(value > old_min) || !(value > best)) return;
-    star_worst(m, c, x, target, &below);
-    if (below > old_bad + extra_bad) return;
+    value = star_worst(m, c, x, target, &below);
+    if (!(value > best)) return;
+    if (require_gain && (!(value > old_min) || below > old_bad + extra_bad)) return;
     best = value;
     best_x = x;
     best_tets = c.tets;
@@ -258,6 +340,7 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       for (int k = 0; k < 4; ++k) vs.push_back(m.vertex(u, k));
     std::sort(vs.begin(), vs.end());
     vs.erase(std::unique(vs.begin(), vs.end()), vs.end());
+    if (looked_at) looked_at->insert(looked_at->end(), vs.begin(), vs.end());
     for (const TetId u : c0.tets)
       for (const auto& e : geom::kTetEdges) {
         edge += geom::distance(m.point(m.vertex(u, e[0])), m.point(m.vertex(u, e[1])));
@@ -298,7 +381,7 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       for (std::size_t round = 0; round < c0.tets.size(); ++round) {
         std::vector<TetId> hidden;
         for (std::size_t i = 0; i < c.star.size(); ++i)
-          if (star_tet_angle(m, c, i, x) <= 0) hidden.push_back(c.owner[i]);
+          if (!sees(m, c, i, x)) hidden.push_back(c.owner[i]);
         if (hidden.empty()) {
           evaluate(c, x, kFirstStep * edge);
           break;
@@ -330,7 +413,7 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
     ctx.axis.push_back({0, 0, 0});
     ctx.segment_neighbors.push_back({kNone, kNone});
   }
-  if (!replace_tets(ctx, best_tets, best_star, changed)) {
+  if (!replace_tets(ctx, best_tets, best_star, changed, 0, require_gain)) {
     // Not expected (the star was checked); leave the mesh as it was.
     m.coords.resize(m.coords.size() - 3);
     m.vertex_tet.pop_back();

@@ -106,11 +106,12 @@ inline ImproveStats improve_and_check(const fs::path& p, double ratio,
   std::printf(
       "%-24s -q %.3g: %zu -> %zu tets, min dihedral %.2f -> %.2f, <10 deg %zu -> %zu, "
       "<%g deg %zu -> %zu; 2-3 %zu 3-2 %zu 4-4 %zu edge %zu multi-face %zu smooth %zu "
-      "perturb %zu; %d passes, %.2f s\n",
+      "perturb %zu insert %zu compound %zu; %d passes, %.2f s\n",
       p.filename().c_str(), ratio, s.tets_before, s.tets_after, s.min_dihedral_before,
       s.min_dihedral_after, s.below_before[1], s.below_after[1], options.min_dihedral_degrees,
       s.bad_before, s.bad_after, s.flips23, s.flips32, s.flips44, s.edge_removals,
-      s.multi_face_removals, s.smoothed, s.perturbed, s.passes, s.seconds);
+      s.multi_face_removals, s.smoothed, s.perturbed, s.inserted, s.compound, s.passes,
+      s.seconds);
   std::fflush(stdout);
   return s;
 }

@@ -38,6 +38,30 @@ TEST(Improve, SmallInputs) {
   }
 }
 
+/// The compound operations run after the passes and keep only what gains: from the same
+/// refined mesh, the run with them ends with no fewer degrees at the worst tet and no more tets
+/// below 5, 10 and 15 degrees than the run without (the passes before them are the same).
+TEST(Improve, CompoundOperationsOnlyKeepGains) {
+  const fs::path p = data("thingi10k-small/clean/53429.stl");
+  REQUIRE_DATA(p);
+  ImproveOptions off;
+  off.compound = false;
+  const ImproveStats a = improve_and_check(p, 1.414, off);
+  EXPECT_EQ(a.compound, 0u);
+  const ImproveStats b = improve_and_check(p, 1.414);
+  EXPECT_GE(b.min_dihedral_after, a.min_dihedral_after);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_LE(b.below_after[i], a.below_after[i]) << i;
+  }
+  EXPECT_LE(b.bad_after, a.bad_after);
+  // Each kept compound operation inserted one vertex and lowered the count or raised the
+  // worst angle.
+  EXPECT_GE(b.inserted, a.inserted + b.compound);
+  if (b.compound > 0) {
+    EXPECT_TRUE(b.bad_after < a.bad_after || b.min_dihedral_after > a.min_dihedral_after);
+  }
+}
+
 TEST(Improve, RejectsATargetOutOfRange) {
   MeshResult r;
   for (const double bad : {0.0, -1.0, 71.0, std::nan("")}) {

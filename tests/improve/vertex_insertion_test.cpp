@@ -5,6 +5,7 @@
 // vertex cannot help (a lone well-shaped tet), nothing changes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -93,6 +94,37 @@ TEST(VertexInsertion, RefusedWhereANewVertexCannotHelp) {
   EXPECT_TRUE(changed.empty());
   EXPECT_EQ(r.mesh.num_vertices(), before.mesh.num_vertices());
   EXPECT_EQ(r.mesh.tet_vertices, before.mesh.tet_vertices);
+}
+
+TEST(VertexInsertion, WithoutGainTheBestStarIsInsertedAnyway) {
+  // Two well-shaped tets on one triangle: no star of a new vertex beats them (refused with
+  // the gain required), but a compound operation may still ask for the best one; the result is
+  // a valid triangulation of the same boundary, one tet per boundary face.
+  const std::vector<std::array<double, 3>> p = {
+      {1, 0, 0}, {-0.5, 0.866, 0}, {-0.5, -0.866, 0}, {0, 0, 1.2}, {0, 0, -1.2}};
+  MeshResult r = test::hand_mesh(p, {{0, 1, 2, 3}, {0, 1, 2, 4}});
+  const MeshResult before = r;
+  Context ctx = context_of(r);
+  std::vector<TetId> changed;
+  std::size_t cavity_bad = 0;
+  EXPECT_FALSE(improve_detail::insert_vertex(ctx, 0, 0, 15, changed, &cavity_bad));
+  EXPECT_EQ(r.mesh.num_vertices(), before.mesh.num_vertices());
+  std::vector<VertexId> looked_at;
+  ASSERT_TRUE(
+      improve_detail::insert_vertex(ctx, 0, 0, 15, changed, &cavity_bad, &looked_at, false));
+  EXPECT_EQ(changed.size(), 6u);
+  EXPECT_EQ(r.mesh.num_vertices(), before.mesh.num_vertices() + 1);
+  EXPECT_EQ(r.mesh.num_live_tets(), 6u);
+  const CheckResult cr = check(r.mesh, CheckLevel::Geometry);
+  EXPECT_TRUE(cr.ok()) << cr.message();
+  EXPECT_EQ(test::boundary_faces(r), test::boundary_faces(before));
+  EXPECT_NEAR(test::total_volume(r.mesh), test::total_volume(before.mesh), 1e-12);
+  // The search looked at the five vertices (the only cavity there is: both tets).
+  std::sort(looked_at.begin(), looked_at.end());
+  looked_at.erase(std::unique(looked_at.begin(), looked_at.end()), looked_at.end());
+  EXPECT_EQ(looked_at, (std::vector<VertexId>{0, 1, 2, 3, 4}));
+  // The new vertex is inside: every new tet is positively oriented and none is flat.
+  for (const TetId t : changed) EXPECT_GT(improve_detail::min_dihedral(r.mesh, t), 0);
 }
 
 }  // namespace

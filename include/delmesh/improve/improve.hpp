@@ -42,6 +42,10 @@ struct ImproveOptions {
   bool perturbation = true;
   /// Insertion of a new interior vertex where nothing else helps (vertex_insertion.cpp).
   bool vertex_insertion = true;
+  /// Compound operations once the passes stop: a new vertex inserted even where its star alone
+  /// is no better, then passes over the bad tets, all undone unless the mesh gains (needs
+  /// vertex_insertion).
+  bool compound = true;
   /// Seed of the perturbation's random directions (results are reproducible for one seed).
   unsigned seed = 1;
   /// Called after each pass: (pass, tets below the target, worst angle in degrees).
@@ -60,6 +64,7 @@ struct ImproveStats {
   std::size_t edge_removals = 0, multi_face_removals = 0;
   std::size_t smoothed = 0, perturbed = 0;
   std::size_t inserted = 0;  ///< new interior vertices
+  std::size_t compound = 0;  ///< compound operations kept (each counted in `inserted` too)
   int passes = 0;
   bool time_budget_reached = false;
   std::size_t tets_before = 0, tets_after = 0;
