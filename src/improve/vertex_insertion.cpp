@@ -21,7 +21,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <numbers>
 #include <vector>
 
 #include "delmesh/geom/constructions.hpp"
@@ -166,31 +165,16 @@ bool sees(const TetMesh& m, const Cavity& c, std::size_t i, const geom::Vec3& x)
 }
 
 /// Smallest dihedral angle of the star of x over the cavity boundary (0 when a star tet is
-/// not positively oriented, exact), and how many star tets are below `target`. With a positive
-/// `cutoff`, the scan may stop at the first tet at or below it and return that tet's angle
-/// (enough to tell that x is no better than a point of value `cutoff`; `below` is then not
-/// set). The tet that stopped the last scan is tried first.
+/// not positively oriented, exact), and how many star tets are below `target` (the measure of
+/// the tets a star replaces; the search itself ranks points by star_worst_cos2).
 double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double target,
-                  std::size_t* below, double cutoff = 0) {
-  if (cutoff > 0 && c.hot < c.star.size()) {
-    const double a = star_tet_angle(m, c, c.hot, x);
-    if (a <= cutoff) return a;
-  }
+                  std::size_t* below) {
   double worst = 180;
   std::size_t n = 0;
   for (std::size_t i = 0; i < c.star.size(); ++i) {
     const double a = star_tet_angle(m, c, i, x);
-    if (a <= 0) {
-      c.hot = i;
-      return 0;
-    }
-    if (a < worst) {
-      worst = a;
-      if (cutoff > 0 && a <= cutoff) {
-        c.hot = i;
-        return a;
-      }
-    }
+    if (a <= 0) return 0;
+    worst = std::min(worst, a);
     n += a < target;
   }
   if (below) *below = n;
@@ -227,30 +211,19 @@ double worst_signed_cos2(const std::array<const double*, 4>& p) {
   return worst;
 }
 
-/// Degrees of an angle given by c |c| of its cosine (0 above 1: not a valid tet).
-double angle_of_signed_cos2(double q) {
-  if (q > 1) return 0;
-  const double c = q < 0 ? -std::sqrt(std::min(-q, 1.0)) : std::sqrt(q);
-  return std::acos(c) * (180 / std::numbers::pi);
-}
-
-/// star_worst for the search: the same smallest angle up to rounding, from worst_signed_cos2 (one
-/// arc cosine per star instead of an angle per tet). With a positive `cutoff` the scan stops at
-/// the first tet whose angle is at or below it.
-double star_worst_fast(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double cutoff = 0) {
-  double cut = 2;
-  if (cutoff > 0) {
-    const double cc = std::cos(cutoff * (std::numbers::pi / 180));
-    cut = cc * std::abs(cc);
-  }
+/// The worst (largest) worst_signed_cos2 over the star of x: the search's measure of a point,
+/// lower is better (above 1: a star tet is not positively oriented). The scan stops at the
+/// first tet at or above `cut` (enough to tell that x is no better than a point of that
+/// value); the tet that stopped the last scan is tried first.
+double star_worst_cos2(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double cut = 2) {
   auto cosine = [&](std::size_t i) {
     std::array<const double*, 4> p;
     for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
     return worst_signed_cos2(p);
   };
-  if (cutoff > 0 && c.hot < c.star.size()) {
+  if (cut < 2 && c.hot < c.star.size()) {
     const double q = cosine(c.hot);
-    if (q >= cut) return angle_of_signed_cos2(q);
+    if (q >= cut) return q;
   }
   double worst = -1;
   for (std::size_t i = 0; i < c.star.size(); ++i) {
@@ -259,16 +232,16 @@ double star_worst_fast(const TetMesh& m, const Cavity& c, const geom::Vec3& x, d
       worst = q;
       if (q > 1 || q >= cut) {
         c.hot = i;
-        return angle_of_signed_cos2(q);
+        return q;
       }
     }
   }
-  return angle_of_signed_cos2(worst);
+  return worst;
 }
 
-/// Compass search for the point whose star is best, from `x` (its value `value` > 0, so every
-/// trial point where a star tet is not positively oriented, value 0, is refused). The values
-/// are star_worst_fast's.
+/// Compass search for the point whose star is best, from `x` (its value `value` <= 1, so every
+/// trial point where a star tet is not positively oriented, value 2, is refused). The values
+/// are star_worst_cos2's (lower is better).
 void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& x,
                     double& value) {
   static constexpr double kDirs[14][3] = {
@@ -281,8 +254,8 @@ void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& 
     for (const auto& d : kDirs) {
       const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
-      const double v = star_worst_fast(m, c, y, value);
-      if (v > value) {
+      const double v = star_worst_cos2(m, c, y, value);
+      if (v < value) {
         value = v;
         x = y;
         moved = true;
@@ -316,12 +289,12 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       old_min = std::min(old_min, a);
       old_bad += a < target;
     }
-    double value = star_worst_fast(m, c, x);
-    if (!(value > 0)) return;
-    compass_search(m, c, step, x, value);
+    double q = star_worst_cos2(m, c, x);
+    if (!(q <= 1)) return;
+    compass_search(m, c, step, x, q);
     // The point found is judged by the same measure as the tets it replaces.
     std::size_t below = 0;
-    value = star_worst(m, c, x, target, &below);
+    const double value = star_worst(m, c, x, target, &below);
     if (!(value > best)) return;
     if (require_gain && (!(value > old_min) || below > old_bad + extra_bad)) return;
     best = value;

@@ -17,9 +17,12 @@ TEST(ImproveLong, StanfordBunny) {
   const ImproveStats s = improve_and_check(p, 1.414);
   EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
   // Better than the anchors on the same file at -q1.414: TetGen's worst tet (2.71 degrees)
-  // and Gmsh/HXT's count of tets below 10 degrees (15).
+  // and Gmsh/HXT's count of tets below 10 degrees (15). With the compound operations every
+  // tet reaches the 15 degree target.
   EXPECT_GT(s.min_dihedral_after, 2.71);
   EXPECT_LE(s.below_after[1], 15u);
+  EXPECT_GE(s.min_dihedral_after, 15.0);
+  EXPECT_EQ(s.bad_after, 0u);
 }
 
 TEST(ImproveLong, Casting) {
@@ -28,8 +31,11 @@ TEST(ImproveLong, Casting) {
   const ImproveStats s = improve_and_check(p, 1.414);
   EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
   // TetGen -pq1.414 leaves 1.14 degrees and 1751 tets below 10; Gmsh/HXT 334 below 10.
+  // Reached: 10.55 degrees, none below 10.
   EXPECT_GT(s.min_dihedral_after, 1.14);
   EXPECT_LE(s.below_after[1], 334u);
+  EXPECT_GT(s.min_dihedral_after, 10.0);
+  EXPECT_EQ(s.below_after[1], 0u);
 }
 
 TEST(ImproveLong, UArch) {
@@ -37,6 +43,7 @@ TEST(ImproveLong, UArch) {
   REQUIRE_DATA(p);
   const ImproveStats s = improve_and_check(p, 1.414);
   EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
+  EXPECT_EQ(s.bad_after, 0u);  // every tet at 15 degrees or more
 }
 
 }  // namespace
