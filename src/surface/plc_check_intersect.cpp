@@ -295,10 +295,9 @@ class AabbTree {
   /// triangle.
   AabbTree(const double* points, const std::vector<std::uint32_t>& triangles)
       : points_(points), triangles_(triangles), items_(triangles.size() / 3),
-        sorted_(items_.size()), leaf_first_(items_.size()) {
+        leaf_first_(items_.size()) {
     for (std::size_t i = 0; i < items_.size(); ++i) {
-      const Box b = box_of(i);
-      for (int k = 0; k < 3; ++k) items_[i].c[k] = 0.5 * b.lo[k] + 0.5 * b.hi[k];
+      items_[i].box = box_of(i);
       items_[i].id = static_cast<std::uint32_t>(i);
     }
     nodes_.reserve(2 * items_.size() / kLeaf + 2);
@@ -335,9 +334,9 @@ class AabbTree {
     stack.push_back({0, 0});
     auto leaf_pairs = [&](const Node& x, const Node& y) {
       for (std::uint32_t i = x.first; i < x.first + x.count; ++i) {
-        const Box& bi = sorted_[i];
+        const Box& bi = items_[i].box;
         for (std::uint32_t j = y.first; j < y.first + y.count; ++j)
-          if (overlap(bi, sorted_[j])) visit(i, j);
+          if (overlap(bi, items_[j].box)) visit(i, j);
       }
     };
     while (!stack.empty()) {
@@ -348,7 +347,7 @@ class AabbTree {
         if (x.count > 0) {
           for (std::uint32_t i = x.first; i < x.first + x.count; ++i)
             for (std::uint32_t j = i + 1; j < x.first + x.count; ++j)
-              if (overlap(sorted_[i], sorted_[j])) visit(i, j);
+              if (overlap(items_[i].box, items_[j].box)) visit(i, j);
         } else {
           stack.push_back({x.first, x.first});
           stack.push_back({x.first + 1, x.first + 1});
@@ -388,10 +387,9 @@ class AabbTree {
   void build(std::uint32_t id, std::uint32_t begin, std::uint32_t end) {
     nodes_[id].size = end - begin;
     if (end - begin <= kLeaf) {
-      for (std::uint32_t i = begin; i < end; ++i) sorted_[i] = box_of(items_[i].id);
-      Box box = sorted_[begin];
+      Box box = items_[begin].box;
       for (std::uint32_t i = begin; i < end; ++i) {
-        const Box& b = sorted_[i];
+        const Box& b = items_[i].box;
         leaf_first_[i] = begin;
         for (int k = 0; k < 3; ++k) {
           box.lo[k] = std::min(box.lo[k], b.lo[k]);
@@ -404,11 +402,11 @@ class AabbTree {
       return;
     }
     double lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = items_[begin].c[k];
+    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = items_[begin].centre(k);
     for (std::uint32_t i = begin + 1; i < end; ++i) {
       for (int k = 0; k < 3; ++k) {
-        lo[k] = std::min(lo[k], items_[i].c[k]);
-        hi[k] = std::max(hi[k], items_[i].c[k]);
+        lo[k] = std::min(lo[k], items_[i].centre(k));
+        hi[k] = std::max(hi[k], items_[i].centre(k));
       }
     }
     int axis = 0;
@@ -416,7 +414,7 @@ class AabbTree {
       if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
     const std::uint32_t mid = begin + (end - begin) / 2;
     std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
-                     [axis](const Item& a, const Item& b) { return a.c[axis] < b.c[axis]; });
+                     [axis](const Item& a, const Item& b) { return a.centre(axis) < b.centre(axis); });
     // Children are a consecutive pair, so an inner node stores one index.
     const auto left = static_cast<std::uint32_t>(nodes_.size());
     nodes_.emplace_back();
@@ -435,14 +433,14 @@ class AabbTree {
   }
 
   struct Item {
-    double c[3];  ///< the centre of the triangle's box
+    Box box;  ///< the triangle's box
     std::uint32_t id;
+    double centre(int k) const { return 0.5 * box.lo[k] + 0.5 * box.hi[k]; }
   };
 
   const double* points_;
   const std::vector<std::uint32_t>& triangles_;
-  std::vector<Item> items_;  ///< the triangles in leaf order
-  std::vector<Box> sorted_;  ///< box_of(items_[k].id), contiguous per leaf
+  std::vector<Item> items_;  ///< the triangles and their boxes, in leaf order
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> leaf_first_;  ///< per position: the first position of its leaf
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pair_stack_;
