@@ -487,30 +487,25 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
   // --- non-manifold vertices: the (vertex, facet) incidences around a vertex, joined when two
   // facets share an edge at it, must form one fan ----------------------------------------------
   {
-    // Per vertex (CSR), the facets of the edge uses ending there, with their edge group; the
-    // uses of one edge group are consecutive in each list (edges is sorted by edge).
+    // Per vertex (CSR), the edge uses ending there (indices into edges); the uses of one edge
+    // are consecutive in each list (edges is sorted by edge).
     const std::size_t np = plc.num_points();
-    struct End {
-      std::uint32_t facet, group;
-    };
     std::vector<std::uint32_t> start(np + 1, 0);
     for (const EdgeUse& e : edges) {
       ++start[(e.key >> 32) + 1];
       ++start[(e.key & 0xFFFFFFFFu) + 1];
     }
     for (std::size_t v = 0; v < np; ++v) start[v + 1] += start[v];
-    std::vector<End> ends(start[np]);
+    std::vector<std::uint32_t> ends(start[np]);
     {
       std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      std::uint32_t group = 0;
       for (std::size_t i = 0; i < edges.size(); ++i) {
-        if (i > 0 && edges[i].key != edges[i - 1].key) ++group;
-        ends[fill[edges[i].key >> 32]++] = {edges[i].facet, group};
-        ends[fill[edges[i].key & 0xFFFFFFFFu]++] = {edges[i].facet, group};
+        ends[fill[edges[i].key >> 32]++] = static_cast<std::uint32_t>(i);
+        ends[fill[edges[i].key & 0xFFFFFFFFu]++] = static_cast<std::uint32_t>(i);
       }
     }
-    // Per vertex: its distinct facets (sorted), joined by a small union-find when one edge
-    // group holds both; the fans are the roots.
+    // Per vertex: its distinct facets (sorted), joined by a small union-find when they share
+    // an edge there; the fans are the roots.
     std::vector<std::uint32_t> facets, parent, roots;
     auto find = [&](std::uint32_t x) {
       while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -520,7 +515,7 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       const std::uint32_t b0 = start[v], b1 = start[v + 1];
       if (b0 == b1) continue;
       facets.clear();
-      for (std::uint32_t k = b0; k < b1; ++k) facets.push_back(ends[k].facet);
+      for (std::uint32_t k = b0; k < b1; ++k) facets.push_back(edges[ends[k]].facet);
       std::sort(facets.begin(), facets.end());
       facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
       if (facets.size() == 1) continue;  // one fan
@@ -532,9 +527,9 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       };
       for (std::uint32_t k = b0; k < b1;) {
         std::uint32_t j = k + 1;
-        const std::uint32_t head = local_id(ends[k].facet);
-        for (; j < b1 && ends[j].group == ends[k].group; ++j)
-          parent[find(local_id(ends[j].facet))] = find(head);
+        const std::uint32_t head = local_id(edges[ends[k]].facet);
+        for (; j < b1 && edges[ends[j]].key == edges[ends[k]].key; ++j)
+          parent[find(local_id(edges[ends[j]].facet))] = find(head);
         k = j;
       }
       roots.clear();
