@@ -14,9 +14,12 @@
 /// of the same pass; a slot is served at most kVisitsPerPass times a pass so a vertex that
 /// keeps gaining a little cannot hold the pass. Passes repeat until no tet is below the
 /// target, a pass gains nothing (no fewer bad tets and no better worst angle), the time budget
-/// is spent or max_passes is reached. The schedule is one function, run_pass, so a more
-/// aggressive one (Klingner & Shewchuk 2007: vertex insertion, compound operations, a
-/// schedule by worst tets first across operation kinds) can be added as another mode.
+/// is spent or max_passes is reached. The schedule is one function, run_pass. After the
+/// passes, run_compound tries compound operations on the tets still below the target
+/// (Klingner & Shewchuk 2007): a new vertex inserted without the gain test, local passes,
+/// and the whole undone from a snapshot unless the mesh gains. Failed insertions and
+/// smoothings are remembered with the vertices they looked at and not repeated while those
+/// are unchanged (a clock of accepted operations stamps the vertices they touch).
 #include "delmesh/improve/improve.hpp"
 
 #include <algorithm>

@@ -11,6 +11,8 @@
 /// tets whose smallest dihedral angle is below the target, worst first, trying the operations
 /// in order and accepting only a change that raises the worst angle of the tets it replaces;
 /// passes repeat until the target is met, a pass gains nothing, or the time budget is spent.
+/// Then compound operations (a new vertex inserted even where its star alone is no better,
+/// followed by local passes; undone unless the mesh gains) try the tets still below the target.
 ///
 /// Invariants (tests/improve/ check them on every input): no tet inverted (exact orient3d);
 /// every surface triangle stays a face, with its marker (topological operations never touch a
