@@ -56,10 +56,15 @@ constexpr double kMinAngleGain = 1e-3;
 /// passes.
 constexpr std::size_t kMaxCompound = 64;
 constexpr int kCompoundPasses = 2;
-/// A compound operation goes on to its passes only when the new star's worst angle is at least
-/// this fraction of the bad tet's (on the bunny and thingi10k 53429 every kept one started
-/// above 0.78; most of the others far below).
+/// A compound operation goes on to its passes when the new star's worst angle is at least
+/// kCompoundStart times the bad tet's (on the bunny and thingi10k 53429 most kept ones started
+/// above 0.78, most of the others far below), and for at most kMaxLowStarts attempts of a
+/// run when it is at least kCompoundLowStart times (one bunny corner needed 0.4; letting all
+/// of them through doubles the improvement time of the thin thingi10k plates for one or two
+/// tets).
 constexpr double kCompoundStart = 0.75;
+constexpr double kCompoundLowStart = 0.4;
+constexpr std::size_t kMaxLowStarts = 2;
 
 struct Summary {
   double worst = 180;
@@ -271,6 +276,7 @@ class Driver {
       });
     };
     list_bad();
+    std::size_t low_starts = 0;
     for (std::size_t attempt = 0; attempt < kMaxCompound && !out_of_time(); ++attempt) {
       if (next == bad.size()) break;
       const Bad b = bad[next++];
@@ -291,10 +297,13 @@ class Driver {
         star_worst = std::min(star_worst, a);
       }
       stamp_changed();
-      if (star_worst < kCompoundStart * pick_angle) {  // too far below for the passes to mend
+      // A star far below the tet rarely pays: only a few such attempts are let through.
+      if (star_worst < kCompoundStart * pick_angle &&
+          (star_worst < kCompoundLowStart * pick_angle || low_starts >= kMaxLowStarts)) {
         restore(snap, clock);
         continue;
       }
+      if (star_worst < kCompoundStart * pick_angle) ++low_starts;
       bad_bound_ = s.bad + star_bad - std::min(cavity_bad, s.bad + star_bad);
       // Local passes, from the new star's bad tets.
       const std::vector<TetId> seeds = changed_;
