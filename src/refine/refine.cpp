@@ -19,7 +19,6 @@
 #include "delmesh/refine/refine.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -1874,18 +1873,18 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
     *why = "flat tet";
     return false;
   }
-  // No vertex is nearer the centre than the tet's own (empty sphere), so a centre at the
-  // tet's vertices closer than the floor is refused before any search, and nothing (an
-  // encroached subsegment or subfacet) is split on behalf of a tet that small.
-  if (s.radius < floor) {
-    if (sliver) return false;
+  auto too_close = [&](double nearest) {
     ++st_.rejected;
     char buf[160];
     std::snprintf(buf, sizeof buf, "circumcentre within %.3g of a vertex (size floor %.3g)",
-                  s.radius, floor);
+                  nearest, floor);
     *why = buf;
     return false;
-  }
+  };
+  // No vertex is nearer the centre than the tet's own (empty sphere), so a centre at the
+  // tet's vertices closer than the floor is refused before any search, and nothing (an
+  // encroached subsegment or subfacet) is split on behalf of a tet that small.
+  if (s.radius < floor) return sliver ? false : too_close(s.radius);
   FaceId hit = kNone;
   const TetId loc = walk(t, s.center.data(), false, &hit);
   if (sliver) {
@@ -1933,14 +1932,7 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
     *why = std::string("circumcentre rejected: ") + cav.failure;
     return false;
   }
-  if (cav.nearest < std::max(floor, kTooClose * s.radius)) {
-    ++st_.rejected;
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "circumcentre within %.3g of a vertex (size floor %.3g)",
-                  cav.nearest, floor);
-    *why = buf;
-    return false;
-  }
+  if (cav.nearest < std::max(floor, kTooClose * s.radius)) return too_close(cav.nearest);
   const std::int32_t region = m_.tet_region[t];
   next_size_ = size_at(s.center.data(), {a, b, c, d});
   commit(s.center.data(), Kind::Volume, cav, {}, ~std::uint64_t{0},
