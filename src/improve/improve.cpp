@@ -37,6 +37,7 @@
 #include "delmesh/geom/measures.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/topology.hpp"
+#include "improve/vertex_move.hpp"
 
 namespace delmesh {
 
@@ -65,6 +66,15 @@ constexpr int kCompoundPasses = 2;
 constexpr double kCompoundStart = 0.75;
 constexpr double kCompoundLowStart = 0.4;
 constexpr std::size_t kMaxLowStarts = 2;
+/// Compound operations that begin with a vertex relocation or a slide of a subsegment vertex:
+/// only while at most kRelocationTets bad tets are left to try, at most kRelocationsPerTet
+/// interior vertices per tet (nearest first), the subsegment vertices of the tet at the
+/// fractions kSlideFractions of the interval between their neighbours, at most
+/// kMaxRelocations attempts a run in all.
+constexpr std::size_t kRelocationTets = 8;
+constexpr std::size_t kRelocationsPerTet = 4;
+constexpr std::array<double, 3> kSlideFractions = {0.25, 0.5, 0.75};
+constexpr std::size_t kMaxRelocations = 24;
 
 struct Summary {
   double worst = 180;
@@ -277,33 +287,9 @@ class Driver {
     };
     list_bad();
     std::size_t low_starts = 0;
-    for (std::size_t attempt = 0; attempt < kMaxCompound && !out_of_time(); ++attempt) {
-      if (next == bad.size()) break;
-      const Bad b = bad[next++];
-      if (tried.count(b.key)) continue;
-      const TetId pick = b.tet;
-      const double pick_angle = b.angle;
-      tried.insert(b.key);
-      const std::uint32_t clock = clock_;
-      Snapshot snap = save();
-      changed_.clear();
-      std::size_t cavity_bad = 0;
-      if (!insert_vertex(ctx_, pick, 0, target, changed_, &cavity_bad, nullptr, false)) continue;
-      std::size_t star_bad = 0;
-      double star_worst = 180;
-      for (const TetId c : changed_) {
-        const double a = min_dihedral(m, c);
-        star_bad += a < target;
-        star_worst = std::min(star_worst, a);
-      }
-      stamp_changed();
-      // A star far below the tet rarely pays: only a few such attempts are let through.
-      if (star_worst < kCompoundStart * pick_angle &&
-          (star_worst < kCompoundLowStart * pick_angle || low_starts >= kMaxLowStarts)) {
-        restore(snap, clock);
-        continue;
-      }
-      if (star_worst < kCompoundStart * pick_angle) ++low_starts;
+    // The local passes after a first step, then keep or undo; true when kept.
+    auto follow = [&](Snapshot& snap, std::uint32_t clock, std::size_t star_bad,
+                      std::size_t cavity_bad) {
       bad_bound_ = s.bad + star_bad - std::min(cavity_bad, s.bad + star_bad);
       // Local passes, from the new star's bad tets.
       const std::vector<TetId> seeds = changed_;
@@ -316,11 +302,124 @@ class Driver {
       if (kept) {
         s = after;
         ++stats_.compound;
-        ++stats_.inserted;
-        list_bad();
-        continue;
+        return true;
       }
       restore(snap, clock);
+      return false;
+    };
+    auto star_summary = [&](std::size_t& star_bad, double& star_worst) {
+      star_bad = 0;
+      star_worst = 180;
+      for (const TetId c : changed_) {
+        const double a = min_dihedral(m, c);
+        star_bad += a < target;
+        star_worst = std::min(star_worst, a);
+      }
+    };
+    std::size_t relocations = 0;
+    for (std::size_t attempt = 0; attempt < kMaxCompound && !out_of_time(); ++attempt) {
+      if (next == bad.size()) break;
+      const Bad b = bad[next++];
+      if (tried.count(b.key)) continue;
+      const TetId pick = b.tet;
+      const double pick_angle = b.angle;
+      tried.insert(b.key);
+      std::uint32_t clock = clock_;
+      Snapshot snap = save();
+      changed_.clear();
+      std::size_t cavity_bad = 0;
+      std::size_t star_bad = 0;
+      double star_worst = 180;
+      if (insert_vertex(ctx_, pick, 0, target, changed_, &cavity_bad, nullptr, false)) {
+        star_summary(star_bad, star_worst);
+        stamp_changed();
+        // A star far below the tet rarely pays: only a few such attempts are let through.
+        if (star_worst < kCompoundStart * pick_angle &&
+            (star_worst < kCompoundLowStart * pick_angle || low_starts >= kMaxLowStarts)) {
+          restore(snap, clock);
+        } else {
+          if (star_worst < kCompoundStart * pick_angle) ++low_starts;
+          if (follow(snap, clock, star_bad, cavity_bad)) {
+            ++stats_.inserted;
+            list_bad();
+            continue;
+          }
+        }
+      }
+      // Relocation of the interior vertices of the tet and of its face neighbours (only for
+      // the last few tets below the target, a bounded number of times a run).
+      if (bad.size() - next + 1 > kRelocationTets || relocations >= kMaxRelocations) continue;
+      // The interior vertices of the tet and of the tets sharing an edge with it, nearest to
+      // its centroid first.
+      std::vector<VertexId> movable;
+      std::array<VertexId, 4> pv;
+      for (int i = 0; i < 4; ++i) pv[i] = m.vertex(pick, i);
+      for (int i = 0; i < 4; ++i) {
+        vertex_star(m, pv[i], star_);
+        for (const TetId u : star_) {
+          int shared = 0;
+          for (int k = 0; k < 4; ++k)
+            shared += std::find(pv.begin(), pv.end(), m.vertex(u, k)) != pv.end();
+          if (shared < 2) continue;
+          for (int k = 0; k < 4; ++k) {
+            const VertexId v = m.vertex(u, k);
+            if (ctx_.freedom_of(v) == Freedom::Free &&
+                std::find(movable.begin(), movable.end(), v) == movable.end())
+              movable.push_back(v);
+          }
+        }
+      }
+      std::array<double, 3> mid{};
+      for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) mid[k] += m.point(pv[i])[k] / 4;
+      auto dist2 = [&](VertexId v) {
+        double d = 0;
+        for (int k = 0; k < 3; ++k) d += (m.point(v)[k] - mid[k]) * (m.point(v)[k] - mid[k]);
+        return d;
+      };
+      std::sort(movable.begin(), movable.end(),
+                [&](VertexId x, VertexId y) { return dist2(x) < dist2(y); });
+      if (movable.size() > kRelocationsPerTet) movable.resize(kRelocationsPerTet);
+      bool kept = false;
+      for (const VertexId v : movable) {
+        if (relocations >= kMaxRelocations || out_of_time()) break;
+        ++relocations;
+        clock = clock_;
+        snap = save();
+        changed_.clear();
+        if (!relocate_vertex(ctx_, v, pick, changed_, target, &cavity_bad, false)) continue;
+        star_summary(star_bad, star_worst);
+        stamp_changed();
+        if (follow(snap, clock, star_bad, cavity_bad)) {
+          ++stats_.relocated;
+          kept = true;
+          break;
+        }
+      }
+      // The subsegment vertices of the tet slide to a few places along their subsegment.
+      for (int i = 0; i < 4 && !kept; ++i) {
+        const VertexId v = pv[i];
+        if (ctx_.freedom_of(v) != Freedom::Segment) continue;
+        for (const double frac : kSlideFractions) {
+          if (relocations >= kMaxRelocations || out_of_time()) break;
+          ++relocations;
+          clock = clock_;
+          snap = save();
+          changed_.clear();
+          vertex_star(m, v, star_);
+          std::size_t before_bad = 0;
+          for (const TetId u : star_) before_bad += min_dihedral(m, u) < target;
+          if (!slide_vertex(ctx_, v, frac, changed_)) continue;
+          star_summary(star_bad, star_worst);
+          stamp_changed();
+          if (follow(snap, clock, star_bad, before_bad)) {
+            ++stats_.relocated;
+            kept = true;
+            break;
+          }
+        }
+      }
+      if (kept) list_bad();
     }
     return s;
   }

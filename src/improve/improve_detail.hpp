@@ -122,4 +122,20 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
                    std::vector<TetId>& changed, std::size_t* cavity_bad,
                    std::vector<VertexId>* looked_at = nullptr, bool require_gain = true);
 
+// --- vertex relocation (vertex_relocation.cpp) ----------------------------------------------
+/// Remove the interior (Free) vertex v with a cavity around it (v's star, tet t and up to two
+/// layers of face neighbours inside the region, never across a surface face) and fill the
+/// cavity with the star of v at the point of the cavity's kernel where that star's smallest
+/// dihedral angle is largest (compass search). v keeps its index. With `require_gain` refused
+/// unless that angle is above the cavity's; without it the best star is applied whatever its
+/// angle (the first step of a compound operation). The new tets go to `changed`;
+/// *cavity_bad, when given, receives the count of replaced tets below `target`.
+bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& changed,
+                     double target, std::size_t* cavity_bad = nullptr, bool require_gain = true);
+/// Move the Segment vertex v to the point at fraction s (0 < s < 1) of the open interval
+/// between its neighbours along its subsegment line, whatever its star's worst angle, when
+/// every star tet stays positively oriented (exact); the star goes to `changed`. The first
+/// step of a compound operation.
+bool slide_vertex(Context& ctx, VertexId v, double s, std::vector<TetId>& changed);
+
 }  // namespace delmesh::improve_detail

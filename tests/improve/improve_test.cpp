@@ -54,9 +54,10 @@ TEST(Improve, CompoundOperationsOnlyKeepGains) {
     EXPECT_LE(b.below_after[i], a.below_after[i]) << i;
   }
   EXPECT_LE(b.bad_after, a.bad_after);
-  // Each kept compound operation inserted one vertex and lowered the count or raised the
-  // worst angle.
-  EXPECT_GE(b.inserted, a.inserted + b.compound);
+  // Each kept compound operation inserted one vertex (or began with a relocation or a slide,
+  // counted in `relocated`) and lowered the count or raised the worst angle.
+  EXPECT_LE(b.relocated, b.compound);
+  EXPECT_GE(b.inserted, a.inserted + b.compound - b.relocated);
   if (b.compound > 0) {
     EXPECT_TRUE(b.bad_after < a.bad_after || b.min_dihedral_after > a.min_dihedral_after);
   }

@@ -67,6 +67,8 @@ struct ImproveStats {
   std::size_t smoothed = 0, perturbed = 0;
   std::size_t inserted = 0;  ///< new interior vertices
   std::size_t compound = 0;  ///< compound operations kept (each counted in `inserted` too)
+  /// of them, those that began with a relocation of an interior vertex (not in `inserted`)
+  std::size_t relocated = 0;
   int passes = 0;
   bool time_budget_reached = false;
   std::size_t tets_before = 0, tets_after = 0;
