@@ -17,14 +17,15 @@ TEST(ImproveLong, StanfordBunny) {
   const ImproveStats s = improve_and_check(p, 1.414);
   EXPECT_GT(s.min_dihedral_after, s.min_dihedral_before);
   // Better than the anchors on the same file at -q1.414: TetGen's worst tet (2.71 degrees)
-  // and Gmsh/HXT's count of tets below 10 degrees (15). With the compound operations: 15.00
-  // degrees everywhere on one refinement, 13.41 with one tet below 15 on another (its size
-  // floor near small input angles changes the mesh; docs/improve.md).
+  // and Gmsh/HXT's count of tets below 10 degrees (15). With the compound operations that
+  // begin with a relocation or a slide, every tet reaches the 15 degree target on this
+  // refinement (15.02; 13.41 with one tet below 15 before them; other bounds and refinements
+  // leave 9.95 to 14.44 degrees, docs/improve.md).
   EXPECT_GT(s.min_dihedral_after, 2.71);
   EXPECT_LE(s.below_after[1], 15u);
-  EXPECT_GT(s.min_dihedral_after, 13.0);
+  EXPECT_GE(s.min_dihedral_after, 15.0);
   EXPECT_EQ(s.below_after[1], 0u);
-  EXPECT_LE(s.bad_after, 1u);
+  EXPECT_EQ(s.bad_after, 0u);
 }
 
 TEST(ImproveLong, Casting) {
