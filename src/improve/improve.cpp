@@ -75,6 +75,9 @@ constexpr std::size_t kRelocationTets = 8;
 constexpr std::size_t kRelocationsPerTet = 4;
 constexpr std::array<double, 3> kSlideFractions = {0.25, 0.5, 0.75};
 constexpr std::size_t kMaxRelocations = 24;
+/// ... and none after kMaxFailedInARow attempts in a row that were undone (where the input
+/// fixes the angle, e.g. at a tiny input angle, every attempt fails).
+constexpr std::size_t kMaxFailedInARow = 8;
 
 struct Summary {
   double worst = 180;
@@ -316,7 +319,7 @@ class Driver {
         star_worst = std::min(star_worst, a);
       }
     };
-    std::size_t relocations = 0;
+    std::size_t relocations = 0, failed_in_a_row = 0;
     for (std::size_t attempt = 0; attempt < kMaxCompound && !out_of_time(); ++attempt) {
       if (next == bad.size()) break;
       const Bad b = bad[next++];
@@ -348,7 +351,7 @@ class Driver {
       }
       // Relocation of the interior vertices of the tet and of its face neighbours (only for
       // the last few tets below the target, a bounded number of times a run).
-      if (bad.size() - next + 1 > kRelocationTets || relocations >= kMaxRelocations) continue;
+      if (bad.size() - next + 1 > kRelocationTets || relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow) continue;
       // The interior vertices of the tet and of the tets sharing an edge with it, nearest to
       // its centroid first.
       std::vector<VertexId> movable;
@@ -382,7 +385,7 @@ class Driver {
       if (movable.size() > kRelocationsPerTet) movable.resize(kRelocationsPerTet);
       bool kept = false;
       for (const VertexId v : movable) {
-        if (relocations >= kMaxRelocations || out_of_time()) break;
+        if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
         ++relocations;
         clock = clock_;
         snap = save();
@@ -393,15 +396,17 @@ class Driver {
         if (follow(snap, clock, star_bad, cavity_bad)) {
           ++stats_.relocated;
           kept = true;
+          failed_in_a_row = 0;
           break;
         }
+        ++failed_in_a_row;
       }
       // The subsegment vertices of the tet slide to a few places along their subsegment.
       for (int i = 0; i < 4 && !kept; ++i) {
         const VertexId v = pv[i];
         if (ctx_.freedom_of(v) != Freedom::Segment) continue;
         for (const double frac : kSlideFractions) {
-          if (relocations >= kMaxRelocations || out_of_time()) break;
+          if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
           ++relocations;
           clock = clock_;
           snap = save();
@@ -415,8 +420,10 @@ class Driver {
           if (follow(snap, clock, star_bad, before_bad)) {
             ++stats_.relocated;
             kept = true;
+            failed_in_a_row = 0;
             break;
           }
+          ++failed_in_a_row;
         }
       }
       if (kept) list_bad();
