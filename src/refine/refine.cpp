@@ -19,6 +19,7 @@
 #include "delmesh/refine/refine.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -40,8 +41,11 @@ namespace delmesh {
 namespace {
 
 using geom::Vec3;
+using refine_detail::EdgeFacetIndex;
+using refine_detail::EdgeFacetKey;
 using refine_detail::EdgeIndex;
-using Key3 = std::array<VertexId, 3>;
+using refine_detail::TriangleIndex;
+using Key3 = refine_detail::TriKey;
 
 std::uint64_t edge_key(VertexId a, VertexId b) {
   if (a > b) std::swap(a, b);
@@ -59,29 +63,6 @@ Key3 tri_key(VertexId a, VertexId b, VertexId c) {
   std::sort(k.begin(), k.end());
   return k;
 }
-
-struct Key3Hash {
-  std::size_t operator()(const Key3& k) const {
-    std::uint64_t h = k[0] * 0x9E3779B97F4A7C15ull;
-    h ^= (k[1] + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2));
-    h ^= (k[2] + 0x94D049BB133111EBull + (h << 6) + (h >> 2));
-    return static_cast<std::size_t>(h);
-  }
-};
-
-/// An edge within one facet (the facet's own triangulation has at most two triangles there).
-struct EdgeFacet {
-  std::uint64_t edge;
-  std::uint32_t facet;
-  bool operator==(const EdgeFacet& o) const { return edge == o.edge && facet == o.facet; }
-};
-struct EdgeFacetHash {
-  std::size_t operator()(const EdgeFacet& k) const {
-    std::uint64_t h = k.edge * 0x9E3779B97F4A7C15ull;
-    h ^= (k.facet + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2));
-    return static_cast<std::size_t>(h);
-  }
-};
 
 struct TetKeyHash {
   std::size_t operator()(const std::array<VertexId, 4>& k) const {
@@ -220,8 +201,8 @@ class Refiner {
     return tri_key(m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2]));
   }
   std::uint32_t face_triangle(FaceId f) const {
-    auto it = tri_index_.find(face_key(f));
-    return it == tri_index_.end() ? kNone : it->second;
+    const std::uint32_t* ti = tri_index_.find(face_key(f));
+    return ti ? *ti : kNone;
   }
   std::uint32_t face_facet(FaceId f) const {
     const std::uint32_t ti = face_triangle(f);
@@ -364,7 +345,7 @@ class Refiner {
   bool crossing_ = true;
   bool full_ = false;  ///< the outside tets are present (the full tetrahedralization)
 
-  std::unordered_map<Key3, std::uint32_t, Key3Hash> tri_index_;
+  TriangleIndex tri_index_;
   /// Per vertex: 1 when it is or was an end of a subsegment (a filter before seg_index_).
   std::vector<std::uint8_t> seg_vertex_;
   std::vector<std::uint8_t> tri_dead_;
@@ -372,7 +353,7 @@ class Refiner {
   /// Per triangle: the region on the side where a tet lists it in the triangle's own cyclic
   /// order ([0]) and on the other side ([1]).
   std::vector<std::array<std::int32_t, 2>> tri_side_;
-  std::unordered_map<EdgeFacet, std::array<std::uint32_t, 2>, EdgeFacetHash> edge_tris_;
+  EdgeFacetIndex edge_tris_;  ///< (edge, facet) -> the facet's triangles there
   std::vector<int> facet_axis_;  ///< per facet: the coordinate dropped by its projection
   EdgeIndex seg_index_;
   std::vector<std::uint8_t> seg_dead_;
@@ -452,6 +433,35 @@ class Refiner {
   std::vector<std::uint32_t> vstamp_;
   std::uint32_t stamp_ = 0;
   std::vector<EdgeUse> scratch_uses_;
+  /// Scratch table pairing faces by an edge key (dig() and commit()): open addressing,
+  /// cleared for each use; count == 0 marks an empty slot.
+  struct PairSlot {
+    std::uint64_t key;
+    FaceId face;
+    std::uint32_t count;
+  };
+  std::vector<PairSlot> pair_table_;
+  int pair_shift_ = 64;
+  /// Clears the table for up to n distinct keys (load at most 1/2).
+  void pair_reset(std::size_t n) {
+    const std::size_t cap = std::bit_ceil(std::max<std::size_t>(16, 2 * n));
+    pair_table_.assign(cap, PairSlot{0, kNone, 0});
+    pair_shift_ = 64 - std::countr_zero(cap);
+  }
+  /// The slot of key k: the one holding it, or the empty one where it goes.
+  PairSlot& pair_slot(std::uint64_t k) {
+    const std::size_t mask = pair_table_.size() - 1;
+    for (auto i = static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> pair_shift_);;
+         i = (i + 1) & mask) {
+      PairSlot& sl = pair_table_[i];
+      if (sl.count == 0 || sl.key == k) return sl;
+    }
+  }
+  /// The boundary of cav is a closed manifold: every edge of its boundary faces is on exactly
+  /// two of them, or on one when it is in the sorted `fan_edges` (the rim of the open faces).
+  bool star_is_closed_manifold(const Cavity& cav, const std::vector<std::uint64_t>& fan_edges);
+  // Scratch buffers of search() (searches do not nest).
+  mutable std::vector<TetId> search_stack_, search_seen_;
   std::unordered_map<std::array<VertexId, 4>, std::string, TetKeyHash> reasons_;
   std::size_t inserted_ = 0;
   static constexpr std::size_t kNoBudget = ~std::size_t{0};
@@ -650,13 +660,14 @@ void Refiner::build_surface() {
     normal[facet] = geom::add(normal[facet], geom::cross(geom::sub(pt(v[1]), pt(v[0])),
                                                          geom::sub(pt(v[2]), pt(v[0]))));
     for (int k = 0; k < 3; ++k) {
-      auto [it, fresh] = edge_tris_.try_emplace(EdgeFacet{edge_key(v[k], v[(k + 1) % 3]), facet},
-                                                std::array<std::uint32_t, 2>{kNone, kNone});
-      (void)fresh;
-      if (it->second[0] == kNone)
-        it->second[0] = i;
-      else if (it->second[1] == kNone)
-        it->second[1] = i;
+      std::array<std::uint32_t, 2>& at =
+          *edge_tris_.try_emplace(EdgeFacetKey{edge_key(v[k], v[(k + 1) % 3]), facet},
+                                  {kNone, kNone})
+               .first;
+      if (at[0] == kNone)
+        at[0] = i;
+      else if (at[1] == kNone)
+        at[1] = i;
       else
         throw std::logic_error("refine: a facet's triangulation has an edge of three triangles");
     }
@@ -799,13 +810,14 @@ std::uint32_t Refiner::add_triangle(VertexId u, VertexId v, VertexId w, std::uin
   tri_index_.emplace(tri_key(u, v, w), ti);
   const VertexId vs[3] = {u, v, w};
   for (int k = 0; k < 3; ++k) {
-    auto [it, fresh] = edge_tris_.try_emplace(EdgeFacet{edge_key(vs[k], vs[(k + 1) % 3]), facet},
-                                              std::array<std::uint32_t, 2>{kNone, kNone});
-    (void)fresh;
-    if (it->second[0] == kNone)
-      it->second[0] = ti;
-    else if (it->second[1] == kNone)
-      it->second[1] = ti;
+    std::array<std::uint32_t, 2>& at =
+        *edge_tris_.try_emplace(EdgeFacetKey{edge_key(vs[k], vs[(k + 1) % 3]), facet},
+                                {kNone, kNone})
+             .first;
+    if (at[0] == kNone)
+      at[0] = ti;
+    else if (at[1] == kNone)
+      at[1] = ti;
     else
       throw std::logic_error("refine: a facet's triangulation has an edge of three triangles");
   }
@@ -823,19 +835,21 @@ void Refiner::kill_triangle(std::uint32_t ti) {
   tri_index_.erase(tri_key(v[0], v[1], v[2]));
   const std::uint32_t facet = r_.surface_facet[ti];
   for (int k = 0; k < 3; ++k) {
-    const auto it = edge_tris_.find(EdgeFacet{edge_key(v[k], v[(k + 1) % 3]), facet});
-    if (it == edge_tris_.end()) continue;
-    if (it->second[0] == ti) it->second[0] = kNone;
-    if (it->second[1] == ti) it->second[1] = kNone;
-    if (it->second[0] == kNone && it->second[1] == kNone) edge_tris_.erase(it);
+    const EdgeFacetKey key{edge_key(v[k], v[(k + 1) % 3]), facet};
+    std::array<std::uint32_t, 2>* at = edge_tris_.find(key);
+    if (!at) continue;
+    if ((*at)[0] == ti) (*at)[0] = kNone;
+    if ((*at)[1] == ti) (*at)[1] = kNone;
+    if ((*at)[0] == kNone && (*at)[1] == kNone) edge_tris_.erase(key);
   }
 }
 
 std::uint32_t Refiner::tri_neighbor(std::uint32_t ti, VertexId u, VertexId v) const {
-  const auto it = edge_tris_.find(EdgeFacet{edge_key(u, v), r_.surface_facet[ti]});
-  if (it == edge_tris_.end()) return kNone;
-  if (it->second[0] == ti) return it->second[1];
-  if (it->second[1] == ti) return it->second[0];
+  const std::array<std::uint32_t, 2>* at =
+      edge_tris_.find(EdgeFacetKey{edge_key(u, v), r_.surface_facet[ti]});
+  if (!at) return kNone;
+  if ((*at)[0] == ti) return (*at)[1];
+  if ((*at)[1] == ti) return (*at)[0];
   return kNone;
 }
 
@@ -916,8 +930,9 @@ void Refiner::mark_segment_missing(std::uint64_t s) {
 template <class StopAt, class AtFace>
 TetId Refiner::search(TetId start, StopAt stop_at, AtFace at_face,
                       std::vector<TetId>* reached) const {
-  std::vector<TetId> stack{start}, local;
-  std::vector<TetId>& seen = reached ? *reached : local;
+  std::vector<TetId>& stack = search_stack_;
+  stack.assign(1, start);
+  std::vector<TetId>& seen = reached ? *reached : search_seen_;
   seen.assign(1, start);
   m_.tet_flags[start] |= kTetMarked;
   const MarkGuard guard{m_, seen};
@@ -1194,8 +1209,8 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
   {
     std::size_t present = 0;
     for (const Key3& k : removed_keys_) {
-      const auto it = tri_index_.find(k);
-      if (it != tri_index_.end() && !tri_missing_[it->second]) ++present;
+      const std::uint32_t* ti = tri_index_.find(k);
+      if (ti && !tri_missing_[*ti]) ++present;
     }
     if (cav.replaced_faces != present && !may_cross) {
       cav.failure = "a subfacet being replaced is not inside the cavity";
@@ -1299,53 +1314,57 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
       for (int k = 0; k < 3; ++k) fan_edges.push_back(edge_key(w[k], w[(k + 1) % 3]));
     }
     std::sort(fan_edges.begin(), fan_edges.end());
+    // On the full tetrahedralization only the manifold test is made: by hashing, and by the
+    // sorted scan below (which names the failure) only when the count finds something wrong.
     std::vector<EdgeUse>& uses = scratch_uses_;
-    uses.clear();
-    for (FaceId b : cav.boundary) {
-      const TetId t = b >> 2;
-      const auto& fv = kFaceVertex[b & 3];
-      const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
-      for (int k = 0; k < 3; ++k)
-        uses.push_back({edge_key(w[k], w[(k + 1) % 3]), b, w[(k + 2) % 3]});
-    }
-    std::sort(uses.begin(), uses.end());
-    for (std::size_t i = 0; i < uses.size();) {
-      std::size_t j = i;
-      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-      const std::size_t c = j - i;
-      if (c > 2) {
-        cav.failure = "the cavity boundary is not a manifold";
-        return;
-      }
-      if (c == 1 && !std::binary_search(fan_edges.begin(), fan_edges.end(), uses[i].key)) {
-        cav.failure = "the cavity boundary is not closed";
-        return;
-      }
-      if (c == 2 && !full_) {
-        const FaceId b = uses[i].face;
-        const VertexId x = uses[i + 1].apex;
+    if (!(full_ && star_is_closed_manifold(cav, fan_edges))) {
+      uses.clear();
+      for (FaceId b : cav.boundary) {
         const TetId t = b >> 2;
-        const double* q[4];
-        std::uint64_t id[4];
-        for (int k = 0; k < 4; ++k) {
-          const bool is_p = k == int(b & 3);
-          q[k] = is_p ? p : pt(m_.vertex(t, k));
-          id[k] = is_p ? pid : m_.vertex(t, k);
-        }
-        if (geom::insphere_sos(q[0], q[1], q[2], q[3], pt(x), id[0], id[1], id[2], id[3], x) ==
-            Sign::Positive) {
-          const FaceId s0 = uses[i].face, s1 = uses[i + 1].face;
-          const FaceId surf = is_surface(s0) ? s0 : is_surface(s1) ? s1 : kNone;
-          if (surf != kNone) {
-            cav.blocked = surf;
-            cav.failure = "the point encroaches a surface face of its cavity";
-          } else {
-            cav.failure = "the star of the point would not be Delaunay";
-          }
+        const auto& fv = kFaceVertex[b & 3];
+        const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
+        for (int k = 0; k < 3; ++k)
+          uses.push_back({edge_key(w[k], w[(k + 1) % 3]), b, w[(k + 2) % 3]});
+      }
+      std::sort(uses.begin(), uses.end());
+      for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i;
+        while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+        const std::size_t c = j - i;
+        if (c > 2) {
+          cav.failure = "the cavity boundary is not a manifold";
           return;
         }
+        if (c == 1 && !std::binary_search(fan_edges.begin(), fan_edges.end(), uses[i].key)) {
+          cav.failure = "the cavity boundary is not closed";
+          return;
+        }
+        if (c == 2 && !full_) {
+          const FaceId b = uses[i].face;
+          const VertexId x = uses[i + 1].apex;
+          const TetId t = b >> 2;
+          const double* q[4];
+          std::uint64_t id[4];
+          for (int k = 0; k < 4; ++k) {
+            const bool is_p = k == int(b & 3);
+            q[k] = is_p ? p : pt(m_.vertex(t, k));
+            id[k] = is_p ? pid : m_.vertex(t, k);
+          }
+          if (geom::insphere_sos(q[0], q[1], q[2], q[3], pt(x), id[0], id[1], id[2], id[3], x) ==
+              Sign::Positive) {
+            const FaceId s0 = uses[i].face, s1 = uses[i + 1].face;
+            const FaceId surf = is_surface(s0) ? s0 : is_surface(s1) ? s1 : kNone;
+            if (surf != kNone) {
+              cav.blocked = surf;
+              cav.failure = "the point encroaches a surface face of its cavity";
+            } else {
+              cav.failure = "the star of the point would not be Delaunay";
+            }
+            return;
+          }
+        }
+        i = j;
       }
-      i = j;
     }
   }
   // Visibility: every new tet (a boundary face with p) positively oriented.
@@ -1366,6 +1385,28 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
       return;
     }
   }
+}
+
+bool Refiner::star_is_closed_manifold(const Cavity& cav,
+                                      const std::vector<std::uint64_t>& fan_edges) {
+  pair_reset(3 * cav.boundary.size());
+  for (FaceId b : cav.boundary) {
+    const TetId t = b >> 2;
+    const auto& fv = kFaceVertex[b & 3];
+    const VertexId w[3] = {m_.vertex(t, fv[0]), m_.vertex(t, fv[1]), m_.vertex(t, fv[2])};
+    for (int k = 0; k < 3; ++k) {
+      const std::uint64_t key = edge_key(w[k], w[(k + 1) % 3]);
+      PairSlot& sl = pair_slot(key);
+      if (sl.count == 0) sl.key = key;
+      ++sl.count;
+    }
+  }
+  for (const PairSlot& sl : pair_table_) {
+    if (sl.count == 0 || sl.count == 2) continue;
+    if (sl.count > 2 || !std::binary_search(fan_edges.begin(), fan_edges.end(), sl.key))
+      return false;
+  }
+  return true;
 }
 
 VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
@@ -1495,7 +1536,9 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   for (std::uint64_t s : cav.lost_segments) mark_segment_missing(s);
 
   new_tets_.clear();
-  std::vector<std::pair<std::uint64_t, FaceId>> pfaces;
+  // The faces of the new tets through p, paired by their edge off p in a scratch hash table
+  // (each such edge has one or two of them: dig() checked that the boundary is a manifold).
+  pair_reset(3 * saved.size());
   std::vector<std::uint64_t> new_edges;
   for (const Saved& s : saved) {
     const TetId nt = m_.new_tet(s.v[0], s.v[1], s.v[2], s.v[3]);
@@ -1529,7 +1572,14 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       int k = 0;
       for (int j : kFaceVertex[g])
         if (s.v[j] != pid) uv[k++] = s.v[j];
-      pfaces.push_back({edge_key(uv[0], uv[1]), fid});
+      const std::uint64_t uv_key = edge_key(uv[0], uv[1]);
+      PairSlot& sl = pair_slot(uv_key);
+      if (sl.count == 0) {
+        sl = {uv_key, fid, 1};
+      } else if (sl.count == 1) {
+        m_.link(sl.face >> 2, static_cast<int>(sl.face & 3), nt, g);
+        sl.count = 2;
+      }
       if (kind == Kind::Segment) {  // only a new subsegment is looked for among them
         new_edges.push_back(edge_key(uv[0], pid));
         new_edges.push_back(edge_key(uv[1], pid));
@@ -1539,16 +1589,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       for (int i = 0; i < 4; ++i) m_.vertex_tet[s.v[i]] = nt;
     new_tets_.push_back(nt);
   }
-  std::sort(pfaces.begin(), pfaces.end());
-  for (std::size_t i = 0; i < pfaces.size();) {
-    if (i + 1 < pfaces.size() && pfaces[i].first == pfaces[i + 1].first) {
-      const FaceId a = pfaces[i].second, b = pfaces[i + 1].second;
-      m_.link(a >> 2, static_cast<int>(a & 3), b >> 2, static_cast<int>(b & 3));
-      i += 2;
-    } else {
-      ++i;  // a new boundary face (a fan triangle on the outer surface): no neighbour
-    }
-  }
+  // A face through p alone at its edge is a new boundary face (a fan triangle on the outer
+  // surface): it has no neighbour.
   // The new subfacets and subsegments must be faces and edges of the star.
   for (std::size_t i = 0; i < new_keys.size(); ++i)
     if (!new_key_found[i]) mark_missing(new_keys[i].second);
@@ -1701,7 +1743,7 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   }
   TetId start = lost ? kNone : find_edge_tet(a, b);
   std::vector<TetId> forced;  // the tets around the subsegment, then those of its subfacets
-  if (start != kNone) {
+  if (start != kNone && !crossing_) {  // dig() takes no forced tets in the crossing mode
     search(
         start, [](TetId) { return false; },
         [&](TetId t, int f) {
@@ -1710,7 +1752,7 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
           return opp == a || opp == b ? Step::Skip : Step::Cross;
         },
         &forced);
-  } else {
+  } else if (start == kNone) {
     const TetId near = m_.vertex_tet[a];
     FaceId hit = kNone;
     if (near != kNone && !m_.is_deleted(near)) start = walk(near, m.data(), true, &hit);
@@ -1726,9 +1768,9 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
     removed.clear();
     for (std::uint32_t facet : seg_facets_[si]) {
       seeds.clear();
-      const auto it = edge_tris_.find(EdgeFacet{s, facet});
-      if (it == edge_tris_.end()) continue;
-      for (std::uint32_t ti : it->second)
+      const std::array<std::uint32_t, 2>* at = edge_tris_.find(EdgeFacetKey{s, facet});
+      if (!at) continue;
+      for (std::uint32_t ti : *at)
         if (ti != kNone) seeds.push_back(ti);
       facet_cavity(m.data(), seeds, removed);
     }
