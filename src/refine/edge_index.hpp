@@ -17,7 +17,8 @@ namespace delmesh::refine_detail {
 /// Map from Key to Value: open addressing with linear probing in one array (load at most 1/2)
 /// and backward-shift deletion, so a lookup is one probe sequence in one cache line or two,
 /// where a node-based map costs two dependent misses. `Traits` gives `empty()`, a key that is
-/// never stored, and `hash(k)`, a 64-bit mix of the key (its high bits pick the home slot).
+/// never stored, `hash(k)`, a 64-bit mix of the key (its high bits pick the home slot), and
+/// `equal(a, b)`.
 template <class Key, class Value, class Traits>
 class OpenIndex {
  public:
@@ -26,8 +27,8 @@ class OpenIndex {
     if (slots_.empty()) return nullptr;
     for (std::size_t i = home(k);; i = (i + 1) & mask_) {
       const Slot& sl = slots_[i];
-      if (sl.key == k) return &sl.value;
-      if (sl.key == Traits::empty()) return nullptr;
+      if (Traits::equal(sl.key, k)) return &sl.value;
+      if (Traits::equal(sl.key, Traits::empty())) return nullptr;
     }
   }
   Value* find(const Key& k) {
@@ -44,8 +45,8 @@ class OpenIndex {
   std::pair<Value*, bool> try_emplace(const Key& k, const Value& v) {
     if (2 * (size_ + 1) > slots_.size()) grow();
     std::size_t i = home(k);
-    for (; !(slots_[i].key == Traits::empty()); i = (i + 1) & mask_)
-      if (slots_[i].key == k) return {&slots_[i].value, false};
+    for (; !(Traits::equal(slots_[i].key, Traits::empty())); i = (i + 1) & mask_)
+      if (Traits::equal(slots_[i].key, k)) return {&slots_[i].value, false};
     slots_[i].key = k;
     slots_[i].value = v;
     ++size_;
@@ -56,12 +57,12 @@ class OpenIndex {
   void erase(const Key& k) {
     if (slots_.empty()) return;
     std::size_t i = home(k);
-    while (!(slots_[i].key == k)) {
-      if (slots_[i].key == Traits::empty()) return;
+    while (!(Traits::equal(slots_[i].key, k))) {
+      if (Traits::equal(slots_[i].key, Traits::empty())) return;
       i = (i + 1) & mask_;
     }
     // Shift back the entries of the run after i whose home is not between i and them.
-    for (std::size_t j = (i + 1) & mask_; !(slots_[j].key == Traits::empty());
+    for (std::size_t j = (i + 1) & mask_; !(Traits::equal(slots_[j].key, Traits::empty()));
          j = (j + 1) & mask_) {
       const std::size_t h = home(slots_[j].key);
       const bool stays = i <= j ? (i < h && h <= j) : (i < h || h <= j);
@@ -100,9 +101,9 @@ class OpenIndex {
     mask_ = cap - 1;
     shift_ = 64 - std::countr_zero(cap);
     for (const Slot& sl : old)
-      if (!(sl.key == Traits::empty())) {
+      if (!(Traits::equal(sl.key, Traits::empty()))) {
         std::size_t i = home(sl.key);
-        while (!(slots_[i].key == Traits::empty())) i = (i + 1) & mask_;
+        while (!(Traits::equal(slots_[i].key, Traits::empty()))) i = (i + 1) & mask_;
         slots_[i] = sl;
       }
   }
@@ -115,6 +116,7 @@ class OpenIndex {
 struct EdgeKeyTraits {
   static constexpr std::uint64_t empty() { return ~std::uint64_t{0}; }
   static std::uint64_t hash(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ull; }
+  static bool equal(std::uint64_t a, std::uint64_t b) { return a == b; }
 };
 /// Edge key -> subsegment index.
 using EdgeIndex = OpenIndex<std::uint64_t, std::uint32_t, EdgeKeyTraits>;
@@ -128,6 +130,10 @@ struct TriKeyTraits {
     h ^= h >> 29;
     h = (h ^ k[2]) * 0xBF58476D1CE4E5B9ull;
     return h ^ (h >> 31);
+  }
+  /// Word by word (std::array's == compiles to a call of memcmp).
+  static bool equal(const TriKey& a, const TriKey& b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
   }
 };
 /// Sorted vertex triple -> surface triangle index.
@@ -147,6 +153,7 @@ struct EdgeFacetTraits {
     h = (h ^ k.facet) * 0xBF58476D1CE4E5B9ull;
     return h ^ (h >> 31);
   }
+  static bool equal(const EdgeFacetKey& a, const EdgeFacetKey& b) { return a == b; }
 };
 /// (edge, facet) -> the facet's triangles at that edge (at most two).
 using EdgeFacetIndex = OpenIndex<EdgeFacetKey, std::array<std::uint32_t, 2>, EdgeFacetTraits>;

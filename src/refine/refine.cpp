@@ -189,11 +189,15 @@ class Refiner {
       if (m_.vertex(t, i) != item.v[i]) return false;
     return true;
   }
-  /// Edge k is a live subsegment (both ends must be subsegment ends, a cheap test first).
+  /// The bit of vertex v in the subsegment masks (seg_mask_).
+  static std::uint64_t seg_bit(VertexId v) {
+    return std::uint64_t{1} << ((v * 0x9E3779B97F4A7C15ull) >> 58);
+  }
+  /// Edge k is a live subsegment (a cheap test of both ends' masks first).
   bool may_be_segment(std::uint64_t k) const {
     const VertexId a = key_lo(k), b = key_hi(k);
-    return a < seg_vertex_.size() && b < seg_vertex_.size() && seg_vertex_[a] &&
-           seg_vertex_[b] && seg_index_.count(k) != 0;
+    return a < seg_mask_.size() && b < seg_mask_.size() && (seg_mask_[a] & seg_bit(b)) &&
+           (seg_mask_[b] & seg_bit(a)) && seg_index_.count(k) != 0;
   }
   Key3 face_key(FaceId f) const {
     const TetId t = f >> 2;
@@ -347,7 +351,9 @@ class Refiner {
 
   TriangleIndex tri_index_;
   /// Per vertex: 1 when it is or was an end of a subsegment (a filter before seg_index_).
-  std::vector<std::uint8_t> seg_vertex_;
+  /// Per vertex: the bits (seg_bit) of the other ends of every subsegment it is or was an end
+  /// of, a filter before seg_index_ that never misses a subsegment.
+  std::vector<std::uint64_t> seg_mask_;
   std::vector<std::uint8_t> tri_dead_;
   std::vector<std::uint8_t> tri_missing_;  ///< alive but not a face of the tetrahedralization
   /// Per triangle: the region on the side where a tet lists it in the triangle's own cyclic
@@ -428,7 +434,6 @@ class Refiner {
   std::vector<TetId> new_tets_;
   std::vector<Key3> removed_keys_;
   // Scratch buffers of dig(), kept to avoid reallocating per insertion.
-  std::vector<std::uint64_t> scratch_edges_;
   /// Per vertex: the stamp of the last cavity whose boundary holds it (dig()).
   std::vector<std::uint32_t> vstamp_;
   std::uint32_t stamp_ = 0;
@@ -459,7 +464,11 @@ class Refiner {
   }
   /// The boundary of cav is a closed manifold: every edge of its boundary faces is on exactly
   /// two of them, or on one when it is in the sorted `fan_edges` (the rim of the open faces).
-  bool star_is_closed_manifold(const Cavity& cav, const std::vector<std::uint64_t>& fan_edges);
+  /// `counted`: the table holds the edge counts already (count_boundary_edges).
+  bool star_is_closed_manifold(const Cavity& cav, const std::vector<std::uint64_t>& fan_edges,
+                               bool counted);
+  /// The pairing table := the edges of cav's boundary faces with their numbers of faces.
+  void count_boundary_edges(const Cavity& cav);
   // Scratch buffers of search() (searches do not nest).
   mutable std::vector<TetId> search_stack_, search_seen_;
   std::unordered_map<std::array<VertexId, 4>, std::string, TetKeyHash> reasons_;
@@ -518,11 +527,12 @@ void Refiner::build_maps() {
   const std::size_t ns = r_.segments.size() / 2;
   seg_dead_.assign(ns, 0);
   seg_missing_.assign(ns, 0);
-  seg_vertex_.assign(m_.num_vertices(), 0);
+  seg_mask_.assign(m_.num_vertices(), 0);
   seg_index_.reserve(2 * std::size_t(ns));
   for (std::uint32_t i = 0; i < ns; ++i) {
     seg_index_.emplace(edge_key(r_.segments[2 * i], r_.segments[2 * i + 1]), i);
-    seg_vertex_[r_.segments[2 * i]] = seg_vertex_[r_.segments[2 * i + 1]] = 1;
+    seg_mask_[r_.segments[2 * i]] |= seg_bit(r_.segments[2 * i + 1]);
+    seg_mask_[r_.segments[2 * i + 1]] |= seg_bit(r_.segments[2 * i]);
   }
   if (opt_.region_max_volume)
     for (const RegionSummary& g : r_.regions)
@@ -1236,8 +1246,6 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
         vstamp_[v] = stamp_;
     }
   }
-  std::vector<std::uint64_t>& bedges = scratch_edges_;
-  bedges.clear();
   bool have_edges = false;
   double nearest = std::numeric_limits<double>::infinity();
   for (TetId t : cav.tets) {
@@ -1256,17 +1264,10 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
       const std::uint64_t k = edge_key(m_.vertex(t, e[0]), m_.vertex(t, e[1]));
       if (k == split_seg || !may_be_segment(k)) continue;
       if (!have_edges) {
-        for (FaceId b : cav.boundary) {
-          const TetId bt = b >> 2;
-          const auto& fv = kFaceVertex[b & 3];
-          const VertexId u = m_.vertex(bt, fv[0]), v = m_.vertex(bt, fv[1]),
-                         w = m_.vertex(bt, fv[2]);
-          bedges.insert(bedges.end(), {edge_key(u, v), edge_key(v, w), edge_key(w, u)});
-        }
-        std::sort(bedges.begin(), bedges.end());
+        count_boundary_edges(cav);
         have_edges = true;
       }
-      const bool kept = std::binary_search(bedges.begin(), bedges.end(), k);
+      const bool kept = pair_slot(k).count > 0;
       if (kind != Kind::Segment && (!kept || seg_encroached_by(k, p, true))) {
         cav.encroached_segment = k;
         cav.has_encroached_segment = true;
@@ -1317,7 +1318,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
     // On the full tetrahedralization only the manifold test is made: by hashing, and by the
     // sorted scan below (which names the failure) only when the count finds something wrong.
     std::vector<EdgeUse>& uses = scratch_uses_;
-    if (!(full_ && star_is_closed_manifold(cav, fan_edges))) {
+    if (!(full_ && star_is_closed_manifold(cav, fan_edges, have_edges))) {
       uses.clear();
       for (FaceId b : cav.boundary) {
         const TetId t = b >> 2;
@@ -1387,8 +1388,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
   }
 }
 
-bool Refiner::star_is_closed_manifold(const Cavity& cav,
-                                      const std::vector<std::uint64_t>& fan_edges) {
+void Refiner::count_boundary_edges(const Cavity& cav) {
   pair_reset(3 * cav.boundary.size());
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
@@ -1401,6 +1401,11 @@ bool Refiner::star_is_closed_manifold(const Cavity& cav,
       ++sl.count;
     }
   }
+}
+
+bool Refiner::star_is_closed_manifold(const Cavity& cav,
+                                      const std::vector<std::uint64_t>& fan_edges, bool counted) {
+  if (!counted) count_boundary_edges(cav);
   for (const PairSlot& sl : pair_table_) {
     if (sl.count == 0 || sl.count == 2) continue;
     if (sl.count > 2 || !std::binary_search(fan_edges.begin(), fan_edges.end(), sl.key))
@@ -1417,7 +1422,13 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   apex_.push_back(apex);
   size_.push_back(next_size_);
   input_angle_.push_back(180.0);
-  seg_vertex_.push_back(kind == Kind::Segment);
+  seg_mask_.push_back(0);
+  if (kind == Kind::Segment) {
+    for (VertexId end : {key_lo(split_seg), key_hi(split_seg)}) {
+      seg_mask_[pid] |= seg_bit(end);
+      seg_mask_[end] |= seg_bit(pid);
+    }
+  }
 
   // Subfacets lost from the tetrahedralization (faces of other facets inside the cavity).
   std::vector<std::uint32_t> lost;
@@ -1539,7 +1550,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   // The faces of the new tets through p, paired by their edge off p in a scratch hash table
   // (each such edge has one or two of them: dig() checked that the boundary is a manifold).
   pair_reset(3 * saved.size());
-  std::vector<std::uint64_t> new_edges;
+  bool end_in_star[2] = {false, false};  // the split subsegment's ends are star vertices
   for (const Saved& s : saved) {
     const TetId nt = m_.new_tet(s.v[0], s.v[1], s.v[2], s.v[3]);
     if (r_.face_marker.size() < 4 * m_.num_tet_slots())
@@ -1580,10 +1591,10 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
         m_.link(sl.face >> 2, static_cast<int>(sl.face & 3), nt, g);
         sl.count = 2;
       }
-      if (kind == Kind::Segment) {  // only a new subsegment is looked for among them
-        new_edges.push_back(edge_key(uv[0], pid));
-        new_edges.push_back(edge_key(uv[1], pid));
-      }
+      if (kind == Kind::Segment)  // only a new subsegment (end, p) is looked for among them
+        for (int e = 0; e < 2; ++e)
+          end_in_star[e] = end_in_star[e] || uv[0] == (e ? key_hi(split_seg) : key_lo(split_seg)) ||
+                           uv[1] == (e ? key_hi(split_seg) : key_lo(split_seg));
     }
     if (s.v[3] != kGhost)
       for (int i = 0; i < 4; ++i) m_.vertex_tet[s.v[i]] = nt;
@@ -1595,11 +1606,10 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   for (std::size_t i = 0; i < new_keys.size(); ++i)
     if (!new_key_found[i]) mark_missing(new_keys[i].second);
   if (kind == Kind::Segment) {
-    std::sort(new_edges.begin(), new_edges.end());
-    for (std::uint32_t si : new_segs) {
-      if (si == kNone) continue;
-      const std::uint64_t k = edge_key(r_.segments[2 * si], r_.segments[2 * si + 1]);
-      if (!std::binary_search(new_edges.begin(), new_edges.end(), k)) mark_segment_missing(k);
+    for (int e = 0; e < 2; ++e) {
+      const std::uint32_t si = new_segs[e];
+      if (si != kNone && !end_in_star[e])
+        mark_segment_missing(edge_key(r_.segments[2 * si], r_.segments[2 * si + 1]));
     }
   }
   if (pending_missing_ > 0 || inherited_dirty) {
