@@ -28,7 +28,6 @@
 #include <queue>
 #include <stdexcept>
 #include <unordered_map>
-#include <unordered_set>
 #include <utility>
 
 #include "delmesh/delaunay/delaunay.hpp"
@@ -381,6 +380,8 @@ class Refiner {
   /// vertices interpolate it from the element they split (next_size_).
   std::vector<double> size_;
   bool sized_ = false;
+  /// badness() depends on more than the tet's vertices: volume bounds or size targets.
+  bool badness_needs_region_ = true;
   double next_size_ = std::numeric_limits<double>::infinity();
   /// Inverse-distance interpolation of the sizes of `vs` at p (+inf when none has one).
   double size_at(const double* p, std::initializer_list<VertexId> vs) const {
@@ -504,24 +505,29 @@ void Refiner::build_maps() {
   // (MeshResult::segments lists the conforming surface's feature edges; this adds any it does
   // not list, so refinement never flips an input edge away.)
   {
-    std::unordered_map<std::uint64_t, std::pair<std::uint32_t, int>> count;
-    count.reserve(3 * nt);
+    // Every (edge, facet) use by a surface triangle, sorted by edge: a run of other than two
+    // uses, or of two facets, is a feature edge.
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> uses;
+    uses.reserve(3 * nt);
     for (std::uint32_t i = 0; i < nt; ++i) {
       const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
-      for (int k = 0; k < 3; ++k) {
-        auto [it, fresh] = count.try_emplace(edge_key(v[k], v[(k + 1) % 3]),
-                                             std::make_pair(r_.surface_facet[i], 0));
-        ++it->second.second;
-        if (!fresh && it->second.first != r_.surface_facet[i]) it->second.second = 99;
-      }
+      for (int k = 0; k < 3; ++k)
+        uses.push_back({edge_key(v[k], v[(k + 1) % 3]), r_.surface_facet[i]});
     }
-    std::unordered_set<std::uint64_t> listed;
+    std::sort(uses.begin(), uses.end());
+    std::vector<std::uint64_t> listed;
     for (std::size_t i = 0; i + 1 < r_.segments.size(); i += 2)
-      listed.insert(edge_key(r_.segments[i], r_.segments[i + 1]));
-    std::vector<std::uint64_t> extra;
-    for (const auto& [k, c] : count)
-      if (c.second != 2 && !listed.count(k)) extra.push_back(k);
-    std::sort(extra.begin(), extra.end());
+      listed.push_back(edge_key(r_.segments[i], r_.segments[i + 1]));
+    std::sort(listed.begin(), listed.end());
+    std::vector<std::uint64_t> extra;  // increasing, as the runs are
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i + 1;
+      while (j < uses.size() && uses[j].first == uses[i].first) ++j;
+      const bool two_of_one_facet = j - i == 2 && uses[i].second == uses[i + 1].second;
+      if (!two_of_one_facet && !std::binary_search(listed.begin(), listed.end(), uses[i].first))
+        extra.push_back(uses[i].first);
+      i = j;
+    }
     for (std::uint64_t k : extra) r_.segments.insert(r_.segments.end(), {key_lo(k), key_hi(k)});
   }
   const std::size_t ns = r_.segments.size() / 2;
@@ -690,18 +696,21 @@ void Refiner::build_surface() {
     facet_axis_[f] = k;
   }
   // Face markers of every tet face, and the regions on the sides of every surface triangle.
+  // A face between two tets is looked up once, from the tet of the smaller slot.
   std::vector<std::uint8_t> found(nt, 0);
   for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
     if (m_.is_deleted(t)) continue;
     for (int f = 0; f < 4; ++f) {
       const FaceId fid = 4 * t + static_cast<FaceId>(f);
+      const FaceId adj = m_.adjacent(t, f);
+      if (adj != kNone && (adj >> 2) < t) continue;
       const std::uint32_t ti = face_triangle(fid);
-      if (ti == kNone) {
-        r_.face_marker[fid] = kNoFaceMarker;
-        continue;
-      }
-      r_.face_marker[fid] = facet_marker_[r_.surface_facet[ti]];
+      const int marker = ti == kNone ? kNoFaceMarker : facet_marker_[r_.surface_facet[ti]];
+      r_.face_marker[fid] = marker;
+      if (adj != kNone) r_.face_marker[adj] = marker;
+      if (ti == kNone) continue;
       tri_side_[ti][face_side(fid, ti)] = m_.tet_region[t];
+      if (adj != kNone) tri_side_[ti][face_side(adj, ti)] = m_.tet_region[adj >> 2];
       found[ti] = 1;
     }
   }
@@ -1153,7 +1162,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
       const TetId n = adj >> 2;
       if (m_.tet_flags[n] & kTetMarked) continue;
       if (!conflict(n, p, pid)) continue;
-      if (is_surface(fid) && !may_cross && !in_removed(fid)) {
+      if (!may_cross && is_surface(fid) && !in_removed(fid)) {
         cav.blocked = fid;  // no need to dig further: the point is not inserted
         break;
       }
@@ -2046,6 +2055,7 @@ bool Refiner::run() {
     }
   }
   build_maps();
+  badness_needs_region_ = opt_.max_volume > 0 || !region_max_volume_.empty() || sized_;
   compute_floors();
   compute_input_angles();
   full_ = crossing_ && build_full_triangulation();
@@ -2141,7 +2151,9 @@ bool Refiner::run() {
     const QueueItem item = tets_.top();
     tets_.pop();
     const TetId t = item.tet;
-    if (!still_queued_tet(item) || badness(t) <= 1) continue;
+    // The badness of an unchanged tet changes only with its region's volume bound (relabel()
+    // may move it); without volume bounds or sizes it is the priority it was queued with.
+    if (!still_queued_tet(item) || (badness_needs_region_ && badness(t) <= 1)) continue;
     std::string why;
     const std::size_t queued = seg_queue_.size() + tri_queue_.size() + miss_queue_.size();
     if (split_tet(t, &why)) {
