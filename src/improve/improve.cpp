@@ -16,8 +16,9 @@
 /// target, a pass gains nothing (no fewer bad tets and no better worst angle), the time budget
 /// is spent or max_passes is reached. The schedule is one function, run_pass. After the
 /// passes, run_compound tries compound operations on the tets still below the target
-/// (Klingner & Shewchuk 2007): a new vertex inserted without the gain test, local passes,
-/// and the whole undone from a snapshot unless the mesh gains. Failed insertions and
+/// (Klingner & Shewchuk 2007): a new vertex inserted (or, for the last few, an interior
+/// vertex relocated or a subsegment vertex slid) without the gain test, local passes, and
+/// the whole undone from a snapshot unless the mesh gains. Failed insertions and
 /// smoothings are remembered with the vertices they looked at and not repeated while those
 /// are unchanged (a clock of accepted operations stamps the vertices they touch).
 #include "delmesh/improve/improve.hpp"
@@ -258,7 +259,10 @@ class Driver {
   /// more tets below 5 and 10 degrees; otherwise the mesh is restored from a snapshot. Each
   /// tet (by its vertices) is tried once, at most kMaxCompound in all. Where no new vertex
   /// helps, e.g. where the input itself bounds the angle, an attempt costs one snapshot and
-  /// one search.
+  /// one search. When the insertion is undone and few bad tets are left to try
+  /// (kRelocationTets), the same passes and the same rule follow other first steps: the
+  /// relocation of a nearby interior vertex (relocate_vertex) and slides of the tet's
+  /// subsegment vertices (slide_vertex), a bounded number of them a run.
   Summary run_compound(Summary s) {
     const double target = options_.min_dihedral_degrees;
     TetMesh& m = ctx_.mesh();
