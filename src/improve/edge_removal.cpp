@@ -96,7 +96,7 @@ bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, st
   if (n < min_n) return false;
   const VertexId a = m.vertex(t, ia), b = m.vertex(t, ib);
   double old_min = 180;
-  for (const TetId x : tets) old_min = std::min(old_min, min_dihedral(m, x));
+  for (const TetId x : tets) old_min = std::min(old_min, ctx.tet_angle(x));
 
   // q(i, j, k) of every triangle; a triangle no better than the old worst is unusable.
   constexpr double kUnusable = -1;

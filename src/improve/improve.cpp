@@ -18,9 +18,12 @@
 /// passes, run_compound tries compound operations on the tets still below the target
 /// (Klingner & Shewchuk 2007): a new vertex inserted (or, for the last few, an interior
 /// vertex relocated or a subsegment vertex slid) without the gain test, local passes, and
-/// the whole undone from a snapshot unless the mesh gains. Failed insertions and
-/// smoothings are remembered with the vertices they looked at and not repeated while those
-/// are unchanged (a clock of accepted operations stamps the vertices they touch).
+/// the whole undone from a snapshot unless the mesh gains. Failed insertions, smoothings
+/// and edge removals are remembered with the vertices they looked at and not repeated while
+/// those are unchanged (a clock of accepted operations stamps the vertices they touch). The
+/// smallest dihedral angle of each tet slot is computed once and kept while the tet is
+/// unchanged (Context::tet_angle), so the summaries of the mesh after each pass and the
+/// queue are a scan of stored values.
 #include "delmesh/improve/improve.hpp"
 
 #include <algorithm>
@@ -32,6 +35,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -86,22 +90,6 @@ struct Summary {
   std::size_t bad = 0;
 };
 
-Summary summarize(const TetMesh& m, double target) {
-  Summary s;
-  bool any = false;
-  for (TetId t = 0; t < m.num_tet_slots(); ++t) {
-    if (m.is_deleted(t) || m.is_ghost(t)) continue;
-    const double a = min_dihedral(m, t);
-    any = true;
-    s.worst = std::min(s.worst, a);
-    for (std::size_t i = 0; i < s.below.size(); ++i)
-      s.below[i] += a < std::array<double, 3>{5, 10, 15}[i];
-    s.bad += a < target;
-  }
-  if (!any) s.worst = 0;
-  return s;
-}
-
 /// An insertion that failed: the clock then, its budget then, and the vertices of the
 /// cavities it searched (sorted).
 struct Failure {
@@ -118,11 +106,13 @@ class Driver {
         ctx_(make_context(result, options.seed)),
         start_(Clock::now()) {
     grow_face_marker(ctx_);
+    ctx_.cache_angles = true;
+    ctx_.angle.assign(ctx_.mesh().num_tet_slots(), -1);
   }
 
   void run() {
     const double target = options_.min_dihedral_degrees;
-    Summary s = summarize(ctx_.mesh(), target);
+    Summary s = summarize(target);
     stats_.min_dihedral_before = s.worst;
     stats_.below_before = s.below;
     stats_.bad_before = s.bad;
@@ -132,7 +122,7 @@ class Driver {
       bad_bound_ = s.bad;
       const std::size_t accepted = run_pass();
       ++stats_.passes;
-      const Summary after = summarize(ctx_.mesh(), target);
+      const Summary after = summarize(target);
       if (options_.progress) options_.progress(stats_.passes, after.bad, after.worst);
       // A gain: fewer bad tets, or a worst angle up by more than a rounding-level wiggle.
       const bool gained = after.bad < s.bad || after.worst > s.worst + kMinAngleGain;
@@ -148,6 +138,25 @@ class Driver {
   }
 
  private:
+  /// The smallest dihedral angle and the counts below 5, 10, 15 degrees and the target over
+  /// the live tets (the angles kept per slot, Context::tet_angle).
+  Summary summarize(double target) {
+    const TetMesh& m = ctx_.mesh();
+    Summary s;
+    bool any = false;
+    for (TetId t = 0; t < m.num_tet_slots(); ++t) {
+      if (m.is_deleted(t) || m.is_ghost(t)) continue;
+      const double a = ctx_.tet_angle(t);
+      any = true;
+      s.worst = std::min(s.worst, a);
+      for (std::size_t i = 0; i < s.below.size(); ++i)
+        s.below[i] += a < std::array<double, 3>{5, 10, 15}[i];
+      s.bad += a < target;
+    }
+    if (!any) s.worst = 0;
+    return s;
+  }
+
   bool out_of_time() const {
     return options_.time_budget_seconds >= 0 &&
            std::chrono::duration<double>(Clock::now() - start_).count() >=
@@ -157,7 +166,7 @@ class Driver {
   void push_bad(TetId t) {
     const TetMesh& m = ctx_.mesh();
     if (m.is_deleted(t) || m.is_ghost(t)) return;
-    const double a = min_dihedral(m, t);
+    const double a = ctx_.tet_angle(t);
     if (a < options_.min_dihedral_degrees) queue_.push({a, t});
   }
 
@@ -180,7 +189,7 @@ class Driver {
       const auto [a, t] = queue_.top();
       queue_.pop();
       if (m.is_deleted(t)) continue;
-      const double now = min_dihedral(m, t);
+      const double now = ctx_.tet_angle(t);
       if (now >= options_.min_dihedral_degrees) continue;
       if (now != a) {  // the slot was reused or its tet changed: queue it at its angle
         queue_.push({now, t});
@@ -224,12 +233,13 @@ class Driver {
     std::vector<Freedom> freedom;
     std::vector<std::array<double, 3>> axis;
     std::vector<std::array<VertexId, 2>> segment_neighbors;
+    std::vector<double> angle;
     ImproveStats stats;
   };
 
   Snapshot save() const {
-    return {ctx_.mesh(), ctx_.face_marker(),     ctx_.freedom,
-            ctx_.axis,   ctx_.segment_neighbors, stats_};
+    return {ctx_.mesh(),   ctx_.face_marker(),     ctx_.freedom, ctx_.axis,
+            ctx_.segment_neighbors, ctx_.angle, stats_};
   }
 
   /// Put the mesh back as it was at `snap`. The vertices changed since `clock` get a new
@@ -240,6 +250,7 @@ class Driver {
     ctx_.freedom = std::move(snap.freedom);
     ctx_.axis = std::move(snap.axis);
     ctx_.segment_neighbors = std::move(snap.segment_neighbors);
+    ctx_.angle = std::move(snap.angle);
     stats_ = snap.stats;
     ++clock_;
     for (std::uint32_t& st : stamp_)
@@ -281,7 +292,7 @@ class Driver {
       next = 0;
       for (TetId t = 0; t < m.num_tet_slots(); ++t) {
         if (m.is_deleted(t) || m.is_ghost(t)) continue;
-        const double a = min_dihedral(m, t);
+        const double a = ctx_.tet_angle(t);
         if (!(a < target)) continue;
         std::array<VertexId, 4> key;
         for (int i = 0; i < 4; ++i) key[i] = m.vertex(t, i);
@@ -302,7 +313,7 @@ class Driver {
       const std::vector<TetId> seeds = changed_;
       bad_ceiling_ = s.bad;  // the passes may not end above the count the whole must beat
       for (int k = 0; k < kCompoundPasses && !out_of_time(); ++k) run_pass(&seeds);
-      const Summary after = summarize(m, target);
+      const Summary after = summarize(target);
       const bool kept = after.below[0] <= s.below[0] && after.below[1] <= s.below[1] &&
                         ((after.bad < s.bad && after.worst >= s.worst) ||
                          (after.bad <= s.bad && after.worst > s.worst + kMinAngleGain));
@@ -318,7 +329,7 @@ class Driver {
       star_bad = 0;
       star_worst = 180;
       for (const TetId c : changed_) {
-        const double a = min_dihedral(m, c);
+        const double a = ctx_.tet_angle(c);
         star_bad += a < target;
         star_worst = std::min(star_worst, a);
       }
@@ -417,7 +428,7 @@ class Driver {
           changed_.clear();
           vertex_star(m, v, star_);
           std::size_t before_bad = 0;
-          for (const TetId u : star_) before_bad += min_dihedral(m, u) < target;
+          for (const TetId u : star_) before_bad += ctx_.tet_angle(u) < target;
           if (!slide_vertex(ctx_, v, frac, changed_)) continue;
           star_summary(star_bad, star_worst);
           stamp_changed();
@@ -457,13 +468,22 @@ class Driver {
       const std::size_t min_n = flips ? 3 : 5;
       const std::size_t max_n = options_.edge_removal ? kMaxEdgeRing : 4;
       for (const int e : order) {
+        const int ia = geom::kTetEdges[e][0], ib = geom::kTetEdges[e][1];
+        // Skipped while it is known to fail: the tet and both ends of the edge as they were.
+        const EdgeKey key = {m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2), m.vertex(t, 3),
+                             static_cast<VertexId>(e)};
+        const auto it = failed_edge_.find(key);
+        if (it != failed_edge_.end() && stamp_of(m.vertex(t, ia)) <= it->second &&
+            stamp_of(m.vertex(t, ib)) <= it->second)
+          continue;
         const std::size_t before = changed_.size();
-        if (remove_edge_of(ctx_, t, geom::kTetEdges[e][0], geom::kTetEdges[e][1], min_n, max_n,
-                           changed_, options_.min_dihedral_degrees)) {
+        if (remove_edge_of(ctx_, t, ia, ib, min_n, max_n, changed_,
+                           options_.min_dihedral_degrees)) {
           const std::size_t made = changed_.size() - before;  // 2(n-2) tets for a ring of n
           (made == 2 ? stats_.flips32 : made == 4 ? stats_.flips44 : stats_.edge_removals)++;
           return true;
         }
+        failed_edge_[key] = clock_;
       }
     }
     if (flips || options_.multi_face_removal) {
@@ -527,7 +547,7 @@ class Driver {
       moves_.resize(m.num_vertices(), 0);
       std::size_t star_bad = 0;
       for (std::size_t i = first; i < changed_.size(); ++i)
-        star_bad += min_dihedral(m, changed_[i]) < options_.min_dihedral_degrees;
+        star_bad += ctx_.tet_angle(changed_[i]) < options_.min_dihedral_degrees;
       bad_bound_ = bad_bound_ + star_bad - std::min(cavity_bad, bad_bound_ + star_bad);
       ++stats_.inserted;
       return true;
@@ -567,7 +587,7 @@ class Driver {
     const double target = options_.min_dihedral_degrees;
     vertex_star(m, v, star_);
     std::ptrdiff_t delta = 0;
-    for (const TetId t : star_) delta -= min_dihedral(m, t) < target;
+    for (const TetId t : star_) delta -= ctx_.tet_angle(t) < target;
     const std::array<double, 3> where = {m.coords[3 * std::size_t(v)],
                                          m.coords[3 * std::size_t(v) + 1],
                                          m.coords[3 * std::size_t(v) + 2]};
@@ -576,13 +596,14 @@ class Driver {
     if (!move(ctx_, v, changed_)) return false;
     ++moves_[v];
     for (std::size_t i = first; i < changed_.size(); ++i)
-      delta += min_dihedral(m, changed_[i]) < target;
+      delta += ctx_.tet_angle(changed_[i]) < target;
     const auto bound = static_cast<std::ptrdiff_t>(bad_bound_) + delta;
     if (bound <= static_cast<std::ptrdiff_t>(bad_ceiling_)) {
       bad_bound_ = static_cast<std::size_t>(std::max<std::ptrdiff_t>(bound, 0));
       return true;
     }
     for (int k = 0; k < 3; ++k) m.coords[3 * std::size_t(v) + k] = where[k];
+    for (std::size_t i = first; i < changed_.size(); ++i) ctx_.forget_angle(changed_[i]);
     changed_.resize(first);
     last_move_refused_ = true;
     return false;
@@ -602,6 +623,19 @@ class Driver {
   std::set<std::array<VertexId, 4>> no_insertion_;
   /// Failed insertions by the bad tet's sorted vertices, across passes.
   std::map<std::array<VertexId, 4>, Failure> failed_insertion_;
+  /// Failed edge removals, by the tet's vertices (in its order) and the edge's index: the
+  /// clock then. Edge removal looks only at the tets around the edge and their faces; every
+  /// accepted change of one of them (a new tet there, a vertex of one moved) stamps both
+  /// ends of the edge, so while neither end has a newer stamp the removal fails again.
+  using EdgeKey = std::array<VertexId, 5>;
+  struct EdgeKeyHash {
+    std::size_t operator()(const EdgeKey& k) const {
+      std::uint64_t h = 0x9e3779b97f4a7c15ull;
+      for (const VertexId v : k) h = (h ^ v) * 0x100000001b3ull;
+      return static_cast<std::size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<EdgeKey, std::uint32_t, EdgeKeyHash> failed_edge_;
   std::vector<std::uint32_t> stamp_;  ///< per vertex: clock_ when its tets last changed
   std::uint32_t clock_ = 0;           ///< accepted operations so far
   /// Per vertex: 1 + clock_ when smoothing last failed on it, 0 when it did not.

@@ -179,6 +179,7 @@ void grow_face_marker(Context& ctx) {
 
 void kill_tet(Context& ctx, TetId t) {
   ctx.mesh().delete_tet(t);
+  ctx.forget_angle(t);
   grow_face_marker(ctx);
   for (int f = 0; f < 4; ++f) ctx.face_marker()[4 * std::size_t(t) + f] = kNoFaceMarker;
 }

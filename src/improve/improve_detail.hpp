@@ -60,6 +60,25 @@ struct Context {
   Freedom freedom_of(VertexId v) const {
     return v < freedom.size() ? freedom[v] : Freedom::Fixed;
   }
+
+  /// The smallest dihedral angle of tet slot t (min_dihedral(mesh(), t)), from `angle` when
+  /// it is known there. With `cache_angles` (set by the pass driver) each value computed is
+  /// kept. A kept value stays the current one because the mesh changes only through
+  /// replace_tets (which keeps the new tets' angles), kill_tet and apply_move (which forget
+  /// theirs); whatever else moves a vertex or rewrites a tet calls forget_angle for every tet
+  /// it changes.
+  double tet_angle(TetId t);
+  void forget_angle(TetId t) {
+    if (t < angle.size()) angle[t] = -1;
+  }
+  void keep_angle(TetId t, double a) {
+    if (!cache_angles) return;
+    if (t >= angle.size()) angle.resize(std::size_t(t) + 1, -1);
+    angle[t] = a;
+  }
+  bool cache_angles = false;
+  /// Per tet slot: its smallest dihedral angle, or -1 when not known.
+  std::vector<double> angle;
 };
 
 /// The context of a mesh from mesh()/refine(): vertex freedoms from result.input_vertex /
@@ -76,6 +95,13 @@ double min_dihedral(const TetMesh& mesh, TetId t);
 /// The same for a tet given by its four points (used to evaluate candidates before creating
 /// them); 0 when orient3d(a,b,c,d) <= 0 (exact).
 double min_dihedral(const double* a, const double* b, const double* c, const double* d);
+
+inline double Context::tet_angle(TetId t) {
+  if (t < angle.size() && angle[t] >= 0) return angle[t];
+  const double a = min_dihedral(mesh(), t);
+  keep_angle(t, a);
+  return a;
+}
 
 /// face_marker sized to 4 x mesh slots (new entries kNoFaceMarker).
 void grow_face_marker(Context& ctx);

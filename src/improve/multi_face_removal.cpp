@@ -88,7 +88,7 @@ bool multi_face_of(Context& ctx, TetId t, int f, std::size_t min_ring, std::size
   ring.push_back({y, x, t, t2, new_q(y, z)});
   ring.push_back({z, y, t, t2, new_q(z, x)});
   olds = {t, t2};
-  double old_min = std::min(min_dihedral(m, t), min_dihedral(m, t2));
+  double old_min = std::min(ctx.tet_angle(t), ctx.tet_angle(t2));
   double best_score = old_min;
   std::size_t best_olds = 0;
 
@@ -116,7 +116,7 @@ bool multi_face_of(Context& ctx, TetId t, int f, std::size_t min_ring, std::size
     e.w2 = w2;
     e.qa = new_q(p, s);
     e.qb = new_q(s, q);
-    e.old2 = std::min(min_dihedral(m, u2), min_dihedral(m, w2));
+    e.old2 = std::min(ctx.tet_angle(u2), ctx.tet_angle(w2));
   };
 
   for (std::size_t faces = 1;; ++faces) {

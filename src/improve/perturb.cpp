@@ -50,7 +50,7 @@ bool perturb_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
       for (int k = 0; k < move.dim; ++k) y[k] *= r;
       if (!move.admissible(y)) continue;
       const geom::Vec3 x = move.position(y);
-      const double value = move.worst_at(x);
+      const double value = move.worst_at(x, best);
       if (value > best) {
         best = value;
         best_x = x;

@@ -46,10 +46,12 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
   std::size_t old_bad = 0, new_bad = 0;
   for (const TetId t : old_tets) {
     if (!m.tet_region.empty() && m.tet_region[t] != region) return false;
-    const double a = min_dihedral(m, t);
+    const double a = ctx.tet_angle(t);
     old_min = std::min(old_min, a);
     old_bad += a < target;
   }
+  static thread_local std::vector<double> fresh_angle;
+  fresh_angle.clear();
   for (const auto& q : fresh) {
     if (geom::orient3d(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3])) !=
         Sign::Positive)
@@ -57,6 +59,7 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
     const double a = min_dihedral(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3]));
     if (require_gain && !(a > old_min)) return false;
     new_bad += a < target;
+    fresh_angle.push_back(a);
   }
   if (require_gain && new_bad > old_bad) return false;
 
@@ -109,6 +112,7 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
   for (std::size_t i = 0; i < fresh.size(); ++i) {
     const TetId t = ids[i];
     if (!m.tet_region.empty()) m.tet_region[t] = region;
+    ctx.keep_angle(t, fresh_angle[i]);
     for (int f = 0; f < 4; ++f) fm[4 * std::size_t(t) + f] = kNoFaceMarker;
     for (int k = 0; k < 4; ++k) m.vertex_tet[fresh[i][k]] = t;
   }

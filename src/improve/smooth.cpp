@@ -191,7 +191,7 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
       for (int k = 0; k < dim; ++k) yt[k] += alpha * d[k];
       if (!move.admissible(yt)) continue;
       const Vec3 xt = move.position(yt);
-      const double value = move.worst_at(xt);
+      const double value = move.worst_at(xt, current);
       if (value > current) {
         std::copy(yt, yt + 3, y);
         x = xt;

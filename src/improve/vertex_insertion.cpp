@@ -54,6 +54,17 @@ struct Cavity {
   std::vector<TetId> owner;  ///< the cavity tet whose face star tet i stands on
   /// The star tet that decided the last evaluation (tried first by the next one).
   mutable std::size_t hot = 0;
+  /// The star tets by their value at the last fully evaluated point, worst first, and those
+  /// values (scratch of star_worst_cos2; the order only speeds up the refusal of points).
+  mutable std::vector<std::uint32_t> order;
+  mutable std::vector<double> values;
+  void sort_order() const {
+    order.resize(values.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return values[a] != values[b] ? values[a] > values[b] : a < b;
+    });
+  }
 };
 
 /// Grow `c` by the neighbours of its tets across faces inside the region (not surface faces,
@@ -125,6 +136,7 @@ bool boundary(const Context& ctx, Cavity& c) {
   c.apex.clear();
   c.owner.clear();
   c.hot = 0;
+  c.order.clear();
   std::vector<VertexId> on_boundary, all;
   for (const TetId t : c.tets) {
     for (int f = 0; f < 4; ++f) {
@@ -185,9 +197,9 @@ double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double
 /// as c |c| (monotone in c, so it ranks the same), from the outward face area vectors: the
 /// angle at the edge shared by the faces opposite k and l has cos = -n_k . n_l / (|n_k| |n_l|).
 /// No trigonometry and no square root, so the search below can rank many trial points
-/// cheaply. 2 when the tet is not positively oriented (exact orient3d) or a face has no area.
-double worst_signed_cos2(const std::array<const double*, 4>& p) {
-  if (geom::orient3d(p[0], p[1], p[2], p[3]) != Sign::Positive) return 2;
+/// cheaply. The orientation is not looked at (signed_cos2 below does that); 2 when a face has
+/// no area.
+double unoriented_signed_cos2(const std::array<const double*, 4>& p) {
   const geom::Vec3 ab = geom::sub(p[1], p[0]), ac = geom::sub(p[2], p[0]),
                    ad = geom::sub(p[3], p[0]), bc = geom::sub(p[2], p[1]),
                    bd = geom::sub(p[3], p[1]);
@@ -211,31 +223,71 @@ double worst_signed_cos2(const std::array<const double*, 4>& p) {
   return worst;
 }
 
-/// The worst (largest) worst_signed_cos2 over the star of x: the search's measure of a point,
-/// lower is better (above 1: a star tet is not positively oriented). The scan stops at the
-/// first tet at or above `cut` (enough to tell that x is no better than a point of that
-/// value); the tet that stopped the last scan is tried first.
+/// unoriented_signed_cos2, or 2 when the tet is not positively oriented (exact orient3d).
+/// With `cut` < 2 the orientation is tested only when the value is below `cut`: a value at or
+/// above it is returned as it is (the caller refuses the point either way).
+double signed_cos2(const std::array<const double*, 4>& p, double cut = 2) {
+  const double q = unoriented_signed_cos2(p);
+  if (q >= cut) return q;
+  return geom::orient3d(p[0], p[1], p[2], p[3]) == Sign::Positive ? q : 2;
+}
+
+/// The worst (largest) signed_cos2 over the star of x: the search's measure of a point, lower
+/// is better (above 1: a star tet is not positively oriented). The scan stops at the first
+/// tet at or above `cut` (enough to tell that x is no better than a point of that value), so
+/// any value at or above `cut` means only that; a value below it is the exact worst over the
+/// star. The tet that stopped the last scan is tried first, then the tets from the worst at
+/// the last fully evaluated point down (the likeliest to stop a trial point near it).
 double star_worst_cos2(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double cut = 2) {
-  auto cosine = [&](std::size_t i) {
+  auto cosine = [&](std::size_t i, double limit) {
     std::array<const double*, 4> p;
     for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
-    return worst_signed_cos2(p);
+    return signed_cos2(p, limit);
   };
-  if (cut < 2 && c.hot < c.star.size()) {
-    const double q = cosine(c.hot);
-    if (q >= cut) return q;
+  const std::size_t n = c.star.size();
+  if (cut < 2) {
+    double hot_q = -2;
+    if (c.hot < n) {
+      hot_q = cosine(c.hot, cut);
+      if (hot_q >= cut) return hot_q;
+    }
+    if (c.order.size() == n) {
+      // Every tet is looked at (in the order of the last full scan) until one reaches the cut.
+      c.values.resize(n);
+      double worst = -1;
+      for (const std::uint32_t i : c.order) {
+        const double q = i == c.hot ? -2 : cosine(i, cut);
+        if (q >= cut) {
+          c.hot = i;
+          return q;
+        }
+        c.values[i] = q;
+        if (q > worst) worst = q;
+      }
+      // Below the cut: the exact worst, the hot tet's value included.
+      if (c.hot < n) {
+        c.values[c.hot] = hot_q;
+        if (hot_q > worst) worst = hot_q;
+      }
+      c.sort_order();
+      return worst;
+    }
   }
   double worst = -1;
-  for (std::size_t i = 0; i < c.star.size(); ++i) {
-    const double q = cosine(i);
+  c.values.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q = cosine(i, cut);
+    c.values[i] = q;
     if (q > worst) {
       worst = q;
       if (q > 1 || q >= cut) {
         c.hot = i;
+        c.order.clear();
         return q;
       }
     }
   }
+  c.sort_order();
   return worst;
 }
 
@@ -285,7 +337,7 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
     double old_min = 180;
     std::size_t old_bad = 0;
     for (const TetId u : c.tets) {
-      const double a = min_dihedral(m, u);
+      const double a = ctx.tet_angle(u);
       old_min = std::min(old_min, a);
       old_bad += a < target;
     }

@@ -52,13 +52,19 @@ bool VertexMove::admissible(const double* y) const {
   return dim != 1 || (y[0] > lo && y[0] < hi);
 }
 
-double VertexMove::worst_at(const Vec3& x) const {
+double VertexMove::worst_at(const Vec3& x, double cut) const {
   double worst = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < tets.size(); ++i) {
+  const std::size_t n = tets.size();
+  const std::size_t first = hot < n ? hot : 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = first + k < n ? first + k : first + k - n;
     std::array<const double*, 4> p = tets[i];
     p[slot[i]] = x.data();
     worst = std::min(worst, min_dihedral(p[0], p[1], p[2], p[3]));
-    if (worst == 0) break;
+    if (worst <= cut) {
+      hot = i;
+      break;
+    }
   }
   return worst;
 }
@@ -182,6 +188,7 @@ void apply_move(Context& ctx, const VertexMove& move, const Vec3& x, const std::
                 std::vector<TetId>& changed) {
   double* p = ctx.mesh().coords.data() + 3 * std::size_t(move.v);
   p[0] = x[0], p[1] = x[1], p[2] = x[2];
+  for (const TetId t : star) ctx.forget_angle(t);
   changed.insert(changed.end(), star.begin(), star.end());
 }
 

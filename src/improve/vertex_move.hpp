@@ -39,8 +39,11 @@ struct VertexMove {
   geom::Vec3 position(const double* y) const;
   bool admissible(const double* y) const;
   /// Smallest dihedral angle (degrees) of the star with v at x; 0 if any tet is not positively
-  /// oriented (exact orient3d).
-  double worst_at(const geom::Vec3& x) const;
+  /// oriented (exact orient3d). The scan stops at the first tet at or below `cut`: a value at or
+  /// below `cut` says only that x is no better than that; a value above it is exact. The tet
+  /// that stopped the last scan is looked at first.
+  double worst_at(const geom::Vec3& x, double cut = 0) const;
+  mutable std::size_t hot = 0;
   /// The smallest dihedral angle of star tet i with v at x (geom::tet_min_dihedral; no
   /// orientation test).
   double min_angle_at(std::size_t i, const geom::Vec3& x) const;

@@ -220,10 +220,13 @@ bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& chan
 
   std::size_t old_bad = 0;
   for (const TetId u : best_h.tets) old_bad += min_dihedral(m, u) < target;
+  // v's star (all of it is in the hole) moves with v: its kept angles are forgotten.
   for (int k = 0; k < 3; ++k) m.coords[3 * std::size_t(v) + k] = best_x[k];
+  for (const TetId u : star) ctx.forget_angle(u);
   for (std::size_t i = 0; i < best_h.star.size(); ++i) best_h.star[i][best_h.apex[i]] = v;
   if (!replace_tets(ctx, best_h.tets, best_h.star, changed, 0, false)) {
     for (int k = 0; k < 3; ++k) m.coords[3 * std::size_t(v) + k] = old_x[k];
+    for (const TetId u : star) ctx.forget_angle(u);
     return false;
   }
   if (cavity_bad) *cavity_bad = old_bad;
