@@ -14,7 +14,8 @@
 /// best(i, k), the best worst-angle of a triangulation of the sub-polygon p_i .. p_k, is
 /// max over i < j < k of min(best(i, j), best(j, k), q(i, j, k)), with best(i, i+1) = +inf
 /// and q(i, j, k) the worser of the two tets of triangle ijk; the answer is best(0, n-1).
-/// O(n^3) for n <= kMaxEdgeRing. The 3-2 flip (n = 3) and the 4-4 flip (n = 4) are its
+/// O(n^3) for n <= kMaxEdgeRing; q(i, j, k) is computed only when min(best(i, j), best(j, k))
+/// beats the best split of (i, k) found so far (otherwise it cannot change the choice). The 3-2 flip (n = 3) and the 4-4 flip (n = 4) are its
 /// smallest cases.
 #include <algorithm>
 #include <array>
@@ -107,16 +108,24 @@ bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, st
   static thread_local std::array<std::uint8_t, N * N> split;
   const double* pa = m.point(a);
   const double* pb = m.point(b);
+  // q of a triangle is computed when first needed: only where the sub-polygons beside it
+  // could still beat the best split found so far.
+  constexpr double kUnknown = -2;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j)
-      for (std::size_t k = j + 1; k < n; ++k) {
-        const double* pi = m.point(ring[i]);
-        const double* pj = m.point(ring[j]);
-        const double* pk = m.point(ring[k]);
-        double v = min_dihedral(pj, pi, pk, pa);
-        if (v > old_min) v = std::min(v, min_dihedral(pi, pj, pk, pb));
-        q[(i * N + j) * N + k] = v > old_min ? v : kUnusable;
-      }
+      for (std::size_t k = j + 1; k < n; ++k) q[(i * N + j) * N + k] = kUnknown;
+  auto triangle = [&](std::size_t i, std::size_t j, std::size_t k) {
+    double& slot = q[(i * N + j) * N + k];
+    if (slot == kUnknown) {
+      const double* pi = m.point(ring[i]);
+      const double* pj = m.point(ring[j]);
+      const double* pk = m.point(ring[k]);
+      double v = min_dihedral(pj, pi, pk, pa);
+      if (v > old_min) v = std::min(v, min_dihedral(pi, pj, pk, pb));
+      slot = v > old_min ? v : kUnusable;
+    }
+    return slot;
+  };
   for (std::size_t i = 0; i + 1 < n; ++i) best[i * N + i + 1] = kInf;
   for (std::size_t len = 2; len < n; ++len)
     for (std::size_t i = 0; i + len < n; ++i) {
@@ -124,7 +133,10 @@ bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, st
       double bv = kUnusable;
       std::uint8_t bj = 0;
       for (std::size_t j = i + 1; j < k; ++j) {
-        const double v = std::min({best[i * N + j], best[j * N + k], q[(i * N + j) * N + k]});
+        // min(sides, q) > bv needs sides > bv: otherwise q does not matter.
+        const double sides = std::min(best[i * N + j], best[j * N + k]);
+        if (!(sides > bv)) continue;
+        const double v = std::min(sides, triangle(i, j, k));
         if (v > bv) {
           bv = v;
           bj = static_cast<std::uint8_t>(j);

@@ -128,8 +128,10 @@ bool smooth_vertex(Context& ctx, VertexId v, std::vector<TetId>& changed) {
   for (int iter = 0; iter < kMaxIterations; ++iter) {
     // 1. the angles at x, and the active set
     double worst = std::numeric_limits<double>::infinity();
+    // (the values of the last star scan when it looked at every tet at x)
+    const bool known = move.scanned_full && move.scanned_at == x;
     for (std::size_t i = 0; i < nt; ++i) {
-      tet_min[i] = move.min_angle_at(i, x);
+      tet_min[i] = known ? move.scanned[i] : move.min_angle_at(i, x);
       worst = std::min(worst, tet_min[i]);
     }
     // only the angles within reach of the worst matter below (the step is capped anyway), so

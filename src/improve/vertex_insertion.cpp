@@ -52,6 +52,16 @@ struct Cavity {
   std::vector<std::array<VertexId, 4>> star;  ///< slot `apex[i]` is the new point's
   std::vector<int> apex;
   std::vector<TetId> owner;  ///< the cavity tet whose face star tet i stands on
+  /// Per star tet: its points, nullptr in the new point's slot.
+  std::vector<std::array<const double*, 4>> points;
+  /// Per star tet: the area vector of its face opposite the new point as
+  /// unoriented_signed_cos2 computes it, and 1 / its squared length (the face does not move
+  /// with the point); filled by prepare_star before a search.
+  struct FixedFace {
+    geom::Vec3 n;
+    double l2, inv;
+  };
+  std::vector<FixedFace> fixed;
   /// The star tet that decided the last evaluation (tried first by the next one).
   mutable std::size_t hot = 0;
   /// The star tets by their value at the last fully evaluated point, worst first, and those
@@ -135,29 +145,41 @@ bool boundary(const Context& ctx, Cavity& c) {
   c.star.clear();
   c.apex.clear();
   c.owner.clear();
+  c.points.clear();
+  c.fixed.clear();
   c.hot = 0;
   c.order.clear();
-  std::vector<VertexId> on_boundary, all;
+  // The cavity's vertices (sorted, distinct), each flagged once it is seen on a boundary face.
+  static thread_local std::vector<VertexId> all;
+  static thread_local std::vector<std::uint8_t> on_boundary;
+  static thread_local std::vector<TetId> sorted;
+  all.clear();
+  for (const TetId t : c.tets)
+    for (int k = 0; k < 4; ++k) all.push_back(m.vertex(t, k));
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  on_boundary.assign(all.size(), 0);
+  sorted.assign(c.tets.begin(), c.tets.end());
+  std::sort(sorted.begin(), sorted.end());
   for (const TetId t : c.tets) {
     for (int f = 0; f < 4; ++f) {
-      all.push_back(m.vertex(t, f));
       const FaceId adj = m.adjacent(t, f);
-      if (adj != kNone && contains(c.tets, adj >> 2)) {
+      if (adj != kNone && std::binary_search(sorted.begin(), sorted.end(), adj >> 2)) {
         if (ctx.is_surface_face(t, f)) return false;
         continue;
       }
       std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2), m.vertex(t, 3)};
       for (int k = 0; k < 4; ++k)
-        if (k != f) on_boundary.push_back(q[k]);
+        if (k != f) on_boundary[std::lower_bound(all.begin(), all.end(), q[k]) - all.begin()] = 1;
       c.star.push_back(q);
       c.apex.push_back(f);
       c.owner.push_back(t);
+      std::array<const double*, 4> p{m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3])};
+      p[f] = nullptr;
+      c.points.push_back(p);
     }
   }
-  std::sort(on_boundary.begin(), on_boundary.end());
-  for (const VertexId v : all)
-    if (!std::binary_search(on_boundary.begin(), on_boundary.end(), v)) return false;
-  return true;
+  return std::find(on_boundary.begin(), on_boundary.end(), 0) == on_boundary.end();
 }
 
 /// The smallest dihedral angle of star tet i with the new point at x (0 when it is not
@@ -193,23 +215,64 @@ double star_worst(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double
   return worst;
 }
 
+/// The area vector of the face of tet p opposite vertex k, as unoriented_signed_cos2 computes
+/// it (before it is turned away from vertex k), and its squared length.
+Cavity::FixedFace fixed_face(const std::array<const double*, 4>& p, int k) {
+  geom::Vec3 n;
+  switch (k) {
+    case 0:
+      n = geom::cross(geom::sub(p[2], p[1]), geom::sub(p[3], p[1]));
+      break;
+    case 1:
+      n = geom::cross(geom::sub(p[2], p[0]), geom::sub(p[3], p[0]));
+      break;
+    case 2:
+      n = geom::cross(geom::sub(p[1], p[0]), geom::sub(p[3], p[0]));
+      break;
+    default:
+      n = geom::cross(geom::sub(p[1], p[0]), geom::sub(p[2], p[0]));
+      break;
+  }
+  const double l2 = geom::norm2(n);
+  return {n, l2, 1 / l2};
+}
+
+/// The fixed faces of c's star tets (Cavity::fixed).
+void prepare_star(const TetMesh& m, Cavity& c) {
+  c.fixed.clear();
+  for (std::size_t i = 0; i < c.star.size(); ++i) {
+    std::array<const double*, 4> p = c.points[i];
+    p[c.apex[i]] = m.point(c.star[i][c.apex[i]]);
+    c.fixed.push_back(fixed_face(p, c.apex[i]));
+  }
+}
+
 /// The cosine of the smallest dihedral angle of tet p (the largest cosine over its six edges)
 /// as c |c| (monotone in c, so it ranks the same), from the outward face area vectors: the
 /// angle at the edge shared by the faces opposite k and l has cos = -n_k . n_l / (|n_k| |n_l|).
 /// No trigonometry and no square root, so the search below can rank many trial points
-/// cheaply. The orientation is not looked at (signed_cos2 below does that); 2 when a face has
-/// no area.
-double unoriented_signed_cos2(const std::array<const double*, 4>& p) {
+/// cheaply. The face opposite vertex `apex` (the moving point) is `fixed` (fixed_face, the
+/// same values as computed here). The orientation is not looked at (signed_cos2 below does
+/// that); 2 when a face has no area.
+double unoriented_signed_cos2(const std::array<const double*, 4>& p, int apex,
+                              const Cavity::FixedFace& fixed) {
+  if (!(fixed.l2 > 0)) return 2;
   const geom::Vec3 ab = geom::sub(p[1], p[0]), ac = geom::sub(p[2], p[0]),
                    ad = geom::sub(p[3], p[0]), bc = geom::sub(p[2], p[1]),
                    bd = geom::sub(p[3], p[1]);
   // n[k]: the area vector of the face opposite vertex k, turned away from vertex k.
-  geom::Vec3 n[4] = {geom::cross(bc, bd), geom::cross(ac, ad), geom::cross(ab, ad),
-                     geom::cross(ab, ac)};
+  geom::Vec3 n[4] = {apex == 0 ? fixed.n : geom::cross(bc, bd),
+                     apex == 1 ? fixed.n : geom::cross(ac, ad),
+                     apex == 2 ? fixed.n : geom::cross(ab, ad),
+                     apex == 3 ? fixed.n : geom::cross(ab, ac)};
   const geom::Vec3 to_opposite[4] = {geom::scale(ab, -1), ab, ac, ad};  // p_k minus its face
   double inv[4];
   for (int k = 0; k < 4; ++k) {
     if (geom::dot(n[k], to_opposite[k]) > 0) n[k] = geom::scale(n[k], -1);
+    if (k == apex) {
+      inv[k] = fixed.inv;
+      continue;
+    }
     const double l2 = geom::norm2(n[k]);
     if (!(l2 > 0)) return 2;
     inv[k] = 1 / l2;
@@ -226,8 +289,9 @@ double unoriented_signed_cos2(const std::array<const double*, 4>& p) {
 /// unoriented_signed_cos2, or 2 when the tet is not positively oriented (exact orient3d).
 /// With `cut` < 2 the orientation is tested only when the value is below `cut`: a value at or
 /// above it is returned as it is (the caller refuses the point either way).
-double signed_cos2(const std::array<const double*, 4>& p, double cut = 2) {
-  const double q = unoriented_signed_cos2(p);
+double signed_cos2(const std::array<const double*, 4>& p, int apex,
+                   const Cavity::FixedFace& fixed, double cut = 2) {
+  const double q = unoriented_signed_cos2(p, apex, fixed);
   if (q >= cut) return q;
   return geom::orient3d(p[0], p[1], p[2], p[3]) == Sign::Positive ? q : 2;
 }
@@ -238,11 +302,11 @@ double signed_cos2(const std::array<const double*, 4>& p, double cut = 2) {
 /// any value at or above `cut` means only that; a value below it is the exact worst over the
 /// star. The tet that stopped the last scan is tried first, then the tets from the worst at
 /// the last fully evaluated point down (the likeliest to stop a trial point near it).
-double star_worst_cos2(const TetMesh& m, const Cavity& c, const geom::Vec3& x, double cut = 2) {
+double star_worst_cos2(const Cavity& c, const geom::Vec3& x, double cut = 2) {
   auto cosine = [&](std::size_t i, double limit) {
-    std::array<const double*, 4> p;
-    for (int k = 0; k < 4; ++k) p[k] = k == c.apex[i] ? x.data() : m.point(c.star[i][k]);
-    return signed_cos2(p, limit);
+    std::array<const double*, 4> p = c.points[i];
+    p[c.apex[i]] = x.data();
+    return signed_cos2(p, c.apex[i], c.fixed[i], limit);
   };
   const std::size_t n = c.star.size();
   if (cut < 2) {
@@ -294,7 +358,7 @@ double star_worst_cos2(const TetMesh& m, const Cavity& c, const geom::Vec3& x, d
 /// Compass search for the point whose star is best, from `x` (its value `value` <= 1, so every
 /// trial point where a star tet is not positively oriented, value 2, is refused). The values
 /// are star_worst_cos2's (lower is better).
-void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& x,
+void compass_search(const Cavity& c, double step, geom::Vec3& x,
                     double& value) {
   static constexpr double kDirs[14][3] = {
       {1, 0, 0},   {-1, 0, 0},  {0, 1, 0},   {0, -1, 0},  {0, 0, 1},    {0, 0, -1},
@@ -306,7 +370,7 @@ void compass_search(const TetMesh& m, const Cavity& c, double step, geom::Vec3& 
     for (const auto& d : kDirs) {
       const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
-      const double v = star_worst_cos2(m, c, y, value);
+      const double v = star_worst_cos2(c, y, value);
       if (v < value) {
         value = v;
         x = y;
@@ -333,7 +397,7 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
   // The best star of one cavity, kept when it beats the best so far.
   // The star of the best point of cavity c (its boundary computed), kept when it beats the
   // best so far.
-  auto evaluate = [&](const Cavity& c, geom::Vec3 x, double step) {
+  auto evaluate = [&](Cavity& c, geom::Vec3 x, double step) {
     double old_min = 180;
     std::size_t old_bad = 0;
     for (const TetId u : c.tets) {
@@ -341,9 +405,10 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       old_min = std::min(old_min, a);
       old_bad += a < target;
     }
-    double q = star_worst_cos2(m, c, x);
+    prepare_star(m, c);
+    double q = star_worst_cos2(c, x);
     if (!(q <= 1)) return;
-    compass_search(m, c, step, x, q);
+    compass_search(c, step, x, q);
     // The point found is judged by the same measure as the tets it replaces.
     std::size_t below = 0;
     const double value = star_worst(m, c, x, target, &below);
@@ -356,6 +421,8 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
     best_apex = c.apex;
     best_old_bad = old_bad;
   };
+  Cavity scratch;  // the carved cavity of one start (its vectors reused)
+  std::vector<TetId> hidden;
   auto try_cavity = [&](const Cavity& c0) {
     // Starting points: the centroid of the cavity's vertices and of the bad tet.
     std::vector<VertexId> vs;
@@ -400,11 +467,11 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       // As it is, and carved until the start point sees every boundary face: the tets behind
       // a face it does not see leave the cavity (never the bad tet itself), so the search
       // starts inside the kernel of what is left.
-      Cavity c;
+      Cavity& c = scratch;
       c.tets = c0.tets;
       if (!boundary(ctx, c)) continue;
       for (std::size_t round = 0; round < c0.tets.size(); ++round) {
-        std::vector<TetId> hidden;
+        hidden.clear();
         for (std::size_t i = 0; i < c.star.size(); ++i)
           if (!sees(m, c, i, x)) hidden.push_back(c.owner[i]);
         if (hidden.empty()) {

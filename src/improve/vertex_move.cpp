@@ -56,16 +56,22 @@ double VertexMove::worst_at(const Vec3& x, double cut) const {
   double worst = std::numeric_limits<double>::infinity();
   const std::size_t n = tets.size();
   const std::size_t first = hot < n ? hot : 0;
+  scanned.resize(n);
+  scanned_full = false;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = first + k < n ? first + k : first + k - n;
     std::array<const double*, 4> p = tets[i];
     p[slot[i]] = x.data();
-    worst = std::min(worst, min_dihedral(p[0], p[1], p[2], p[3]));
+    scanned[i] = min_dihedral(p[0], p[1], p[2], p[3]);
+    worst = std::min(worst, scanned[i]);
     if (worst <= cut) {
       hot = i;
-      break;
+      return worst;
     }
   }
+  // Every value is above cut >= 0: every tet is positively oriented.
+  scanned_full = cut >= 0;
+  scanned_at = x;
   return worst;
 }
 

@@ -44,6 +44,12 @@ struct VertexMove {
   /// that stopped the last scan is looked at first.
   double worst_at(const geom::Vec3& x, double cut = 0) const;
   mutable std::size_t hot = 0;
+  /// After a scan of worst_at that looked at every tet (`scanned_full`): each tet's smallest
+  /// dihedral angle with v at `scanned_at`, every tet then positively oriented, so these are
+  /// min_angle_at's values there.
+  mutable std::vector<double> scanned;
+  mutable geom::Vec3 scanned_at{};
+  mutable bool scanned_full = false;
   /// The smallest dihedral angle of star tet i with v at x (geom::tet_min_dihedral; no
   /// orientation test).
   double min_angle_at(std::size_t i, const geom::Vec3& x) const;
