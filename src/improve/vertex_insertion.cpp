@@ -62,8 +62,10 @@ struct Cavity {
     double l2, inv;
   };
   std::vector<FixedFace> fixed;
-  /// The star tet that decided the last evaluation (tried first by the next one).
+  /// The star tet that decided the last evaluation (tried first by the next one), and per
+  /// direction of the compass search the one that stopped the last trial point that way.
   mutable std::size_t hot = 0;
+  mutable std::array<std::uint32_t, 14> direction_hot{};
   /// The star tets by their value at the last fully evaluated point, worst first, and those
   /// values (scratch of star_worst_cos2; the order only speeds up the refusal of points).
   mutable std::vector<std::uint32_t> order;
@@ -148,6 +150,7 @@ bool boundary(const Context& ctx, Cavity& c) {
   c.points.clear();
   c.fixed.clear();
   c.hot = 0;
+  c.direction_hot.fill(0xFFFFFFFFu);
   c.order.clear();
   // The cavity's vertices (sorted, distinct), each flagged once it is seen on a boundary face.
   static thread_local std::vector<VertexId> all;
@@ -302,7 +305,7 @@ double signed_cos2(const std::array<const double*, 4>& p, int apex,
 /// any value at or above `cut` means only that; a value below it is the exact worst over the
 /// star. The tet that stopped the last scan is tried first, then the tets from the worst at
 /// the last fully evaluated point down (the likeliest to stop a trial point near it).
-double star_worst_cos2(const Cavity& c, const geom::Vec3& x, double cut = 2) {
+double star_worst_cos2(const Cavity& c, const geom::Vec3& x, double cut = 2, int direction = -1) {
   auto cosine = [&](std::size_t i, double limit) {
     std::array<const double*, 4> p = c.points[i];
     p[c.apex[i]] = x.data();
@@ -310,28 +313,41 @@ double star_worst_cos2(const Cavity& c, const geom::Vec3& x, double cut = 2) {
   };
   const std::size_t n = c.star.size();
   if (cut < 2) {
-    double hot_q = -2;
-    if (c.hot < n) {
-      hot_q = cosine(c.hot, cut);
-      if (hot_q >= cut) return hot_q;
+    // First the tet that stopped the last trial in this direction, then the last stopper.
+    std::size_t first[2] = {direction >= 0 ? c.direction_hot[direction] : n, c.hot};
+    if (first[1] == first[0]) first[1] = n;
+    double first_q[2] = {-2, -2};
+    auto stopped = [&](std::size_t i) {
+      c.hot = i;
+      if (direction >= 0) c.direction_hot[direction] = static_cast<std::uint32_t>(i);
+    };
+    for (int j = 0; j < 2; ++j) {
+      if (first[j] >= n) continue;
+      first_q[j] = cosine(first[j], cut);
+      if (first_q[j] >= cut) {
+        stopped(first[j]);
+        return first_q[j];
+      }
     }
     if (c.order.size() == n) {
       // Every tet is looked at (in the order of the last full scan) until one reaches the cut.
       c.values.resize(n);
       double worst = -1;
       for (const std::uint32_t i : c.order) {
-        const double q = i == c.hot ? -2 : cosine(i, cut);
+        if (i == first[0] || i == first[1]) continue;
+        const double q = cosine(i, cut);
         if (q >= cut) {
-          c.hot = i;
+          stopped(i);
           return q;
         }
         c.values[i] = q;
         if (q > worst) worst = q;
       }
-      // Below the cut: the exact worst, the hot tet's value included.
-      if (c.hot < n) {
-        c.values[c.hot] = hot_q;
-        if (hot_q > worst) worst = hot_q;
+      // Below the cut: the exact worst, the tets looked at first included.
+      for (int j = 0; j < 2; ++j) {
+        if (first[j] >= n) continue;
+        c.values[first[j]] = first_q[j];
+        if (first_q[j] > worst) worst = first_q[j];
       }
       c.sort_order();
       return worst;
@@ -367,10 +383,11 @@ void compass_search(const Cavity& c, double step, geom::Vec3& x,
   const double last = step * kLastStep;
   while (step > last) {
     bool moved = false;
-    for (const auto& d : kDirs) {
+    for (int k = 0; k < 14; ++k) {
+      const double* d = kDirs[k];
       const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
-      const double v = star_worst_cos2(c, y, value);
+      const double v = star_worst_cos2(c, y, value, k);
       if (v < value) {
         value = v;
         x = y;
