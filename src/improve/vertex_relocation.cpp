@@ -47,6 +47,7 @@ struct Hole {
   std::vector<std::array<VertexId, 4>> star;
   std::vector<int> apex;
   std::vector<TetId> owner;
+  mutable std::size_t hot = 0;  ///< the star tet that stopped the last scan of hole_worst
 };
 
 /// The boundary of `h` with v as every star tet's apex; false when v lies on a boundary face
@@ -84,15 +85,27 @@ bool hole_boundary(const Context& ctx, VertexId v, Hole& h) {
 }
 
 /// The star's smallest dihedral angle with v at x (0 when a star tet is not positively
-/// oriented, exact).
-double hole_worst(const TetMesh& m, const Hole& h, const geom::Vec3& x) {
+/// oriented, exact). The scan stops at the first tet at or below `cut` (x is then no better
+/// than a point of value `cut`; a value above `cut` is exact), starting at the tet that
+/// stopped the last scan.
+double hole_worst(const TetMesh& m, const Hole& h, const geom::Vec3& x, double cut = 0) {
   double worst = 180;
-  for (std::size_t i = 0; i < h.star.size(); ++i) {
+  const std::size_t n = h.star.size();
+  const std::size_t first = h.hot < n ? h.hot : 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t i = first + j < n ? first + j : first + j - n;
     std::array<const double*, 4> p;
     for (int k = 0; k < 4; ++k) p[k] = k == h.apex[i] ? x.data() : m.point(h.star[i][k]);
     const double a = min_dihedral(p[0], p[1], p[2], p[3]);
-    if (a <= 0) return 0;
+    if (a <= 0) {
+      h.hot = i;
+      return 0;
+    }
     worst = std::min(worst, a);
+    if (worst <= cut) {
+      h.hot = i;
+      return worst;
+    }
   }
   return worst;
 }
@@ -114,7 +127,7 @@ void hole_search(const TetMesh& m, const Hole& h, double step, geom::Vec3& x, do
     for (const auto& d : kDirs) {
       const double s = step / std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const geom::Vec3 y{x[0] + s * d[0], x[1] + s * d[1], x[2] + s * d[2]};
-      const double w = hole_worst(m, h, y);
+      const double w = hole_worst(m, h, y, value);
       if (w > value) {
         value = w;
         x = y;
