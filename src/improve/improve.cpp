@@ -237,20 +237,27 @@ class Driver {
     ImproveStats stats;
   };
 
-  Snapshot save() const {
-    return {ctx_.mesh(),   ctx_.face_marker(),     ctx_.freedom, ctx_.axis,
-            ctx_.segment_neighbors, ctx_.angle, stats_};
+  /// Copy the state into `snap`, whose vectors keep their memory from one attempt to the next
+  /// (restore swaps them back), so a snapshot costs a copy and no allocation or page faults.
+  void save(Snapshot& snap) const {
+    snap.mesh = ctx_.mesh();
+    snap.face_marker = ctx_.face_marker();
+    snap.freedom = ctx_.freedom;
+    snap.axis = ctx_.axis;
+    snap.segment_neighbors = ctx_.segment_neighbors;
+    snap.angle = ctx_.angle;
+    snap.stats = stats_;
   }
 
   /// Put the mesh back as it was at `snap`. The vertices changed since `clock` get a new
   /// clock, so no failure remembered in between is taken for the state restored.
   void restore(Snapshot& snap, std::uint32_t clock) {
-    ctx_.mesh() = std::move(snap.mesh);
-    ctx_.face_marker() = std::move(snap.face_marker);
-    ctx_.freedom = std::move(snap.freedom);
-    ctx_.axis = std::move(snap.axis);
-    ctx_.segment_neighbors = std::move(snap.segment_neighbors);
-    ctx_.angle = std::move(snap.angle);
+    std::swap(ctx_.mesh(), snap.mesh);
+    std::swap(ctx_.face_marker(), snap.face_marker);
+    std::swap(ctx_.freedom, snap.freedom);
+    std::swap(ctx_.axis, snap.axis);
+    std::swap(ctx_.segment_neighbors, snap.segment_neighbors);
+    std::swap(ctx_.angle, snap.angle);
     stats_ = snap.stats;
     ++clock_;
     for (std::uint32_t& st : stamp_)
@@ -343,7 +350,8 @@ class Driver {
       const double pick_angle = b.angle;
       tried.insert(b.key);
       std::uint32_t clock = clock_;
-      Snapshot snap = save();
+      Snapshot& snap = snapshot_;
+      save(snap);
       changed_.clear();
       std::size_t cavity_bad = 0;
       std::size_t star_bad = 0;
@@ -403,7 +411,7 @@ class Driver {
         if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
         ++relocations;
         clock = clock_;
-        snap = save();
+        save(snap);
         changed_.clear();
         if (!relocate_vertex(ctx_, v, pick, changed_, target, &cavity_bad, false)) continue;
         star_summary(star_bad, star_worst);
@@ -424,7 +432,7 @@ class Driver {
           if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
           ++relocations;
           clock = clock_;
-          snap = save();
+          save(snap);
           changed_.clear();
           vertex_star(m, v, star_);
           std::size_t before_bad = 0;
@@ -619,6 +627,7 @@ class Driver {
   std::vector<std::uint8_t> moves_;  ///< per vertex, this pass
   std::vector<TetId> changed_;
   std::vector<TetId> star_;
+  Snapshot snapshot_;  ///< the compound operations' saved state (its memory reused)
   /// Tets (sorted vertices) where vertex insertion found nothing, this pass.
   std::set<std::array<VertexId, 4>> no_insertion_;
   /// Failed insertions by the bad tet's sorted vertices, across passes.
