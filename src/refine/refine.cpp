@@ -77,7 +77,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 /// Region tag of the tets outside the domain (outside the surface, or in a volume hole) while
 /// refining; they are dropped at the end.
-constexpr std::int32_t kOutsideRegion = std::numeric_limits<std::int32_t>::min();
+constexpr std::int32_t kOutsideRegion = kOutsideRegionTag;
 /// Fraction of the local spacing (Refiner::h_) below which no point is inserted.
 constexpr double kFloorFraction = 1.0 / 32;
 /// The same fraction near a small input angle, where the bound cannot be met: refinement
@@ -159,8 +159,11 @@ class Refiner {
  public:
   /// `crossing`: points on facets and subsegments may remove faces of other facets from the
   /// tetrahedralization (recovered afterwards); false: the conservative mode.
-  Refiner(MeshResult& r, const RefineOptions& opt, RefineStats& st, bool crossing)
-      : r_(r), m_(r.mesh), opt_(opt), st_(st), crossing_(crossing) {}
+  /// `handed`: the full tetrahedralization from mesh() (MeshResult::full_triangulation), taken
+  /// when it matches the domain mesh; else, or when null or empty, it is computed again.
+  Refiner(MeshResult& r, const RefineOptions& opt, RefineStats& st, bool crossing,
+          TetMesh* handed = nullptr)
+      : r_(r), m_(r.mesh), opt_(opt), st_(st), crossing_(crossing), handed_(handed) {}
 
   /// False when a lost subfacet or subsegment could not be recovered (the result is then
   /// unusable and refinement must start over in the conservative mode).
@@ -174,6 +177,11 @@ class Refiner {
   /// Replace the domain mesh by the Delaunay tetrahedralization of its vertices, outside tets
   /// tagged kOutsideRegion. False (mesh untouched) when the domain's tets are not all in it.
   bool build_full_triangulation();
+  /// Take `f` (MeshResult::full_triangulation) as the full tetrahedralization: true (and `f`
+  /// moved into the mesh) when it has the domain mesh's coordinates, no free slot, ghosts and
+  /// outside tets tagged kOutsideRegion, and its other tets are the domain tets in slot order
+  /// (same vertices in the same order, same regions). False: nothing changed.
+  bool take_full_triangulation(TetMesh& f);
   void build_surface();
 
   // --- geometry helpers ----------------------------------------------------------------------
@@ -347,6 +355,7 @@ class Refiner {
   RefineStats& st_;
   bool crossing_ = true;
   bool full_ = false;  ///< the outside tets are present (the full tetrahedralization)
+  TetMesh* handed_ = nullptr;  ///< the full tetrahedralization from mesh(), or null
 
   TriangleIndex tri_index_;
   /// Per vertex: 1 when it is or was an end of a subsegment (a filter before seg_index_).
@@ -626,7 +635,41 @@ void Refiner::compute_input_angles() {
   }
 }
 
+bool Refiner::take_full_triangulation(TetMesh& f) {
+  const std::size_t slots = f.num_tet_slots();
+  if (slots == 0 || !f.free_tets.empty() || f.tet_region.size() != slots ||
+      f.tet_vertices.size() != 4 * slots || f.tet_adjacent.size() != 4 * slots ||
+      f.coords != m_.coords)
+    return false;
+  const std::size_t n = m_.num_tet_slots();
+  TetId next = 0;
+  while (next < n && m_.is_deleted(next)) ++next;
+  for (TetId t = 0; t < slots; ++t) {
+    if (f.is_deleted(t)) return false;
+    const std::int32_t region = f.tet_region[t];
+    if (f.is_ghost(t)) {
+      if (region != kOutsideRegion) return false;
+      continue;
+    }
+    if (region == kOutsideRegion) continue;
+    if (next >= n || region != m_.tet_region[next]) return false;
+    for (int i = 0; i < 4; ++i)
+      if (f.vertex(t, i) != m_.vertex(next, i)) return false;
+    ++next;
+    while (next < n && m_.is_deleted(next)) ++next;
+  }
+  if (next != n) return false;  // a domain tet is missing
+  r_.mesh = std::move(f);
+  f = TetMesh{};
+  r_.face_marker.assign(4 * m_.num_tet_slots(), kNoFaceMarker);
+  return true;
+}
+
 bool Refiner::build_full_triangulation() {
+  if (handed_ != nullptr && handed_->num_tet_slots() != 0) {
+    st_.handed_over = take_full_triangulation(*handed_);
+    if (st_.handed_over) return true;
+  }
   DelaunayResult dr;
   try {
     dr = delaunay(std::span<const double>(m_.coords));
@@ -2303,10 +2346,14 @@ void Refiner::finish() {
 
 RefineStats refine(MeshResult& result, const RefineOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  // The full tetrahedralization from mesh(), out of the copy kept for a restart (the
+  // conservative mode does without it).
+  TetMesh handed = std::move(result.full_triangulation);
+  result.full_triangulation = TetMesh{};
   const MeshResult original = result;
   RefineStats stats;
   {
-    Refiner refiner(result, options, stats, /*crossing=*/true);
+    Refiner refiner(result, options, stats, /*crossing=*/true, &handed);
     if (refiner.run()) return stats;
   }
   // A lost subfacet could not be recovered: start over, no cavity crossing another facet.

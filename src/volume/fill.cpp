@@ -24,8 +24,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 /// A face handle of the fill's mesh and the surface triangle on it.
 using SurfaceFace = std::pair<FaceId, std::uint32_t>;
 
+/// With `full`, a copy of the whole tetrahedralization goes there, the domain tets tagged with
+/// their region and the others (ghosts included) with kOutsideRegionTag.
 void insert_fill(TetMesh& dt, const Classification& c, TetMesh& out,
-                 std::vector<SurfaceFace>& faces) {
+                 std::vector<SurfaceFace>& faces, TetMesh* full) {
   // Both sides of every surface triangle.
   faces.clear();
   faces.reserve(2 * c.triangle_face.size());
@@ -34,6 +36,10 @@ void insert_fill(TetMesh& dt, const Classification& c, TetMesh& out,
     faces.push_back({F, static_cast<std::uint32_t>(i)});
     const FaceId G = dt.tet_adjacent[F];
     if (G != kNone) faces.push_back({G, static_cast<std::uint32_t>(i)});
+  }
+  if (full != nullptr) {
+    *full = dt;
+    full->tet_region.assign(full->num_tet_slots(), kOutsideRegionTag);
   }
   out = std::move(dt);
   const std::size_t slots = out.num_tet_slots();
@@ -46,6 +52,7 @@ void insert_fill(TetMesh& dt, const Classification& c, TetMesh& out,
       continue;
     }
     out.tet_region[t] = c.cell_region[cell];
+    if (full != nullptr) full->tet_region[t] = c.cell_region[cell];
   }
 }
 
@@ -383,12 +390,22 @@ void classify_and_fill(ConformingSurface& s, const Plc& plc, const InputMaps& ma
   t0 = std::chrono::steady_clock::now();
   if (options.progress) options.progress("fill", 0, 0);
   std::vector<SurfaceFace> faces;
+  TetMesh full;
+  const bool keep_full = options.keep_full_triangulation && options.fill == FillMethod::Insert;
   if (options.fill == FillMethod::Front) {
     front_fill(dt, s.triangles, c, res.mesh, faces);
   } else {
-    insert_fill(dt, c, res.mesh, faces);
+    insert_fill(dt, c, res.mesh, faces, keep_full ? &full : nullptr);
   }
   finish(res.mesh, faces, s, c, maps, res);
+  // The whole tetrahedralization keeps the numbering of the mesh when finish() dropped no
+  // vertex (none outside the regions, no duplicate point left out of the tetrahedralization):
+  // compacted like the mesh, its domain tets come in the mesh's order.
+  res.full_triangulation = TetMesh{};
+  if (keep_full && full.num_vertices() == res.mesh.num_vertices()) {
+    full.compact();
+    res.full_triangulation = std::move(full);
+  }
   if (res.mesh.num_tet_slots() == 0)
     throw MeshError(MeshError::Kind::Empty, "no region to mesh: the regions hold no tetrahedron");
   res.stats.fill_seconds = seconds_since(t0);

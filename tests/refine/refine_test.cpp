@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "delmesh/geom/measures.hpp"
@@ -71,10 +74,23 @@ double max_volume_for(const MeshResult& r, const RefineOptions& o, std::int32_t 
   return mv;
 }
 
-/// Mesh, refine, check; the recount of bad tets must equal the reported number.
-Outcome run(const Plc& plc, const RefineOptions& o, const std::string& what) {
+/// Mesh options as the CLI sets them before refining: the insert fill keeps its whole
+/// tetrahedralization for refine().
+MeshOptions keeping_full(bool keep = true, FillMethod fill = FillMethod::Insert) {
+  MeshOptions mo;
+  mo.keep_full_triangulation = keep;
+  mo.fill = fill;
+  return mo;
+}
+
+/// Mesh, refine, check; the recount of bad tets must equal the reported number. `edit` changes
+/// the meshed result before refine().
+Outcome run(const Plc& plc, const RefineOptions& o, const std::string& what,
+            const MeshOptions& mo = keeping_full(),
+            const std::function<void(MeshResult&)>& edit = nullptr) {
   Outcome out;
-  out.mesh = mesh(plc);
+  out.mesh = mesh(plc, mo);
+  if (edit) edit(out.mesh);
   const std::size_t before = out.mesh.mesh.num_live_tets();
   std::vector<double> region_volume;
   for (const auto& g : out.mesh.regions) region_volume.push_back(g.volume);
@@ -190,6 +206,76 @@ TEST(Refine, TetgenExample) {
     EXPECT_EQ(r.stats.remaining_bad, 0u);
     for (const auto& rb : r.stats.remaining)
       EXPECT_NE(rb.reason.find("small input angle at vertex"), std::string::npos) << rb.reason;
+  }
+}
+
+// The insert fill keeps the Delaunay tetrahedralization of all mesh vertices when asked
+// (outside tets and ghosts tagged, the domain tets in the mesh's order), and refine() starts
+// from it; without it (not asked for, the front fill) or when it does not match the mesh,
+// refine() computes it again. Every way ends in a valid refined mesh.
+TEST(Refine, FullTriangulationHandedOver) {
+  std::vector<std::pair<std::string, Plc>> inputs = {{"two boxes", two_boxes()},
+                                                     {"thin box", box(1, 1, 0.02)}};
+  const std::string path = shared("tetgen/example.poly");
+  if (std::filesystem::exists(path)) inputs.push_back({"example.poly", io::read_plc(path)});
+  for (const auto& [name, plc] : inputs) {
+    const MeshResult kept = mesh(plc, keeping_full());
+    const TetMesh& f = kept.full_triangulation;
+    ASSERT_GT(f.num_tet_slots(), kept.mesh.num_tet_slots()) << name;
+    const CheckResult cf = check(f);
+    EXPECT_TRUE(cf.ok()) << name << ":\n" << cf.message();
+    EXPECT_EQ(f.coords, kept.mesh.coords) << name;
+    std::size_t domain = 0, ghosts = 0;
+    for (TetId t = 0; t < f.num_tet_slots(); ++t) {
+      ghosts += f.is_ghost(t);
+      if (f.tet_region[t] == kOutsideRegionTag) continue;
+      EXPECT_FALSE(f.is_ghost(t)) << name;
+      ASSERT_LT(domain, kept.mesh.num_tet_slots()) << name;
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(f.vertex(t, i), kept.mesh.vertex(domain, i)) << name;
+      EXPECT_EQ(f.tet_region[t], kept.mesh.tet_region[domain]) << name;
+      ++domain;
+    }
+    EXPECT_EQ(domain, kept.mesh.num_tet_slots()) << name;
+    EXPECT_GT(ghosts, 0u) << name;
+    EXPECT_EQ(mesh(plc).full_triangulation.num_tet_slots(), 0u) << name;
+    EXPECT_EQ(mesh(plc, keeping_full(true, FillMethod::Front)).full_triangulation.num_tet_slots(),
+              0u)
+        << name;
+
+    const RefineOptions o = bound(1.414);
+    Outcome a = run(plc, o, name + ", handed over");
+    EXPECT_TRUE(a.stats.handed_over) << name;
+    EXPECT_TRUE(a.stats.crossing) << name;
+    EXPECT_EQ(a.mesh.full_triangulation.num_tet_slots(), 0u) << name;
+    EXPECT_EQ(a.stats.remaining_bad, 0u) << name;
+    Outcome b = run(plc, o, name + ", computed again", keeping_full(false));
+    EXPECT_FALSE(b.stats.handed_over) << name;
+    EXPECT_TRUE(b.stats.crossing) << name;
+    Outcome c = run(plc, o, name + ", front fill", keeping_full(true, FillMethod::Front));
+    EXPECT_FALSE(c.stats.handed_over) << name;
+    EXPECT_TRUE(c.stats.crossing) << name;
+    // Not matching the mesh: a domain tet tagged outside (missing), two vertices swapped.
+    Outcome d = run(plc, o, name + ", a domain tet missing", keeping_full(), [](MeshResult& r) {
+      TetMesh& ft = r.full_triangulation;
+      for (TetId t = 0; t < ft.num_tet_slots(); ++t)
+        if (ft.tet_region[t] != kOutsideRegionTag) {
+          ft.tet_region[t] = kOutsideRegionTag;
+          break;
+        }
+    });
+    EXPECT_FALSE(d.stats.handed_over) << name;
+    EXPECT_TRUE(d.stats.crossing) << name;
+    Outcome e = run(plc, o, name + ", renumbered", keeping_full(), [](MeshResult& r) {
+      std::swap_ranges(r.full_triangulation.coords.begin(),
+                       r.full_triangulation.coords.begin() + 3,
+                       r.full_triangulation.coords.begin() + 3);
+    });
+    EXPECT_FALSE(e.stats.handed_over) << name;
+    EXPECT_TRUE(e.stats.crossing) << name;
+    EXPECT_EQ(b.stats.remaining_bad + c.stats.remaining_bad + d.stats.remaining_bad +
+                  e.stats.remaining_bad,
+              0u)
+        << name;
   }
 }
 

@@ -80,6 +80,8 @@ struct RefineStats {
   std::size_t label_conflicts = 0;
   /// Cavities of surface points could cross other facets (the outside tets were present).
   bool crossing = false;
+  /// The full tetrahedralization was MeshResult::full_triangulation (not computed again).
+  bool handed_over = false;
   /// A lost subfacet could not be recovered and refinement started over in the conservative
   /// mode (no cavity crosses another facet); lost_before_restart counts the first run's losses.
   bool restarted = false;

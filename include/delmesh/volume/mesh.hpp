@@ -47,6 +47,9 @@ namespace delmesh {
 
 /// face_marker entry of a face that does not lie on the input surface.
 inline constexpr int kNoFaceMarker = INT32_MIN;
+/// tet_region of the tets of MeshResult::full_triangulation outside the regions (outside the
+/// surface, in a volume hole, and the ghosts).
+inline constexpr std::int32_t kOutsideRegionTag = INT32_MIN;
 
 enum class FillMethod { Insert, Front };
 
@@ -60,6 +63,11 @@ struct MeshOptions {
   /// 0: automatic, max(20000, 20 x (points + facets)), enough for real inputs and reached
   /// within seconds where splitting cannot end (surfaces closer than rounding).
   std::size_t max_steiner_points = 0;
+  /// Keep the Delaunay tetrahedralization of all mesh vertices in
+  /// MeshResult::full_triangulation, so refine() starts from it instead of computing it again.
+  /// Only the insert fill has it, and only when every point of the conforming surface is a mesh
+  /// vertex (no point outside the regions, no duplicate); otherwise the field stays empty.
+  bool keep_full_triangulation = false;
   /// Called at the start of each stage and now and then inside long ones: (stage, done,
   /// total); total 0 when unknown.
   std::function<void(const char*, std::size_t, std::size_t)> progress;
@@ -102,6 +110,12 @@ struct MeshResult {
   /// 4 per tet slot: the facet marker of face 4t+f when it lies on a surface triangle, else
   /// kNoFaceMarker. Pass to io::boundary_faces.
   std::vector<int> face_marker;
+  /// Empty unless MeshOptions::keep_full_triangulation (see there): the Delaunay
+  /// tetrahedralization of the vertices of `mesh` (same coordinates, same numbering) closed by
+  /// ghost tets, compacted; tet_region is a domain tet's region and kOutsideRegionTag for the
+  /// others (ghosts included). Its domain tets are the tets of `mesh`, in the same order and
+  /// with their vertices in the same order. refine() takes it (and leaves it empty).
+  TetMesh full_triangulation;
   /// The surface triangles that bound a region (3 mesh vertex ids each, oriented like their
   /// facet) and the facet index of each in the Plc passed to mesh().
   std::vector<std::uint32_t> surface_triangles;

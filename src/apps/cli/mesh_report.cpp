@@ -82,6 +82,8 @@ void run_pipeline(const Plc& plc, const MeshOptions& options, const RefineReques
   }
   MeshOptions opts = options;
   if (!opts.progress) opts.progress = log.callback();
+  // Refinement starts from the fill's whole tetrahedralization instead of computing it again.
+  if (refine_request.any() && have_refine()) opts.keep_full_triangulation = true;
   try {
     run.result = mesh(plc, opts);
   } catch (const MeshError& e) {
@@ -321,6 +323,7 @@ void add_mesh_json(JsonObject& json, const Plc& plc, const MeshRun& run, const R
         .add("lost_subfacets", std::uint64_t{rs.lost_subfacets})
         .add("lost_subsegments", std::uint64_t{rs.lost_subsegments})
         .add_bool("crossing", rs.crossing)
+        .add_bool("handed_over", rs.handed_over)
         .add_bool("restarted", rs.restarted)
         .add("seconds", rs.seconds)
         .add_bool("steiner_limit_reached", rs.steiner_limit_reached);
