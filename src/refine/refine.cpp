@@ -266,6 +266,8 @@ class Refiner {
   }
 
   // --- the surface record (each facet its own 2D triangulation) ------------------------------
+  /// Records triangle ti (vertices v[0..2]) at its three edges in its facet (edge_tris_).
+  void link_edges(const VertexId* v, std::uint32_t facet, std::uint32_t ti);
   std::uint32_t add_triangle(VertexId u, VertexId v, VertexId w, std::uint32_t facet,
                              std::array<std::int32_t, 2> sides);
   void kill_triangle(std::uint32_t ti);
@@ -718,18 +720,7 @@ void Refiner::build_surface() {
     const std::uint32_t facet = r_.surface_facet[i];
     normal[facet] = geom::add(normal[facet], geom::cross(geom::sub(pt(v[1]), pt(v[0])),
                                                          geom::sub(pt(v[2]), pt(v[0]))));
-    for (int k = 0; k < 3; ++k) {
-      std::array<std::uint32_t, 2>& at =
-          *edge_tris_.try_emplace(EdgeFacetKey{edge_key(v[k], v[(k + 1) % 3]), facet},
-                                  {kNone, kNone})
-               .first;
-      if (at[0] == kNone)
-        at[0] = i;
-      else if (at[1] == kNone)
-        at[1] = i;
-      else
-        throw std::logic_error("refine: a facet's triangulation has an edge of three triangles");
-    }
+    link_edges(v, facet, i);
   }
   facet_axis_.assign(normal.size(), 2);
   for (std::size_t f = 0; f < normal.size(); ++f) {
@@ -861,6 +852,21 @@ double Refiner::tet_floor(TetId t) const {
 
 // --- the surface record ------------------------------------------------------------------------
 
+void Refiner::link_edges(const VertexId* v, std::uint32_t facet, std::uint32_t ti) {
+  for (int k = 0; k < 3; ++k) {
+    std::array<std::uint32_t, 2>& at =
+        *edge_tris_.try_emplace(EdgeFacetKey{edge_key(v[k], v[(k + 1) % 3]), facet},
+                                {kNone, kNone})
+             .first;
+    if (at[0] == kNone)
+      at[0] = ti;
+    else if (at[1] == kNone)
+      at[1] = ti;
+    else
+      throw std::logic_error("refine: a facet's triangulation has an edge of three triangles");
+  }
+}
+
 std::uint32_t Refiner::add_triangle(VertexId u, VertexId v, VertexId w, std::uint32_t facet,
                                     std::array<std::int32_t, 2> sides) {
   const auto ti = static_cast<std::uint32_t>(r_.surface_facet.size());
@@ -871,18 +877,7 @@ std::uint32_t Refiner::add_triangle(VertexId u, VertexId v, VertexId w, std::uin
   tri_side_.push_back(sides);
   tri_index_.emplace(tri_key(u, v, w), ti);
   const VertexId vs[3] = {u, v, w};
-  for (int k = 0; k < 3; ++k) {
-    std::array<std::uint32_t, 2>& at =
-        *edge_tris_.try_emplace(EdgeFacetKey{edge_key(vs[k], vs[(k + 1) % 3]), facet},
-                                {kNone, kNone})
-             .first;
-    if (at[0] == kNone)
-      at[0] = ti;
-    else if (at[1] == kNone)
-      at[1] = ti;
-    else
-      throw std::logic_error("refine: a facet's triangulation has an edge of three triangles");
-  }
+  link_edges(vs, facet, ti);
   return ti;
 }
 
