@@ -341,6 +341,28 @@ class Driver {
         star_worst = std::min(star_worst, a);
       }
     };
+    // One compound attempt: the state saved, `first_step(cavity_bad)` (true when it changed
+    // the mesh, its new tets in changed_, cavity_bad the count of replaced tets below the
+    // target), then, when `go_on(star_worst)` lets the new tets through, the local passes and
+    // keep or undo.
+    enum class Attempt { NotApplied, Undone, Kept };
+    auto attempt_with = [&](auto&& first_step, auto&& go_on) {
+      const std::uint32_t clock = clock_;
+      save(snapshot_);
+      changed_.clear();
+      std::size_t cavity_bad = 0;
+      if (!first_step(cavity_bad)) return Attempt::NotApplied;
+      std::size_t star_bad = 0;
+      double star_worst = 180;
+      star_summary(star_bad, star_worst);
+      stamp_changed();
+      if (!go_on(star_worst)) {
+        restore(snapshot_, clock);
+        return Attempt::Undone;
+      }
+      return follow(snapshot_, clock, star_bad, cavity_bad) ? Attempt::Kept : Attempt::Undone;
+    };
+    auto always = [](double) { return true; };
     std::size_t relocations = 0, failed_in_a_row = 0;
     for (std::size_t attempt = 0; attempt < kMaxCompound && !out_of_time(); ++attempt) {
       if (next == bad.size()) break;
@@ -349,28 +371,22 @@ class Driver {
       const TetId pick = b.tet;
       const double pick_angle = b.angle;
       tried.insert(b.key);
-      std::uint32_t clock = clock_;
-      Snapshot& snap = snapshot_;
-      save(snap);
-      changed_.clear();
-      std::size_t cavity_bad = 0;
-      std::size_t star_bad = 0;
-      double star_worst = 180;
-      if (insert_vertex(ctx_, pick, 0, target, changed_, &cavity_bad, nullptr, false)) {
-        star_summary(star_bad, star_worst);
-        stamp_changed();
-        // A star far below the tet rarely pays: only a few such attempts are let through.
-        if (star_worst < kCompoundStart * pick_angle &&
-            (star_worst < kCompoundLowStart * pick_angle || low_starts >= kMaxLowStarts)) {
-          restore(snap, clock);
-        } else {
-          if (star_worst < kCompoundStart * pick_angle) ++low_starts;
-          if (follow(snap, clock, star_bad, cavity_bad)) {
-            ++stats_.inserted;
-            list_bad();
-            continue;
-          }
-        }
+      const Attempt inserted = attempt_with(
+          [&](std::size_t& cavity_bad) {
+            return insert_vertex(ctx_, pick, 0, target, changed_, &cavity_bad, nullptr, false);
+          },
+          [&](double star_worst) {
+            // A star far below the tet rarely pays: only a few such attempts are let through.
+            if (!(star_worst < kCompoundStart * pick_angle)) return true;
+            if (star_worst < kCompoundLowStart * pick_angle || low_starts >= kMaxLowStarts)
+              return false;
+            ++low_starts;
+            return true;
+          });
+      if (inserted == Attempt::Kept) {
+        ++stats_.inserted;
+        list_bad();
+        continue;
       }
       // Relocation of the interior vertices of the tet and of its face neighbours (only for
       // the last few tets below the target, a bounded number of times a run).
@@ -410,13 +426,13 @@ class Driver {
       for (const VertexId v : movable) {
         if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
         ++relocations;
-        clock = clock_;
-        save(snap);
-        changed_.clear();
-        if (!relocate_vertex(ctx_, v, pick, changed_, target, &cavity_bad, false)) continue;
-        star_summary(star_bad, star_worst);
-        stamp_changed();
-        if (follow(snap, clock, star_bad, cavity_bad)) {
+        const Attempt a = attempt_with(
+            [&](std::size_t& cavity_bad) {
+              return relocate_vertex(ctx_, v, pick, changed_, target, &cavity_bad, false);
+            },
+            always);
+        if (a == Attempt::NotApplied) continue;
+        if (a == Attempt::Kept) {
           ++stats_.relocated;
           kept = true;
           failed_in_a_row = 0;
@@ -431,16 +447,15 @@ class Driver {
         for (const double frac : kSlideFractions) {
           if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
           ++relocations;
-          clock = clock_;
-          save(snap);
-          changed_.clear();
-          vertex_star(m, v, star_);
-          std::size_t before_bad = 0;
-          for (const TetId u : star_) before_bad += ctx_.tet_angle(u) < target;
-          if (!slide_vertex(ctx_, v, frac, changed_)) continue;
-          star_summary(star_bad, star_worst);
-          stamp_changed();
-          if (follow(snap, clock, star_bad, before_bad)) {
+          const Attempt a = attempt_with(
+              [&](std::size_t& cavity_bad) {
+                vertex_star(m, v, star_);
+                for (const TetId u : star_) cavity_bad += ctx_.tet_angle(u) < target;
+                return slide_vertex(ctx_, v, frac, changed_);
+              },
+              always);
+          if (a == Attempt::NotApplied) continue;
+          if (a == Attempt::Kept) {
             ++stats_.relocated;
             kept = true;
             failed_in_a_row = 0;

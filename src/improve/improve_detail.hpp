@@ -3,7 +3,8 @@
 /// Internals of the improve layer shared by its operation files. Not installed.
 ///
 /// Ownership: improve_context.cpp (Context, stars, quality helpers), smooth.cpp, perturb.cpp;
-/// flips.cpp, edge_removal.cpp, multi_face_removal.cpp, improve.cpp (the pass driver).
+/// flips.cpp, edge_removal.cpp, multi_face_removal.cpp, vertex_insertion.cpp and
+/// vertex_relocation.cpp (with cavity_star.hpp), improve.cpp (the pass driver).
 ///
 /// Conventions for every operation:
 ///   - it changes the mesh only if every new tet is positively oriented (exact orient3d) and

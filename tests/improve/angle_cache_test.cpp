@@ -17,7 +17,7 @@
 #include "delmesh/mesh/check.hpp"
 #include "delmesh/refine/refine.hpp"
 #include "improve/improve_detail.hpp"
-#include "improve/star_test_util.hpp"
+#include "improve/improve_test_util.hpp"
 #include "improve/topology.hpp"
 #include "improve/vertex_move.hpp"
 

@@ -13,7 +13,7 @@
 
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/mesh/check.hpp"
-#include "improve/hand_mesh.hpp"
+#include "improve/improve_test_util.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/topology.hpp"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "delmesh/mesh/check.hpp"
-#include "improve/hand_mesh.hpp"
+#include "improve/improve_test_util.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/topology.hpp"
 

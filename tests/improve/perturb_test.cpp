@@ -11,7 +11,7 @@
 
 #include "delmesh/mesh/check.hpp"
 #include "improve/improve_detail.hpp"
-#include "improve/star_test_util.hpp"
+#include "improve/improve_test_util.hpp"
 
 namespace delmesh {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "delmesh/mesh/check.hpp"
 #include "improve/improve_detail.hpp"
-#include "improve/star_test_util.hpp"
+#include "improve/improve_test_util.hpp"
 #include "improve/vertex_move.hpp"
 #include "volume/volume_test_util.hpp"
 

@@ -15,7 +15,7 @@
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/mesh/check.hpp"
 #include "improve/improve_detail.hpp"
-#include "improve/star_test_util.hpp"
+#include "improve/improve_test_util.hpp"
 
 namespace delmesh {
 namespace {
@@ -23,32 +23,6 @@ namespace {
 using improve_detail::Freedom;
 using test::kOctahedronBest;
 using test::kStarOffset;
-
-/// The faces without a neighbour (sorted vertex triples).
-std::vector<std::array<VertexId, 3>> boundary_faces(const MeshResult& r) {
-  std::vector<std::array<VertexId, 3>> out;
-  const TetMesh& m = r.mesh;
-  for (TetId t = 0; t < m.num_tet_slots(); ++t)
-    if (!m.is_deleted(t))
-      for (int f = 0; f < 4; ++f)
-        if (m.adjacent(t, f) == kNone) {
-          std::array<VertexId, 3> k;
-          for (int i = 0; i < 3; ++i) k[i] = m.vertex(t, kFaceVertex[f][i]);
-          std::sort(k.begin(), k.end());
-          out.push_back(k);
-        }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-double total_volume(const TetMesh& m) {
-  double v = 0;
-  for (TetId t = 0; t < m.num_tet_slots(); ++t)
-    if (!m.is_deleted(t))
-      v += geom::tet_signed_volume(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
-                                   m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3)));
-  return v;
-}
 
 bool all_positive(const TetMesh& m) {
   for (TetId t = 0; t < m.num_tet_slots(); ++t) {
@@ -89,8 +63,8 @@ void expect_same_boundary_and_volume(const MeshResult& r, const MeshResult& befo
   const CheckResult c = check(r.mesh, CheckLevel::Geometry);
   EXPECT_TRUE(c.ok()) << c.message();
   EXPECT_TRUE(all_positive(r.mesh));
-  EXPECT_EQ(boundary_faces(r), boundary_faces(before));
-  EXPECT_NEAR(total_volume(r.mesh), total_volume(before.mesh), 1e-12);
+  EXPECT_EQ(test::boundary_faces(r), test::boundary_faces(before));
+  EXPECT_NEAR(test::total_volume(r.mesh), test::total_volume(before.mesh), 1e-12);
   EXPECT_EQ(r.mesh.num_vertices(), before.mesh.num_vertices());
 }
 
