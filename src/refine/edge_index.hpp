@@ -2,8 +2,9 @@
 /// \file
 /// Open-addressing maps for the refiner's lookups by vertex ids: subsegments by edge key
 /// (EdgeIndex), surface triangles by their sorted vertex triple (TriangleIndex), and the two
-/// triangles of a facet at an edge (EdgeFacetIndex).
+/// triangles of a facet at an edge (EdgeFacetIndex), and tets by their sorted vertices (TetIndex).
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstddef>
@@ -82,8 +83,9 @@ class OpenIndex {
     mask_ = 0;
     shift_ = 64;
   }
+  /// Room for n keys without growing: one allocation and one rehash, whatever n is.
   void reserve(std::size_t n) {
-    while (2 * n > slots_.size()) grow();
+    if (2 * n > slots_.size()) rehash(std::bit_ceil(std::max<std::size_t>(64, 2 * n)));
   }
 
  private:
@@ -94,9 +96,10 @@ class OpenIndex {
   std::size_t home(const Key& k) const {
     return shift_ >= 64 ? 0 : static_cast<std::size_t>(Traits::hash(k) >> shift_);
   }
-  void grow() {
+  void grow() { rehash(slots_.empty() ? 64 : 2 * slots_.size()); }
+  /// Moves every entry into a table of cap slots (a power of two).
+  void rehash(std::size_t cap) {
     std::vector<Slot> old = std::move(slots_);
-    const std::size_t cap = old.empty() ? 64 : 2 * old.size();
     slots_.assign(cap, Slot{});
     mask_ = cap - 1;
     shift_ = 64 - std::countr_zero(cap);
@@ -157,5 +160,22 @@ struct EdgeFacetTraits {
 };
 /// (edge, facet) -> the facet's triangles at that edge (at most two).
 using EdgeFacetIndex = OpenIndex<EdgeFacetKey, std::array<std::uint32_t, 2>, EdgeFacetTraits>;
+
+/// Four vertex ids in increasing order (a tet's key; never four times the largest id).
+using TetKey = std::array<std::uint32_t, 4>;
+struct TetKeyTraits {
+  static constexpr TetKey empty() { return {~0u, ~0u, ~0u, ~0u}; }
+  static std::uint64_t hash(const TetKey& k) {
+    std::uint64_t h = (std::uint64_t(k[0]) << 32 | k[1]) * 0x9E3779B97F4A7C15ull;
+    h ^= h >> 29;
+    h = (h ^ (std::uint64_t(k[2]) << 32 | k[3])) * 0xBF58476D1CE4E5B9ull;
+    return h ^ (h >> 31);
+  }
+  static bool equal(const TetKey& a, const TetKey& b) {
+    return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3];
+  }
+};
+/// Sorted vertex quadruple -> an index (the refiner's reasons for bad tets it left).
+using TetIndex = OpenIndex<TetKey, std::uint32_t, TetKeyTraits>;
 
 }  // namespace delmesh::refine_detail

@@ -95,6 +95,10 @@ constexpr int kMaxDeferrals = 1;
 /// Remaining bad tets listed with their reasons.
 constexpr std::size_t kMaxListed = 200;
 
+/// Scratch bit of the cavity search: the tet was tested and is not in conflict (cleared when the
+/// search ends; TetFlag leaves the high bits to algorithms).
+constexpr std::uint8_t kTetNoConflict = 1u << 7;
+
 /// What a point is inserted as.
 enum class Kind { Volume, Facet, Segment };
 
@@ -119,6 +123,21 @@ struct Cavity {
   /// rounding (another point of the same subsegment or subfacet may do).
   bool not_located = false;
   double nearest = 0;  ///< distance from p to the nearest cavity vertex
+  /// Empty again, keeping the vectors' storage; room for a typical cavity.
+  void reset() {
+    for (auto* v : {&tets, &boundary, &open, &lost}) v->clear();
+    lost_segments.clear();
+    tets.reserve(64);
+    boundary.reserve(128);
+    replaced_faces = 0;
+    blocked = kNone;
+    encroached_segment = 0;
+    has_encroached_segment = false;
+    encroached_face = kNone;
+    failure = nullptr;
+    not_located = false;
+    nearest = 0;
+  }
 };
 
 /// A boundary face of a cavity at one of its edges, with the face's vertex off that edge.
@@ -139,11 +158,20 @@ struct MarkGuard {
   }
 };
 
+/// Generations of a tet slot kept in a queue item: the low bits of Refiner::tet_gen_.
+constexpr std::uint32_t kGenBits = 28;
+constexpr std::uint32_t kGenMask = (std::uint32_t{1} << kGenBits) - 1;
+static_assert(kMaxDeferrals < (1 << (32 - kGenBits)));
+
+/// A queued tet: its slot and the slot's generation then (16 bytes, so the heap stays small).
+/// The slot still holds the queued tet exactly when its generation is unchanged: a slot's
+/// generation grows whenever its tet is deleted, and a tet made later has the newer point, so
+/// it is never the queued one again.
 struct QueueItem {
   double priority;
   TetId tet;
-  std::array<VertexId, 4> v;
-  int retries = 0;  ///< times re-queued after its split was deferred
+  std::uint32_t gen : kGenBits;
+  std::uint32_t retries : 32 - kGenBits;  ///< times re-queued after its split was deferred
   bool operator<(const QueueItem& o) const { return priority < o.priority; }
 };
 
@@ -183,6 +211,9 @@ class Refiner {
   /// (same vertices in the same order, same regions). False: nothing changed.
   bool take_full_triangulation(TetMesh& f);
   void build_surface();
+  /// Capacity for the arrays that grow with every insertion, several times their initial
+  /// size, so they are not copied (and their new memory touched) at every doubling.
+  void reserve_growth();
 
   // --- geometry helpers ----------------------------------------------------------------------
   const double* pt(VertexId v) const { return m_.point(v); }
@@ -191,20 +222,42 @@ class Refiner {
   /// The queued tet is still live, inside, and the one that was queued (same vertices).
   bool still_queued_tet(const QueueItem& item) const {
     const TetId t = item.tet;
-    if (t >= m_.num_tet_slots() || m_.is_deleted(t) || is_outside(t)) return false;
-    for (int i = 0; i < 4; ++i)
-      if (m_.vertex(t, i) != item.v[i]) return false;
-    return true;
+    return t < m_.num_tet_slots() && !m_.is_deleted(t) && !is_outside(t) &&
+           (tet_gen_[t] & kGenMask) == item.gen;
   }
-  /// The bit of vertex v in the subsegment masks (seg_mask_).
-  static std::uint64_t seg_bit(VertexId v) {
-    return std::uint64_t{1} << ((v * 0x9E3779B97F4A7C15ull) >> 58);
+  QueueItem queue_item(double priority, TetId t) const {
+    return {priority, t, tet_gen_[t] & kGenMask, 0};
   }
-  /// Edge k is a live subsegment (a cheap test of both ends' masks first).
-  bool may_be_segment(std::uint64_t k) const {
-    const VertexId a = key_lo(k), b = key_hi(k);
-    return a < seg_mask_.size() && b < seg_mask_.size() && (seg_mask_[a] & seg_bit(b)) &&
-           (seg_mask_[b] & seg_bit(a)) && seg_index_.count(k) != 0;
+  /// Edge k is a live subsegment: read from the ends' subsegment lists (seg_ends_), the index
+  /// probed only when both ends have more than two.
+  bool is_segment(std::uint64_t k) const {
+    VertexId a = key_lo(k), b = key_hi(k);
+    if (b >= seg_ends_.size()) return false;  // a is smaller; kGhost is beyond every vertex
+    if (seg_ends_[a][0] == kManyEnds) std::swap(a, b);
+    const std::array<VertexId, 2>& e = seg_ends_[a];
+    if (e[0] == kManyEnds) return seg_index_.count(k) != 0;
+    return e[0] == b || e[1] == b;
+  }
+  /// Records subsegment (a,b) in its ends' lists, or removes it.
+  void link_segment_ends(VertexId a, VertexId b) {
+    for (int i = 0; i < 2; ++i, std::swap(a, b)) {
+      std::array<VertexId, 2>& e = seg_ends_[a];
+      if (e[0] == kManyEnds) continue;
+      if (e[0] == kNone)
+        e[0] = b;
+      else if (e[1] == kNone)
+        e[1] = b;
+      else
+        e = {kManyEnds, kManyEnds};
+    }
+  }
+  void unlink_segment_ends(VertexId a, VertexId b) {
+    for (int i = 0; i < 2; ++i, std::swap(a, b)) {
+      std::array<VertexId, 2>& e = seg_ends_[a];
+      if (e[0] == kManyEnds) continue;
+      if (e[0] == b) e[0] = e[1], e[1] = kNone;
+      else if (e[1] == b) e[1] = kNone;
+    }
   }
   Key3 face_key(FaceId f) const {
     const TetId t = f >> 2;
@@ -360,10 +413,10 @@ class Refiner {
   TetMesh* handed_ = nullptr;  ///< the full tetrahedralization from mesh(), or null
 
   TriangleIndex tri_index_;
-  /// Per vertex: 1 when it is or was an end of a subsegment (a filter before seg_index_).
-  /// Per vertex: the bits (seg_bit) of the other ends of every subsegment it is or was an end
-  /// of, a filter before seg_index_ that never misses a subsegment.
-  std::vector<std::uint64_t> seg_mask_;
+  /// Per vertex: the other ends of its live subsegments (kNone for none), or kManyEnds twice
+  /// once it has had more than two (an input corner): then seg_index_ answers.
+  std::vector<std::array<VertexId, 2>> seg_ends_;
+  static constexpr VertexId kManyEnds = 0xFFFFFFFDu;
   std::vector<std::uint8_t> tri_dead_;
   std::vector<std::uint8_t> tri_missing_;  ///< alive but not a face of the tetrahedralization
   /// Per triangle: the region on the side where a tet lists it in the triangle's own cyclic
@@ -377,7 +430,12 @@ class Refiner {
   std::vector<std::vector<std::uint32_t>> seg_facets_;  ///< per subsegment: facets around it
   std::size_t pending_missing_ = 0;  ///< alive triangles and subsegments that are lost
   std::vector<std::uint32_t> miss_queue_;
-  std::vector<std::uint8_t> tet_dirty_;  ///< per slot: region inherited while something was lost
+  /// Per slot: kDirty, the region was inherited while something was lost; kGood, push_tet()
+  /// found the tet good and its badness depends on its vertices only (finish() skips it).
+  std::vector<std::uint8_t> tet_bits_;
+  static constexpr std::uint8_t kDirty = 1, kGood = 2;
+  /// Per slot: how many times its tet was deleted (QueueItem).
+  std::vector<std::uint32_t> tet_gen_;
   std::vector<TetId> dirty_list_;
   bool failed_ = false;
   void fail(const std::string& reason) {
@@ -450,6 +508,24 @@ class Refiner {
   std::vector<std::uint32_t> vstamp_;
   std::uint32_t stamp_ = 0;
   std::vector<EdgeUse> scratch_uses_;
+  std::vector<TetId> scratch_outside_;  ///< tets flagged kTetNoConflict by dig()
+  std::vector<std::uint64_t> scratch_fan_edges_;
+  // Scratch buffers of commit() (which does not nest).
+  /// A tet of the star: a boundary face of the cavity with the point in place of the vertex
+  /// across it.
+  struct NewTet {
+    std::array<VertexId, 4> v;
+    int f;
+    FaceId outside;
+    std::int32_t region;
+    bool marked;  ///< the boundary face was a surface face
+  };
+  std::vector<NewTet> commit_new_tets_;
+  std::vector<std::uint32_t> commit_lost_, commit_new_tris_;
+  std::vector<FanEdge> commit_fan_;
+  std::vector<std::pair<Key3, std::uint32_t>> commit_new_keys_;
+  std::vector<std::uint8_t> commit_key_found_;
+  std::vector<Key3> commit_replaced_;
   /// Scratch table pairing faces by an edge key (dig() and commit()): open addressing,
   /// cleared for each use; count == 0 marks an empty slot.
   struct PairSlot {
@@ -483,7 +559,9 @@ class Refiner {
   void count_boundary_edges(const Cavity& cav);
   // Scratch buffers of search() (searches do not nest).
   mutable std::vector<TetId> search_stack_, search_seen_;
-  std::unordered_map<std::array<VertexId, 4>, std::string, TetKeyHash> reasons_;
+  /// Why the split of a bad tet failed, by its sorted vertices: an index into reason_texts_.
+  refine_detail::TetIndex reasons_;
+  std::vector<std::string> reason_texts_;
   std::size_t inserted_ = 0;
   static constexpr std::size_t kNoBudget = ~std::size_t{0};
   std::size_t sliver_budget_ = kNoBudget;
@@ -544,12 +622,11 @@ void Refiner::build_maps() {
   const std::size_t ns = r_.segments.size() / 2;
   seg_dead_.assign(ns, 0);
   seg_missing_.assign(ns, 0);
-  seg_mask_.assign(m_.num_vertices(), 0);
+  seg_ends_.assign(m_.num_vertices(), {kNone, kNone});
   seg_index_.reserve(2 * std::size_t(ns));
   for (std::uint32_t i = 0; i < ns; ++i) {
-    seg_index_.emplace(edge_key(r_.segments[2 * i], r_.segments[2 * i + 1]), i);
-    seg_mask_[r_.segments[2 * i]] |= seg_bit(r_.segments[2 * i + 1]);
-    seg_mask_[r_.segments[2 * i + 1]] |= seg_bit(r_.segments[2 * i]);
+    const VertexId a = r_.segments[2 * i], b = r_.segments[2 * i + 1];
+    if (seg_index_.try_emplace(edge_key(a, b), i).second) link_segment_ends(a, b);
   }
   if (opt_.region_max_volume)
     for (const RegionSummary& g : r_.regions)
@@ -764,6 +841,31 @@ void Refiner::build_surface() {
   }
 }
 
+void Refiner::reserve_growth() {
+  // Reserved memory that is never used is never touched either (it costs address space, not
+  // pages), so the estimate errs on the large side; beyond it the arrays double as usual.
+  constexpr std::size_t kGrowth = 4;
+  const std::size_t slots = kGrowth * m_.num_tet_slots() + 4096;
+  m_.tet_vertices.reserve(4 * slots);
+  m_.tet_adjacent.reserve(4 * slots);
+  m_.tet_flags.reserve(slots);
+  m_.tet_region.reserve(slots);
+  r_.face_marker.reserve(4 * slots);
+  tet_bits_.reserve(slots);
+  tet_gen_.reserve(slots);
+  const std::size_t verts = kGrowth * m_.num_vertices() + 1024;
+  m_.coords.reserve(3 * verts);
+  m_.vertex_tet.reserve(verts);
+  h_.reserve(verts);
+  apex_.reserve(verts);
+  size_.reserve(verts);
+  input_angle_.reserve(verts);
+  seg_ends_.reserve(verts);
+  std::vector<QueueItem> queue;
+  queue.reserve(slots / 2);
+  tets_ = std::priority_queue<QueueItem>(std::less<QueueItem>(), std::move(queue));
+}
+
 double Refiner::max_volume_of(TetId t) const {
   double mv = opt_.max_volume > 0 ? opt_.max_volume : -1;
   if (!region_max_volume_.empty() && !m_.tet_region.empty()) {
@@ -954,7 +1056,7 @@ void Refiner::facet_cavity(const double* p, const std::vector<std::uint32_t>& se
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
     for (int k = 0; k < 3; ++k) {
       const VertexId u = v[k], w = v[(k + 1) % 3];
-      if (seg_index_.count(edge_key(u, w))) continue;
+      if (is_segment(edge_key(u, w))) continue;
       const std::uint32_t nb = tri_neighbor(ti, u, w);
       if (nb == kNone || std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
                                    nb) != out.end())
@@ -1083,7 +1185,7 @@ std::uint32_t Refiner::facet_walk(std::uint32_t ti, const double* p, std::uint64
     if (out < 0) return cur;
     const VertexId u = v[out], w = v[(out + 1) % 3];
     const std::uint64_t key = edge_key(u, w);
-    if (seg_index_.count(key)) {
+    if (is_segment(key)) {
       *crossed = key;
       return kNone;
     }
@@ -1164,7 +1266,7 @@ void Refiner::force_replaced(const std::vector<std::uint32_t>& removed,
 
 void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::uint64_t split_seg,
                   Cavity& cav, const std::vector<TetId>& forced) {
-  cav = Cavity{};
+  cav.reset();
   // Points on the surface may take faces of other facets with them (crossing mode); a tet
   // circumcentre never does. With crossing, the cavity is exactly the conflict region (no
   // tets forced in): whatever the rounded point leaves of the subfacets being replaced is
@@ -1191,24 +1293,53 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
     m_.tet_flags[t] |= kTetMarked;
     cav.tets.push_back(t);
   }
+  // A tet found not in conflict is flagged (kTetNoConflict) so that it is tested once, not
+  // once per cavity face it shares; the flags are cleared when the search ends.
+  // Memory latency dominates the search, so loads are started ahead of their use: a tet's
+  // adjacency and face markers when it joins the cavity, its neighbours' vertices and flags
+  // one tet before it is expanded.
+  std::vector<TetId>& outside = scratch_outside_;
+  outside.clear();
+  auto prefetch_tet = [&](TetId t) {
+    __builtin_prefetch(&m_.tet_adjacent[4 * std::size_t(t)]);
+    __builtin_prefetch(&r_.face_marker[4 * std::size_t(t)]);
+  };
+  auto prefetch_neighbours = [&](TetId t) {
+    const FaceId* adjs = &m_.tet_adjacent[4 * std::size_t(t)];
+    for (int f = 0; f < 4; ++f)
+      if (adjs[f] != kNone) {
+        __builtin_prefetch(&m_.tet_vertices[4 * std::size_t(adjs[f] >> 2)]);
+        __builtin_prefetch(&m_.tet_flags[adjs[f] >> 2]);
+      }
+  };
+  for (std::size_t i = 1; i < cav.tets.size(); ++i) prefetch_tet(cav.tets[i]);
+  prefetch_neighbours(cav.tets[0]);
   for (std::size_t i = 0; i < cav.tets.size(); ++i) {
     const TetId t = cav.tets[i];
+    const FaceId* adjs = &m_.tet_adjacent[4 * std::size_t(t)];
+    if (i + 1 < cav.tets.size()) prefetch_neighbours(cav.tets[i + 1]);
     for (int f = 0; f < 4; ++f) {
       const FaceId fid = 4 * t + static_cast<FaceId>(f);
-      const FaceId adj = m_.adjacent(t, f);
+      const FaceId adj = adjs[f];
       if (adj == kNone) continue;
       const TetId n = adj >> 2;
-      if (m_.tet_flags[n] & kTetMarked) continue;
-      if (!conflict(n, p, pid)) continue;
+      if (m_.tet_flags[n] & (kTetMarked | kTetNoConflict)) continue;
+      if (!conflict(n, p, pid)) {
+        m_.tet_flags[n] |= kTetNoConflict;
+        outside.push_back(n);
+        continue;
+      }
       if (!may_cross && is_surface(fid) && !in_removed(fid)) {
         cav.blocked = fid;  // no need to dig further: the point is not inserted
         break;
       }
       m_.tet_flags[n] |= kTetMarked;
       cav.tets.push_back(n);
+      prefetch_tet(n);
     }
     if (cav.blocked != kNone) break;
   }
+  for (TetId t : outside) m_.tet_flags[t] &= static_cast<std::uint8_t>(~kTetNoConflict);
   if (cav.blocked != kNone) {
     for (TetId t : cav.tets) m_.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
     cav.failure = "the cavity would cross a surface face";
@@ -1294,11 +1425,11 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
     }
   }
   bool have_edges = false;
-  double nearest = std::numeric_limits<double>::infinity();
+  double nearest2 = std::numeric_limits<double>::infinity();  // squared (sqrt is monotone)
   for (TetId t : cav.tets) {
     for (int i = 0; i < 4; ++i) {
       const VertexId v = m_.vertex(t, i);
-      if (v != kGhost) nearest = std::min(nearest, geom::distance(pt(v), p));
+      if (v != kGhost) nearest2 = std::min(nearest2, geom::norm2(geom::sub(pt(v), p)));
       if (v == kGhost ? !ghost_on_boundary : vstamp_[v] != stamp_) {
         // In the crossing mode the cavity is exact, so this is a point on a vertex (e.g. the
         // shared centre of two cocircular subfacets, one already split): try another point.
@@ -1309,7 +1440,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
     }
     for (const auto& e : geom::kTetEdges) {
       const std::uint64_t k = edge_key(m_.vertex(t, e[0]), m_.vertex(t, e[1]));
-      if (k == split_seg || !may_be_segment(k)) continue;
+      if (k == split_seg || !is_segment(k)) continue;
       if (!have_edges) {
         count_boundary_edges(cav);
         have_edges = true;
@@ -1332,7 +1463,7 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
       }
     }
   }
-  cav.nearest = nearest;
+  cav.nearest = std::sqrt(nearest2);
   if (kind == Kind::Volume) {
     for (FaceId b : cav.boundary) {
       if (!is_surface(b)) continue;
@@ -1354,7 +1485,8 @@ void Refiner::dig(const double* p, VertexId pid, TetId start, Kind kind, std::ui
   {
     // Edges where the boundary may be open: the rim of the open faces (the fan of p closes
     // it there).
-    std::vector<std::uint64_t> fan_edges;
+    std::vector<std::uint64_t>& fan_edges = scratch_fan_edges_;
+    fan_edges.clear();
     for (FaceId x : cav.open) {
       const TetId t = x >> 2;
       const auto& fv = kFaceVertex[x & 3];
@@ -1469,23 +1601,19 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   apex_.push_back(apex);
   size_.push_back(next_size_);
   input_angle_.push_back(180.0);
-  seg_mask_.push_back(0);
-  if (kind == Kind::Segment) {
-    for (VertexId end : {key_lo(split_seg), key_hi(split_seg)}) {
-      seg_mask_[pid] |= seg_bit(end);
-      seg_mask_[end] |= seg_bit(pid);
-    }
-  }
+  seg_ends_.push_back({kNone, kNone});
 
   // Subfacets lost from the tetrahedralization (faces of other facets inside the cavity).
-  std::vector<std::uint32_t> lost;
+  std::vector<std::uint32_t>& lost = commit_lost_;
+  lost.clear();
   for (FaceId x : cav.lost) {
     const std::uint32_t ti = face_triangle(x);
     if (ti != kNone) lost.push_back(ti);
   }
   // The fans of the replaced subfacets: their boundary edges (directed as in the triangle, so
   // the new triangles keep the facet's orientation and sides), less the split subsegment.
-  std::vector<FanEdge> dedges;
+  std::vector<FanEdge>& dedges = commit_fan_;
+  dedges.clear();
   for (std::uint32_t ti : removed) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
     for (int k = 0; k < 3; ++k) dedges.push_back({r_.surface_facet[ti], v[k], v[(k + 1) % 3], ti});
@@ -1511,7 +1639,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     }
   }
   for (std::uint32_t ti : removed) kill_triangle(ti);
-  std::vector<std::uint32_t> new_tris;
+  std::vector<std::uint32_t>& new_tris = commit_new_tris_;
+  new_tris.clear();
   for (const FanEdge& e : dedges) {
     if (edge_key(e.u, e.v) == split_seg) continue;
     bool inner = false;
@@ -1521,13 +1650,15 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
     new_tris.push_back(add_triangle(e.u, e.v, pid, e.facet, tri_side_[e.source]));
   }
   // The new surface triangles by key: the only faces through p that can be surface faces.
-  std::vector<std::pair<Key3, std::uint32_t>> new_keys;
+  std::vector<std::pair<Key3, std::uint32_t>>& new_keys = commit_new_keys_;
+  new_keys.clear();
   for (std::uint32_t ti : new_tris) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
     new_keys.push_back({tri_key(v[0], v[1], v[2]), ti});
   }
   std::sort(new_keys.begin(), new_keys.end());
-  std::vector<std::uint8_t> new_key_found(new_keys.size(), 0);  // a face of a new tet
+  std::vector<std::uint8_t>& new_key_found = commit_key_found_;  // a face of a new tet
+  new_key_found.assign(new_keys.size(), 0);
   std::uint32_t new_segs[2] = {kNone, kNone};
   if (kind == Kind::Segment) {
     const std::uint32_t old = seg_index_.at(split_seg);
@@ -1537,6 +1668,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       --pending_missing_;
     }
     seg_index_.erase(split_seg);
+    unlink_segment_ends(key_lo(split_seg), key_hi(split_seg));
     int k = 0;
     for (VertexId end : {key_lo(split_seg), key_hi(split_seg)}) {
       const auto si = static_cast<std::uint32_t>(r_.segments.size() / 2);
@@ -1546,24 +1678,19 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       seg_missing_.push_back(0);
       seg_facets_.push_back(seg_facets_[old]);
       seg_index_.emplace(edge_key(end, pid), si);
+      link_segment_ends(end, pid);
       new_segs[k++] = si;
     }
   }
 
   // New tets: each boundary face with p in place of the cavity tet's vertex across it.
-  struct Saved {
-    std::array<VertexId, 4> v;
-    int f;
-    FaceId outside;
-    std::int32_t region;
-    bool marked;  ///< the boundary face was a surface face
-  };
-  std::vector<Saved> saved;
-  saved.reserve(cav.boundary.size());
+  std::vector<NewTet>& saved = commit_new_tets_;
+  saved.clear();
   bool inherited_dirty = false;
   for (TetId t : cav.tets)
-    if (t < tet_dirty_.size() && tet_dirty_[t]) inherited_dirty = true;
-  std::vector<Key3> replaced_keys;
+    if (t < tet_bits_.size() && (tet_bits_[t] & kDirty)) inherited_dirty = true;
+  std::vector<Key3>& replaced_keys = commit_replaced_;
+  replaced_keys.clear();
   for (std::uint32_t ti : removed) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(ti)];
     replaced_keys.push_back(tri_key(v[0], v[1], v[2]));
@@ -1571,11 +1698,15 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   std::sort(replaced_keys.begin(), replaced_keys.end());
   for (FaceId b : cav.boundary) {
     const TetId t = b >> 2;
-    Saved s;
+    NewTet s;
     for (int i = 0; i < 4; ++i) s.v[i] = m_.vertex(t, i);
     s.f = static_cast<int>(b & 3);
     s.v[s.f] = pid;
     s.outside = m_.adjacent(t, s.f);
+    if (s.outside != kNone) {  // written when the new tets are linked to them
+      __builtin_prefetch(&m_.tet_adjacent[s.outside], 1);
+      __builtin_prefetch(&r_.face_marker[s.outside], 1);
+    }
     s.region = m_.tet_region[t];
     s.marked = is_surface(b);
     // On a replaced subfacet that stays a face (the rounded point lies off its plane, on the
@@ -1588,7 +1719,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   }
   for (TetId t : cav.tets) {
     m_.delete_tet(t);
-    if (t < tet_dirty_.size()) tet_dirty_[t] = 0;
+    if (t < tet_bits_.size()) tet_bits_[t] = 0;
+    ++tet_gen_[t];
   }
   for (std::uint32_t ti : lost) mark_missing(ti);
   for (std::uint64_t s : cav.lost_segments) mark_segment_missing(s);
@@ -1598,11 +1730,12 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   // (each such edge has one or two of them: dig() checked that the boundary is a manifold).
   pair_reset(3 * saved.size());
   bool end_in_star[2] = {false, false};  // the split subsegment's ends are star vertices
-  for (const Saved& s : saved) {
+  for (const NewTet& s : saved) {
     const TetId nt = m_.new_tet(s.v[0], s.v[1], s.v[2], s.v[3]);
     if (r_.face_marker.size() < 4 * m_.num_tet_slots())
       r_.face_marker.resize(4 * m_.num_tet_slots(), kNoFaceMarker);
-    if (tet_dirty_.size() < m_.num_tet_slots()) tet_dirty_.resize(m_.num_tet_slots(), 0);
+    if (tet_bits_.size() < m_.num_tet_slots()) tet_bits_.resize(m_.num_tet_slots(), 0);
+    if (tet_gen_.size() < m_.num_tet_slots()) tet_gen_.resize(m_.num_tet_slots(), 0);
     m_.tet_region[nt] = s.region;
     if (s.outside != kNone) m_.link(nt, s.f, s.outside >> 2, static_cast<int>(s.outside & 3));
     for (int g = 0; g < 4; ++g) {
@@ -1662,7 +1795,7 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
   if (pending_missing_ > 0 || inherited_dirty) {
     for (TetId t : new_tets_) {
       if (m_.is_ghost(t)) continue;  // always outside
-      tet_dirty_[t] = 1;
+      tet_bits_[t] |= kDirty;
       dirty_list_.push_back(t);
     }
   }
@@ -1682,15 +1815,16 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
 }
 
 void Refiner::push_tet(TetId t) {
+  tet_bits_[t] &= static_cast<std::uint8_t>(~kGood);
   if (is_outside(t)) return;
   const double b = badness(t);
+  if (b <= 1 && !badness_needs_region_) tet_bits_[t] |= kGood;
   if (b > 1) {
-    tets_.push({b, t, {m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}});
+    tets_.push(queue_item(b, t));
   } else if (opt_.sliver_dihedral_degrees > 0) {
     const double angle = min_dihedral_of(t);
     if (angle < opt_.sliver_dihedral_degrees)
-      slivers_.push({opt_.sliver_dihedral_degrees - angle, t,
-                     {m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)}});
+      slivers_.push(queue_item(opt_.sliver_dihedral_degrees - angle, t));
   }
 }
 
@@ -1708,7 +1842,7 @@ void Refiner::relabel() {
   std::vector<TetId> visited;
   std::map<std::int32_t, std::size_t> votes;
   for (TetId s : dirty_list_) {
-    if (s >= m_.num_tet_slots() || m_.is_deleted(s) || !tet_dirty_[s]) continue;
+    if (s >= m_.num_tet_slots() || m_.is_deleted(s) || !(tet_bits_[s] & kDirty)) continue;
     if (m_.tet_flags[s] & kTetMarked) continue;
     comp.assign(1, s);
     m_.tet_flags[s] |= kTetMarked;
@@ -1728,7 +1862,7 @@ void Refiner::relabel() {
           continue;
         }
         const TetId n = adj >> 2;
-        if (!tet_dirty_[n]) {
+        if (!(tet_bits_[n] & kDirty)) {
           ++votes[m_.tet_region[n]];
           continue;
         }
@@ -1752,7 +1886,7 @@ void Refiner::relabel() {
   }
   for (TetId t : visited) {
     m_.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
-    tet_dirty_[t] = 0;
+    tet_bits_[t] &= static_cast<std::uint8_t>(~kDirty);
     push_tet(t);
   }
   dirty_list_.clear();
@@ -1886,7 +2020,7 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   // A subsegment of the triangle that the centre encroaches is split instead.
   for (int k = 0; k < 3; ++k) {
     const std::uint64_t e = edge_key(v[k], v[(k + 1) % 3]);
-    if (seg_index_.count(e) && seg_encroached_by(e, cc.data(), true))
+    if (is_segment(e) && seg_encroached_by(e, cc.data(), true))
       return depth < 3 && split_segment(e, floor, depth + 1, why);
   }
   if (rad < floor) {
@@ -2104,7 +2238,9 @@ bool Refiner::run() {
   for (TetId t = 0; t < m_.num_tet_slots(); ++t)
     if (!m_.is_deleted(t) && !m_.is_ghost(t))
       for (int i = 0; i < 4; ++i) m_.vertex_tet[m_.vertex(t, i)] = t;
-  tet_dirty_.assign(m_.num_tet_slots(), 0);
+  tet_bits_.assign(m_.num_tet_slots(), 0);
+  tet_gen_.assign(m_.num_tet_slots(), 0);
+  reserve_growth();
 
   // Initial queues: encroached subsegments and subfacets, then bad tets.
   new_tets_.clear();
@@ -2196,9 +2332,7 @@ bool Refiner::run() {
     const std::size_t queued = seg_queue_.size() + tri_queue_.size() + miss_queue_.size();
     if (split_tet(t, &why)) {
       if (!m_.is_deleted(t)) {
-        bool still = true;
-        for (int i = 0; i < 4; ++i) still &= m_.vertex(t, i) == item.v[i];
-        if (still) push_tet(t);
+        if ((tet_gen_[t] & kGenMask) == item.gen) push_tet(t);
       }
     } else if (seg_queue_.size() + tri_queue_.size() + miss_queue_.size() > queued &&
                item.retries < kMaxDeferrals) {
@@ -2206,9 +2340,15 @@ bool Refiner::run() {
       ++again.retries;
       tets_.push(again);
     } else {
-      std::array<VertexId, 4> q = item.v;
+      // The split failed, so nothing was inserted: t is still the queued tet.
+      std::array<VertexId, 4> q{m_.vertex(t, 0), m_.vertex(t, 1), m_.vertex(t, 2), m_.vertex(t, 3)};
       std::sort(q.begin(), q.end());
-      reasons_[q] = why;
+      const auto [at, added] =
+          reasons_.try_emplace(q, static_cast<std::uint32_t>(reason_texts_.size()));
+      if (added)
+        reason_texts_.push_back(std::move(why));
+      else
+        reason_texts_[*at] = std::move(why);
     }
   }
   if (failed_) return false;
@@ -2245,7 +2385,7 @@ bool Refiner::regions_bounded_by_surface() {
 void Refiner::finish() {
   // Remaining bad tets, with reasons.
   for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
-    if (m_.is_deleted(t) || is_outside(t)) continue;
+    if (m_.is_deleted(t) || is_outside(t) || (tet_bits_[t] & kGood)) continue;
     double ratio = 0;
     if (badness(t, &ratio) <= 1) continue;
     ++st_.remaining_bad;
@@ -2255,8 +2395,8 @@ void Refiner::finish() {
     rb.radius_edge = ratio;
     std::array<VertexId, 4> q = rb.vertices;
     std::sort(q.begin(), q.end());
-    auto it = reasons_.find(q);
-    std::string why = it != reasons_.end()        ? it->second
+    const std::uint32_t* it = reasons_.find(q);
+    std::string why = it != nullptr               ? reason_texts_[*it]
                       : st_.steiner_limit_reached ? std::string("Steiner point limit reached")
                                                   : std::string("left after its split");
     const Vec3 cen = geom::scale(geom::add(geom::add(Vec3{pt(q[0])[0], pt(q[0])[1], pt(q[0])[2]},
