@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <memory>
 #include <queue>
 #include <stdexcept>
 #include <unordered_map>
@@ -510,6 +511,33 @@ class Refiner {
   std::vector<EdgeUse> scratch_uses_;
   std::vector<TetId> scratch_outside_;  ///< tets flagged kTetNoConflict by dig()
   std::vector<std::uint64_t> scratch_fan_edges_;
+  /// Buffers of one split, kept between splits; splits nest (a split may split what its point
+  /// encroaches), so there is one set per depth, leased for the duration of a split.
+  struct SplitScratch {
+    Cavity cav;
+    std::vector<std::uint32_t> removed, seeds;
+    std::vector<TetId> forced;
+  };
+  std::vector<std::unique_ptr<SplitScratch>> split_scratch_;
+  std::size_t split_depth_ = 0;
+  struct ScratchLease {
+    Refiner& r;
+    SplitScratch& s;
+    explicit ScratchLease(Refiner& refiner) : r(refiner), s(refiner.acquire_scratch()) {}
+    ScratchLease(const ScratchLease&) = delete;
+    ScratchLease& operator=(const ScratchLease&) = delete;
+    ~ScratchLease() { --r.split_depth_; }
+  };
+  SplitScratch& acquire_scratch() {
+    if (split_depth_ == split_scratch_.size())
+      split_scratch_.push_back(std::make_unique<SplitScratch>());
+    SplitScratch& s = *split_scratch_[split_depth_++];
+    s.cav.reset();
+    s.removed.clear();
+    s.seeds.clear();
+    s.forced.clear();
+    return s;
+  }
   // Scratch buffers of commit() (which does not nest).
   /// A tet of the star: a boundary face of the cavity with the point in place of the vertex
   /// across it.
@@ -1933,7 +1961,9 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
     return give_up(buf);
   }
   TetId start = lost ? kNone : find_edge_tet(a, b);
-  std::vector<TetId> forced;  // the tets around the subsegment, then those of its subfacets
+  const ScratchLease lease(*this);
+  // The tets around the subsegment, then those of its subfacets.
+  std::vector<TetId>& forced = lease.s.forced;
   if (start != kNone && !crossing_) {  // dig() takes no forced tets in the crossing mode
     search(
         start, [](TetId) { return false; },
@@ -1951,9 +1981,10 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   }
   // The subfacets replaced: on every facet around the subsegment, the triangles at it and
   // those whose circumcircle holds the split point.
-  std::vector<std::uint32_t> removed, seeds;
+  std::vector<std::uint32_t>& removed = lease.s.removed;
+  std::vector<std::uint32_t>& seeds = lease.s.seeds;
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
-  Cavity cav;
+  Cavity& cav = lease.s.cav;
   const double t0 = geom::distance(m.data(), pt(a)) / len;
   for (int attempt = 0;; ++attempt) {
     removed.clear();
@@ -2033,9 +2064,11 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   // Walk in the facet to the triangle that holds the centre; a subsegment on the way is
   // encroached (the centre lies beyond it) and is split instead (Shewchuk 1998).
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
-  Cavity cav;
-  std::vector<std::uint32_t> removed;
-  std::vector<TetId> forced;
+  const ScratchLease lease(*this);
+  Cavity& cav = lease.s.cav;
+  std::vector<std::uint32_t>& removed = lease.s.removed;
+  std::vector<TetId>& forced = lease.s.forced;
+  std::vector<std::uint32_t>& seeds = lease.s.seeds;
   TetId start = kNone;
   const Vec3 centroid = geom::scale(geom::add(geom::add(Vec3{pt(a)[0], pt(a)[1], pt(a)[2]},
                                                         Vec3{pt(b)[0], pt(b)[1], pt(b)[2]}),
@@ -2058,7 +2091,8 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
     }
     removed.clear();
     forced.clear();
-    facet_cavity(cc.data(), {home}, removed);
+    seeds.assign(1, home);
+    facet_cavity(cc.data(), seeds, removed);
     set_removed_keys(removed);
     force_replaced(removed, forced);
     dig(cc.data(), pid, start, Kind::Facet, ~std::uint64_t{0}, cav, forced);
@@ -2123,7 +2157,8 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
   if (sliver) {
     // Only an insertion that needs nothing else: no encroachment, no crossing, the floor.
     if (loc == kNone) return false;
-    Cavity cav;
+    const ScratchLease lease(*this);
+    Cavity& cav = lease.s.cav;
     removed_keys_.clear();
     const VertexId pid = static_cast<VertexId>(m_.num_vertices());
     dig(s.center.data(), pid, loc, Kind::Volume, ~std::uint64_t{0}, cav, {});
@@ -2145,7 +2180,8 @@ bool Refiner::split_tet(TetId t, std::string* why, bool sliver) {
     return split_facet(ti, floor, 0, why);
   }
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
-  Cavity cav;
+  const ScratchLease lease(*this);
+  Cavity& cav = lease.s.cav;
   removed_keys_.clear();
   dig(s.center.data(), pid, loc, Kind::Volume, ~std::uint64_t{0}, cav, {});
   if (cav.has_encroached_segment) {
