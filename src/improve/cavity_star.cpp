@@ -208,6 +208,50 @@ double mean_edge(const TetMesh& m, const std::vector<TetId>& tets) {
   return edge / edges;
 }
 
+double star_angle_bound(const TetMesh& m, const CavityStar& c) {
+  // The cavity's angle at each edge of its tets: (edge, angle) sorted by edge, then summed.
+  struct EdgeAngle {
+    std::uint64_t key;
+    double angle;
+  };
+  static thread_local std::vector<EdgeAngle> edges;
+  edges.clear();
+  auto key = [](VertexId a, VertexId b) {
+    return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
+  };
+  for (const TetId t : c.tets) {
+    const std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2),
+                                    m.vertex(t, 3)};
+    const std::array<double, 6> a =
+        geom::tet_dihedral_angles(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3]));
+    for (int e = 0; e < 6; ++e)
+      edges.push_back({key(q[geom::kTetEdges[e][0]], q[geom::kTetEdges[e][1]]), a[e]});
+  }
+  std::sort(edges.begin(), edges.end(),
+            [](const EdgeAngle& x, const EdgeAngle& y) { return x.key < y.key; });
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    if (n > 0 && edges[n - 1].key == edges[i].key) {
+      edges[n - 1].angle += edges[i].angle;
+    } else {
+      edges[n++] = edges[i];
+    }
+  }
+  edges.resize(n);
+  double bound = 180;
+  for (std::size_t i = 0; i < c.star.size(); ++i) {
+    const int f = c.apex[i];
+    const auto& fv = kFaceVertex[f];
+    for (int j = 0; j < 3; ++j) {
+      const std::uint64_t k = key(c.star[i][fv[j]], c.star[i][fv[(j + 1) % 3]]);
+      const auto it = std::lower_bound(edges.begin(), edges.end(), k,
+                                       [](const EdgeAngle& x, std::uint64_t y) { return x.key < y; });
+      if (it != edges.end() && it->key == k) bound = std::min(bound, it->angle / 2);
+    }
+  }
+  return bound;
+}
+
 double star_worst(const CavityStar& c, const geom::Vec3& x, double target, std::size_t* below) {
   double worst = 180;
   std::size_t n = 0;

@@ -94,6 +94,12 @@ void cavity_vertices(const TetMesh& m, const std::vector<TetId>& tets,
 /// The mean length of the edges of `tets` (each tet's six, shared ones counted again).
 double mean_edge(const TetMesh& m, const std::vector<TetId>& tets);
 
+/// An upper bound of the smallest dihedral angle of the star of any point over the cavity's
+/// boundary (degrees, up to rounding): at a boundary edge the two star tets on the two
+/// boundary faces holding it split the cavity's inner dihedral angle there (the sum of its
+/// tets' angles at the edge), so one of them has at most half of it.
+double star_angle_bound(const TetMesh& m, const CavityStar& c);
+
 /// Smallest dihedral angle of the star of x over the cavity boundary (0 when a star tet is
 /// not positively oriented, exact), and how many star tets are below `target`.
 double star_worst(const CavityStar& c, const geom::Vec3& x, double target, std::size_t* below);

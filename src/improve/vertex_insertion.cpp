@@ -35,6 +35,9 @@ namespace {
 
 /// Largest cavity (tets) searched; the compass search costs about 300 star evaluations.
 constexpr std::size_t kMaxCavity = 24;
+/// Degrees below the angle a star must beat under which a cavity's star_angle_bound lets its
+/// search be skipped.
+constexpr double kBoundMargin = 1e-4;
 /// Cavities tried: the bad tet with one, two, ... layers of neighbours.
 constexpr int kLayers = 3;
 
@@ -105,6 +108,10 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
       old_min = std::min(old_min, a);
       old_bad += a < target;
     }
+    // A cavity whose star cannot beat what the star must beat is not searched (the margin
+    // covers the rounding of the bound and of the angles, so no decision changes).
+    const double need = std::max(best, require_gain ? old_min : 0.0);
+    if (need > 0 && star_angle_bound(m, c) < need - kBoundMargin) return;
     prepare_star(c);
     double q = star_worst_cos2(c, x);
     if (!(q <= 1)) return;
