@@ -174,7 +174,6 @@ bool carve_cavity(const Context& ctx, CavityStar& c, const geom::Vec3& x, Vertex
   // Each round removes at least one tet and never a kept one, so it ends within as many
   // rounds as the cavity has tets.
   const std::size_t rounds = c.tets.size();
-  if (!cavity_boundary(ctx, c, moving)) return false;
   for (std::size_t round = 0; round < rounds; ++round) {
     hidden.clear();
     for (std::size_t i = 0; i < c.star.size(); ++i)
@@ -208,7 +207,16 @@ double mean_edge(const TetMesh& m, const std::vector<TetId>& tets) {
   return edge / edges;
 }
 
-double star_angle_bound(const TetMesh& m, const CavityStar& c) {
+const std::array<double, 6>& TetAngles::of(const TetMesh& m, TetId t) {
+  for (std::size_t i = 0; i < tets.size(); ++i)
+    if (tets[i] == t) return angles[i];
+  tets.push_back(t);
+  angles.push_back(geom::tet_dihedral_angles(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
+                                             m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3))));
+  return angles.back();
+}
+
+double star_angle_bound(const TetMesh& m, const CavityStar& c, TetAngles* known) {
   // The cavity's angle at each edge of its tets: (edge, angle) sorted by edge, then summed.
   struct EdgeAngle {
     std::uint64_t key;
@@ -223,7 +231,9 @@ double star_angle_bound(const TetMesh& m, const CavityStar& c) {
     const std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2),
                                     m.vertex(t, 3)};
     const std::array<double, 6> a =
-        geom::tet_dihedral_angles(m.point(q[0]), m.point(q[1]), m.point(q[2]), m.point(q[3]));
+        known ? known->of(m, t)
+              : geom::tet_dihedral_angles(m.point(q[0]), m.point(q[1]), m.point(q[2]),
+                                          m.point(q[3]));
     for (int e = 0; e < 6; ++e)
       edges.push_back({key(q[geom::kTetEdges[e][0]], q[geom::kTetEdges[e][1]]), a[e]});
   }

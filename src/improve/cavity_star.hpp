@@ -81,9 +81,9 @@ bool cavity_boundary(const Context& ctx, CavityStar& c, VertexId moving = kNone)
 /// (exact).
 bool star_sees(const CavityStar& c, std::size_t i, const geom::Vec3& x);
 
-/// With c.tets set: the boundary computed (with `moving` as cavity_boundary takes it), then
-/// the cavity carved until x sees every boundary face, the tets behind a face x does not see
-/// leaving it. True when that is reached; false when the boundary fails or a tet of `kept`
+/// With c's boundary computed (cavity_boundary with the same `moving`): the cavity carved
+/// until x sees every boundary face, the tets behind a face x does not see leaving it. True
+/// when that is reached; false when the boundary of what is left fails or a tet of `kept`
 /// would have to leave. `hidden` is scratch.
 bool carve_cavity(const Context& ctx, CavityStar& c, const geom::Vec3& x, VertexId moving,
                   const std::vector<TetId>& kept, std::vector<TetId>& hidden);
@@ -98,7 +98,15 @@ double mean_edge(const TetMesh& m, const std::vector<TetId>& tets);
 /// boundary (degrees, up to rounding): at a boundary edge the two star tets on the two
 /// boundary faces holding it split the cavity's inner dihedral angle there (the sum of its
 /// tets' angles at the edge), so one of them has at most half of it.
-double star_angle_bound(const TetMesh& m, const CavityStar& c);
+/// `angles`, when given, keeps the six dihedral angles of the tets met (tets, angles in
+/// step), so the cavities of one search, which share most of their tets, compute each once;
+/// it must be cleared when a tet changes.
+struct TetAngles {
+  std::vector<TetId> tets;
+  std::vector<std::array<double, 6>> angles;
+  const std::array<double, 6>& of(const TetMesh& m, TetId t);
+};
+double star_angle_bound(const TetMesh& m, const CavityStar& c, TetAngles* angles = nullptr);
 
 /// Smallest dihedral angle of the star of x over the cavity boundary (0 when a star tet is
 /// not positively oriented, exact), and how many star tets are below `target`.

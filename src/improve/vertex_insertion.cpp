@@ -100,7 +100,8 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
   std::size_t best_old_bad = 0;
   // The star of the best point of cavity c (its boundary computed), kept when it beats the
   // best so far.
-  auto evaluate = [&](CavityStar& c, geom::Vec3 x, double step) {
+  TetAngles known_angles;
+  auto evaluate = [&](CavityStar& c, geom::Vec3 x, double step, double* bound) {
     double old_min = 180;
     std::size_t old_bad = 0;
     for (const TetId u : c.tets) {
@@ -111,7 +112,10 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
     // A cavity whose star cannot beat what the star must beat is not searched (the margin
     // covers the rounding of the bound and of the angles, so no decision changes).
     const double need = std::max(best, require_gain ? old_min : 0.0);
-    if (need > 0 && star_angle_bound(m, c) < need - kBoundMargin) return;
+    if (need > 0) {
+      if (*bound < 0) *bound = star_angle_bound(m, c, &known_angles);
+      if (*bound < need - kBoundMargin) return;
+    }
     prepare_star(c);
     double q = star_worst_cos2(c, x);
     if (!(q <= 1)) return;
@@ -130,6 +134,7 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
     best_apex = c.apex;
     best_old_bad = old_bad;
   };
+  CavityStar base;     // the cavity with its boundary, before carving
   CavityStar scratch;  // the carved cavity of one start (its vectors reused)
   std::vector<TetId> hidden;
   const std::vector<TetId> kept{t};
@@ -163,13 +168,19 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
         x[k] = (a[k] + b[k] + d[k]) / 3 + side * n[k] / len * tet_edge / 3;
       starts.push_back(x);
     }
+    base.tets = c0.tets;
+    if (!cavity_boundary(ctx, base)) return;
+    double base_bound = -1;  // star_angle_bound of the cavity not carved, once needed
     for (const geom::Vec3& x : starts) {
       // As it is, and carved until the start point sees every boundary face: the tets behind
       // a face it does not see leave the cavity (never the bad tet itself), so the search
       // starts inside the kernel of what is left.
       CavityStar& c = scratch;
-      c.tets = c0.tets;
-      if (carve_cavity(ctx, c, x, kNone, kept, hidden)) evaluate(c, x, kCompassFirstStep * edge);
+      c = base;
+      if (!carve_cavity(ctx, c, x, kNone, kept, hidden)) continue;
+      double carved_bound = -1;
+      evaluate(c, x, kCompassFirstStep * edge,
+               c.tets.size() == base.tets.size() ? &base_bound : &carved_bound);
     }
   };
   // Cavities: the tet with one, two, three layers of face neighbours; the tet with the tets

@@ -74,10 +74,12 @@ bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& chan
         for (int k = 0; k < 3; ++k) starts[1][k] += m.point(u)[k] / double(vs.size() - 1);
     for (int i = 0; i < 4; ++i)
       for (int k = 0; k < 3; ++k) starts[2][k] += m.point(m.vertex(t, i))[k] / 4;
+    CavityStar base;
+    base.tets = h0.tets;
+    if (!cavity_boundary(ctx, base, v)) return;
     for (const geom::Vec3& x0 : starts) {
       // Carve: the tets outside v's star behind a boundary face x0 does not see leave.
-      CavityStar c;
-      c.tets = h0.tets;
+      CavityStar c = base;
       if (!carve_cavity(ctx, c, x0, v, kept, hidden)) continue;
       geom::Vec3 x = x0;
       const double value = star_worst_from_hot(c, x);
