@@ -95,11 +95,25 @@ double signed_cos2(const std::array<const double*, 4>& p, int apex,
 }  // namespace
 
 void CavityStar::sort_order() const {
-  order.resize(values.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return values[a] != values[b] ? values[a] > values[b] : a < b;
-  });
+  // Worst first. The order only decides which tets a later scan looks at first (a refused
+  // point is refused whichever tet shows it, and a point below the cut is scanned whole), so
+  // it need not be exact: the last order, nearly right for a nearby point, is mended by
+  // insertion sort.
+  const std::size_t n = values.size();
+  if (order.size() != n) {
+    order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::uint32_t x = order[i];
+    const double vx = values[x];
+    std::size_t j = i;
+    while (j > 0 && values[order[j - 1]] < vx) {
+      order[j] = order[j - 1];
+      --j;
+    }
+    order[j] = x;
+  }
 }
 
 bool grow_cavity(const Context& ctx, CavityStar& c, std::size_t max_tets) {
@@ -130,18 +144,37 @@ bool cavity_boundary(const Context& ctx, CavityStar& c, VertexId moving) {
   c.hot = 0;
   c.direction_hot.fill(0xFFFFFFFFu);
   c.order.clear();
-  // The cavity's vertices (sorted, distinct), each flagged once it is seen on a boundary face.
-  static thread_local std::vector<VertexId> all;
-  static thread_local std::vector<std::uint8_t> on_boundary;
-  static thread_local std::vector<TetId> sorted;
-  cavity_vertices(m, c.tets, all);
-  on_boundary.assign(all.size(), 0);
-  sorted.assign(c.tets.begin(), c.tets.end());
-  std::sort(sorted.begin(), sorted.end());
+  // Marks by epoch: a tet slot is in the cavity when in_cavity[t] == epoch; a vertex is one
+  // of the cavity's when vertex_seen[v] == epoch and on a boundary face when on_boundary[v]
+  // == epoch. The marks of earlier calls are stale, so nothing is cleared.
+  static thread_local std::vector<std::uint32_t> in_cavity, vertex_seen, on_boundary;
+  static thread_local std::uint32_t epoch = 0;
+  if (++epoch == 0) {
+    std::fill(in_cavity.begin(), in_cavity.end(), 0);
+    std::fill(vertex_seen.begin(), vertex_seen.end(), 0);
+    std::fill(on_boundary.begin(), on_boundary.end(), 0);
+    epoch = 1;
+  }
+  if (in_cavity.size() < m.num_tet_slots()) in_cavity.resize(m.num_tet_slots(), 0);
+  if (vertex_seen.size() < m.num_vertices()) {
+    vertex_seen.resize(m.num_vertices(), 0);
+    on_boundary.resize(m.num_vertices(), 0);
+  }
+  std::size_t vertices = 0, boundary_vertices = 0;
+  for (const TetId t : c.tets) {
+    in_cavity[t] = epoch;
+    for (int k = 0; k < 4; ++k) {
+      const VertexId v = m.vertex(t, k);
+      if (vertex_seen[v] != epoch && v != moving) {
+        vertex_seen[v] = epoch;
+        ++vertices;
+      }
+    }
+  }
   for (const TetId t : c.tets) {
     for (int f = 0; f < 4; ++f) {
       const FaceId adj = m.adjacent(t, f);
-      if (adj != kNone && std::binary_search(sorted.begin(), sorted.end(), adj >> 2)) {
+      if (adj != kNone && in_cavity[adj >> 2] == epoch) {
         if (ctx.is_surface_face(t, f)) return false;
         continue;
       }
@@ -149,7 +182,10 @@ bool cavity_boundary(const Context& ctx, CavityStar& c, VertexId moving) {
       for (int k = 0; k < 4; ++k) {
         if (k == f) continue;
         if (q[k] == moving) return false;
-        on_boundary[std::lower_bound(all.begin(), all.end(), q[k]) - all.begin()] = 1;
+        if (on_boundary[q[k]] != epoch) {
+          on_boundary[q[k]] = epoch;
+          ++boundary_vertices;
+        }
       }
       c.star.push_back(q);
       c.apex.push_back(f);
@@ -159,9 +195,9 @@ bool cavity_boundary(const Context& ctx, CavityStar& c, VertexId moving) {
       c.points.push_back(p);
     }
   }
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (!on_boundary[i] && all[i] != moving) return false;
-  return true;
+  // Every vertex on a boundary face is one of the cavity's (and not `moving`), so the counts
+  // agree exactly when each of the cavity's vertices but `moving` is on the boundary.
+  return boundary_vertices == vertices;
 }
 
 bool star_sees(const CavityStar& c, std::size_t i, const geom::Vec3& x) {
