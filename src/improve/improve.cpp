@@ -341,17 +341,26 @@ class Driver {
         star_worst = std::min(star_worst, a);
       }
     };
-    // One compound attempt: the state saved, `first_step(cavity_bad)` (true when it changed
-    // the mesh, its new tets in changed_, cavity_bad the count of replaced tets below the
-    // target), then, when `go_on(star_worst)` lets the new tets through, the local passes and
-    // keep or undo.
+    // One compound attempt: `first_step(cavity_bad)` (true when it changed the mesh, its new
+    // tets in changed_, cavity_bad the count of replaced tets below the target; the state is
+    // saved just before it changes the mesh), then, when `go_on(star_worst)` lets the new
+    // tets through, the local passes and keep or undo.
     enum class Attempt { NotApplied, Undone, Kept };
     auto attempt_with = [&](auto&& first_step, auto&& go_on) {
       const std::uint32_t clock = clock_;
-      save(snapshot_);
       changed_.clear();
       std::size_t cavity_bad = 0;
-      if (!first_step(cavity_bad)) return Attempt::NotApplied;
+      // The state is saved when the first step is about to change the mesh (the step's
+      // search before that only keeps tet angles, which stay right in the saved state).
+      bool saved = false;
+      ctx_.before_change = [&] {
+        save(snapshot_);
+        saved = true;
+      };
+      const bool applied = first_step(cavity_bad);
+      ctx_.before_change = nullptr;
+      if (!applied) return Attempt::NotApplied;
+      if (!saved) throw std::logic_error("improve: a compound first step changed no state");
       std::size_t star_bad = 0;
       double star_worst = 180;
       star_summary(star_bad, star_worst);

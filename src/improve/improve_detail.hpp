@@ -21,6 +21,7 @@
 ///     appended to `changed`, so the driver can queue them.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -53,6 +54,16 @@ struct Context {
   std::mt19937 rng{1};
   /// Scratch for the operations (cleared by each user).
   std::vector<TetId> scratch_tets;
+  /// Called, when set, by insert_vertex, relocate_vertex and slide_vertex right before they
+  /// change the mesh, and cleared then (the compound stage saves the state there, so a first
+  /// step that changes nothing costs no copy).
+  std::function<void()> before_change;
+  void about_to_change() {
+    if (!before_change) return;
+    const std::function<void()> f = std::move(before_change);
+    before_change = nullptr;
+    f();
+  }
 
   bool is_surface_face(TetId t, int f) const {
     return result->face_marker[4 * std::size_t(t) + f] != kNoFaceMarker ||

@@ -197,6 +197,7 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
   }
   if (best_tets.empty()) return false;
 
+  ctx.about_to_change();
   const VertexId v = m.add_vertex(best_x.data());
   for (std::size_t i = 0; i < best_star.size(); ++i) best_star[i][best_apex[i]] = v;
   if (ctx.freedom.size() == v) {

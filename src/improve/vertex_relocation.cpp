@@ -105,6 +105,7 @@ bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& chan
   std::size_t old_bad = 0;
   for (const TetId u : best_h.tets) old_bad += min_dihedral(m, u) < target;
   // v's star (all of it is in the hole) moves with v: its kept angles are forgotten.
+  ctx.about_to_change();
   for (int k = 0; k < 3; ++k) m.coords[3 * std::size_t(v) + k] = best_x[k];
   for (const TetId u : star) ctx.forget_angle(u);
   for (std::size_t i = 0; i < best_h.star.size(); ++i) best_h.star[i][best_h.apex[i]] = v;
@@ -127,6 +128,7 @@ bool slide_vertex(Context& ctx, VertexId v, double s, std::vector<TetId>& change
   if (!move.admissible(y)) return false;
   const geom::Vec3 x = move.position(y);
   if (!(move.worst_at(x) > 0)) return false;  // a star tet would not be positive
+  ctx.about_to_change();
   apply_move(ctx, move, x, star, changed);
   return true;
 }
