@@ -230,9 +230,9 @@ class Driver {
   struct Snapshot {
     TetMesh mesh;
     std::vector<int> face_marker;
-    std::vector<Freedom> freedom;
-    std::vector<std::array<double, 3>> axis;
-    std::vector<std::array<VertexId, 2>> segment_neighbors;
+    /// The length of the per-vertex freedom, axis and segment_neighbors: they only grow by
+    /// the vertices an insertion adds, so they are cut back rather than copied.
+    std::size_t freedom_size = 0;
     std::vector<double> angle;
     ImproveStats stats;
   };
@@ -242,9 +242,7 @@ class Driver {
   void save(Snapshot& snap) const {
     snap.mesh = ctx_.mesh();
     snap.face_marker = ctx_.face_marker();
-    snap.freedom = ctx_.freedom;
-    snap.axis = ctx_.axis;
-    snap.segment_neighbors = ctx_.segment_neighbors;
+    snap.freedom_size = ctx_.freedom.size();
     snap.angle = ctx_.angle;
     snap.stats = stats_;
   }
@@ -254,9 +252,9 @@ class Driver {
   void restore(Snapshot& snap, std::uint32_t clock) {
     std::swap(ctx_.mesh(), snap.mesh);
     std::swap(ctx_.face_marker(), snap.face_marker);
-    std::swap(ctx_.freedom, snap.freedom);
-    std::swap(ctx_.axis, snap.axis);
-    std::swap(ctx_.segment_neighbors, snap.segment_neighbors);
+    ctx_.freedom.resize(snap.freedom_size);
+    ctx_.axis.resize(snap.freedom_size);
+    ctx_.segment_neighbors.resize(snap.freedom_size);
     std::swap(ctx_.angle, snap.angle);
     stats_ = snap.stats;
     ++clock_;
