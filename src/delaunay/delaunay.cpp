@@ -414,7 +414,7 @@ class Kernel {
     const int s = detail::orient3d_filter(ad, bd, cd, bounds_.orient3d);
     if (s != 0) return s;
     ++stats_.exact_orient_calls;
-    return to_int(geom::orient3d(a, b, c, p));
+    return to_int(geom::detail::orient3d_exact(a, b, c, p));
   }
 
   /// Is p (internal id k) strictly inside the circumsphere of real tet t (SoS on ties)?
@@ -428,8 +428,10 @@ class Kernel {
     const int s = detail::insphere_filter_rows(a, b, c, d, p, bounds_.insphere);
     if (s != 0) return s > 0;
     ++stats_.exact_insphere_calls;
-    return geom::insphere_sos(a, b, c, d, p, pts_[v[0]].input, pts_[v[1]].input, pts_[v[2]].input,
-                              pts_[v[3]].input, pts_[k].input) == Sign::Positive;
+    // The kernel's filter failed: straight to the exact stage.
+    return geom::detail::insphere_sos_exact(a, b, c, d, p, pts_[v[0]].input, pts_[v[1]].input,
+                                            pts_[v[2]].input, pts_[v[3]].input,
+                                            pts_[k].input) == Sign::Positive;
   }
 
   /// Conflict of tet t with p. A ghost (a,b,c,∞) is in conflict when p is strictly beyond the
@@ -481,7 +483,8 @@ class Kernel {
         int s = detail::orient3d_filter(d[fv[0]], d[fv[1]], d[fv[2]], bounds_.orient3d);
         if (s == 0) {
           ++stats_.exact_orient_calls;
-          s = to_int(geom::orient3d(point(v[fv[0]]), point(v[fv[1]]), point(v[fv[2]]), p));
+          s = to_int(geom::detail::orient3d_exact(point(v[fv[0]]), point(v[fv[1]]),
+                                                  point(v[fv[2]]), p));
         }
         if (s > 0) {
           next = f;

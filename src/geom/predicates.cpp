@@ -13,7 +13,10 @@
 ///  - when that is not decisive, the determinant of the raw coordinates with a column of ones
 ///    (and of lifts) in expansion arithmetic, so no difference needs to be exact.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "delmesh/geom/predicates.hpp"
 #include "geom/expansion.hpp"
@@ -36,14 +39,10 @@ Expansion<24> det3(const double* u, const double* v, const double* w) {
   return (mvw * u[2] - muw * v[2]) + muv * w[2];
 }
 
-/// l * e with l = x^2 + y^2 (+ z^2 for dim 3), by scaling twice per coordinate.
+/// l * e with l = x^2 + y^2, by scaling twice per coordinate.
 template <int N>
 Expansion<8 * N> lift_times_2d(const Expansion<N>& e, const double* p) {
   return (e * p[0]) * p[0] + (e * p[1]) * p[1];
-}
-template <int N>
-Expansion<12 * N> lift_times_3d(const Expansion<N>& e, const double* p) {
-  return ((e * p[0]) * p[0] + (e * p[1]) * p[1]) + (e * p[2]) * p[2];
 }
 
 /// orient2d of raw coordinates: det[[a,1],[b,1],[c,1]] = m(b,c) - m(a,c) + m(a,b).
@@ -83,6 +82,186 @@ bool split_differences(const double* p, const double* q, double* hi, double* lo)
 }
 
 constexpr double kU = 0x1p-53;  // unit roundoff
+
+__extension__ typedef __int128 Int128;
+__extension__ typedef unsigned __int128 UInt128;
+
+/// Exact doubles as integers on one scale. For non-zero x_i = m_i 2^(e_i) with m_i odd, let
+/// lo = min e_i and hi = max of the least h_i with |x_i| < 2^(h_i); when hi - lo <= max_bits,
+/// writes out[i] = x_i 2^-lo (exact integers, |out[i]| < 2^max_bits) and returns true. False
+/// when the range is wider (or an input is infinite or NaN). Zeros are zero on any scale.
+template <int N>
+bool to_integers(const double* x, int max_bits, std::int64_t* out) {
+  std::uint64_t mant[N];
+  int exp[N];
+  int lo = 1 << 20, hi = -(1 << 20);
+  for (int i = 0; i < N; ++i) {
+    std::uint64_t u;
+    std::memcpy(&u, &x[i], sizeof u);
+    const int biased = static_cast<int>((u >> 52) & 0x7ff);
+    std::uint64_t m = u & ((std::uint64_t{1} << 52) - 1);
+    if (biased == 0x7ff) return false;
+    if (biased != 0) m |= std::uint64_t{1} << 52;
+    mant[i] = m;
+    exp[i] = (biased == 0 ? 1 : biased) - 1075;  // |x| = m 2^exp
+    if (m == 0) continue;
+    lo = std::min(lo, exp[i] + __builtin_ctzll(m));
+    hi = std::max(hi, exp[i] + 64 - __builtin_clzll(m));
+  }
+  if (hi - lo > max_bits) return false;
+  for (int i = 0; i < N; ++i) {
+    if (mant[i] == 0) {
+      out[i] = 0;
+      continue;
+    }
+    // The shift keeps every set bit: exp[i] + ctz(m) >= lo, and m 2^(exp[i]-lo) < 2^max_bits.
+    const int shift = exp[i] - lo;
+    const std::uint64_t m = shift >= 0 ? mant[i] << shift : mant[i] >> -shift;
+    const std::int64_t v = static_cast<std::int64_t>(m);
+    out[i] = std::signbit(x[i]) ? -v : v;
+  }
+  return true;
+}
+
+/// det[u; v; w] of integer rows as det3 (the same expansion), for |entries| < 2^41: the minors
+/// stay below 2^83 and the result below 2^126.
+Int128 det3_integers(const std::int64_t* u, const std::int64_t* v, const std::int64_t* w) {
+  const Int128 mvw = Int128(v[0]) * w[1] - Int128(v[1]) * w[0];
+  const Int128 muw = Int128(u[0]) * w[1] - Int128(u[1]) * w[0];
+  const Int128 muv = Int128(u[0]) * v[1] - Int128(u[1]) * v[0];
+  return (mvw * u[2] - muw * v[2]) + muv * w[2];
+}
+
+Sign sign_of_integer(Int128 x) { return x > 0 ? Sign::Positive : (x < 0 ? Sign::Negative : Sign::Zero); }
+
+/// Widest integer range (bits) of the differences for which the integer stages cannot overflow.
+/// orient3d: |det3| < 3 2^(3B+1) <= 2^126 for B = 41.
+/// insphere: minors < 2^(2B+1) and lifts < 2^(2B+2) in 64 bits, the 3x3 minors < 2^(3B+3),
+/// each term < 2^(5B+5) and the sum of four < 2^(5B+7) <= 2^127 for B = 24.
+constexpr int kOrient3dIntegerBits = 41;
+constexpr int kInsphereIntegerBits = 24;
+
+/// Signed integers of N 64-bit limbs (least significant first) in two's complement: the exact
+/// stages' integer paths for differences up to 62 bits wide. Sums and products are taken modulo
+/// 2^(64N), which is exact for values that fit.
+template <int N>
+struct Wide {
+  std::uint64_t w[N];
+};
+
+template <int N>
+Wide<N> wide(Int128 x) {
+  Wide<N> r;
+  const auto u = static_cast<UInt128>(x);
+  r.w[0] = static_cast<std::uint64_t>(u);
+  if constexpr (N > 1) r.w[1] = static_cast<std::uint64_t>(u >> 64);
+  const std::uint64_t fill = x < 0 ? ~std::uint64_t{0} : 0;
+  for (int i = 2; i < N; ++i) r.w[i] = fill;
+  return r;
+}
+
+/// x sign-extended to M >= N limbs.
+template <int M, int N>
+Wide<M> widen(const Wide<N>& x) {
+  Wide<M> r;
+  const std::uint64_t fill = (x.w[N - 1] >> 63) ? ~std::uint64_t{0} : 0;
+  for (int i = 0; i < M; ++i) r.w[i] = i < N ? x.w[i] : fill;
+  return r;
+}
+
+template <int N>
+Wide<N> operator+(const Wide<N>& a, const Wide<N>& b) {
+  Wide<N> r;
+  std::uint64_t carry = 0;
+  for (int i = 0; i < N; ++i) {
+    const UInt128 t = static_cast<UInt128>(a.w[i]) + b.w[i] + carry;
+    r.w[i] = static_cast<std::uint64_t>(t);
+    carry = static_cast<std::uint64_t>(t >> 64);
+  }
+  return r;
+}
+
+template <int N>
+Wide<N> operator-(const Wide<N>& a, const Wide<N>& b) {
+  Wide<N> r;
+  std::uint64_t borrow = 0;
+  for (int i = 0; i < N; ++i) {
+    const UInt128 t =
+        static_cast<UInt128>(a.w[i]) - b.w[i] - borrow;
+    r.w[i] = static_cast<std::uint64_t>(t);
+    borrow = static_cast<std::uint64_t>(t >> 64) & 1;
+  }
+  return r;
+}
+
+/// a b modulo 2^(64N) (the low N limbs of the product of the sign-extended operands).
+template <int N>
+Wide<N> operator*(const Wide<N>& a, const Wide<N>& b) {
+  Wide<N> r;
+  for (int i = 0; i < N; ++i) r.w[i] = 0;
+  for (int i = 0; i < N; ++i) {
+    std::uint64_t carry = 0;
+    for (int j = 0; i + j < N; ++j) {
+      const UInt128 t =
+          static_cast<UInt128>(a.w[i]) * b.w[j] + r.w[i + j] + carry;
+      r.w[i + j] = static_cast<std::uint64_t>(t);
+      carry = static_cast<std::uint64_t>(t >> 64);
+    }
+  }
+  return r;
+}
+
+template <int N>
+Sign sign_of_wide(const Wide<N>& x) {
+  if (x.w[N - 1] >> 63) return Sign::Negative;
+  for (int i = 0; i < N; ++i)
+    if (x.w[i] != 0) return Sign::Positive;
+  return Sign::Zero;
+}
+
+/// Widest integer range of the differences for the multi-limb paths: below 2^62 every 2x2 minor
+/// (< 2^125) and lift (< 2^126) fits in 128 bits, every 3x3 minor (< 2^189) in three limbs and
+/// the insphere determinant (< 2^(5B+7) = 2^317) in five.
+constexpr int kWideIntegerBits = 62;
+
+/// det3 of integer rows (|entries| < 2^62) in three limbs, the same expansion as det3.
+Wide<3> det3_wide(const std::int64_t* u, const std::int64_t* v, const std::int64_t* w) {
+  const Int128 mvw = Int128(v[0]) * w[1] - Int128(v[1]) * w[0];
+  const Int128 muw = Int128(u[0]) * w[1] - Int128(u[1]) * w[0];
+  const Int128 muv = Int128(u[0]) * v[1] - Int128(u[1]) * v[0];
+  return (wide<3>(mvw) * wide<3>(u[2]) - wide<3>(muw) * wide<3>(v[2])) +
+         wide<3>(muv) * wide<3>(w[2]);
+}
+
+/// insphere of integer differences (|entries| < 2^62) in five limbs, the expansion of
+/// insphere_integers.
+Sign insphere_wide(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r,
+                   const std::int64_t* s) {
+  auto lift = [](const std::int64_t* u) {
+    return wide<5>((Int128(u[0]) * u[0] + Int128(u[1]) * u[1]) + Int128(u[2]) * u[2]);
+  };
+  auto term = [&](const std::int64_t* u, const std::int64_t* v, const std::int64_t* w,
+                  const std::int64_t* x) { return widen<5>(det3_wide(u, v, w)) * lift(x); };
+  return sign_of_wide((term(q, r, s, p) - term(p, r, s, q)) +
+                      (term(p, q, s, r) - term(p, q, r, s)));
+}
+
+/// insphere of integer differences p, q, r, s (3 each, |entries| < 2^24) from the fifth point,
+/// with the expansion of insphere_exact: lp det3(q,r,s) - lq det3(p,r,s) + lr det3(p,q,s)
+/// - ls det3(p,q,r).
+Sign insphere_integers(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r,
+                       const std::int64_t* s) {
+  auto minor = [](const std::int64_t* u, const std::int64_t* v) { return u[0] * v[1] - u[1] * v[0]; };
+  auto lift = [](const std::int64_t* u) { return (u[0] * u[0] + u[1] * u[1]) + u[2] * u[2]; };
+  const std::int64_t mpq = minor(p, q), mpr = minor(p, r), mps = minor(p, s);
+  const std::int64_t mqr = minor(q, r), mqs = minor(q, s), mrs = minor(r, s);
+  const Int128 dqrs = (Int128(mrs) * q[2] - Int128(mqs) * r[2]) + Int128(mqr) * s[2];
+  const Int128 dprs = (Int128(mrs) * p[2] - Int128(mps) * r[2]) + Int128(mpr) * s[2];
+  const Int128 dpqs = (Int128(mqs) * p[2] - Int128(mps) * q[2]) + Int128(mpq) * s[2];
+  const Int128 dpqr = (Int128(mqr) * p[2] - Int128(mpr) * q[2]) + Int128(mpq) * r[2];
+  const Int128 det = (dqrs * lift(p) - dprs * lift(q)) + (dpqs * lift(r) - dpqr * lift(s));
+  return sign_of_integer(det);
+}
 
 /// det[u; v; w] in floating point, the same expansion as det3.
 double det3_value(const double* u, const double* v, const double* w) {
@@ -257,6 +436,15 @@ Sign orient3d_exact(const double* a, const double* b, const double* c, const dou
   const bool ep = split_differences<3>(b, a, p, tp);
   const bool eq = split_differences<3>(c, a, q, tq);
   const bool er = split_differences<3>(d, a, r, tr);
+  if (ep && eq && er) {
+    // Exact differences spanning few bits (lattice and CAD coordinates): integers.
+    const double x[9] = {p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2]};
+    std::int64_t n[9];
+    if (to_integers<9>(x, kOrient3dIntegerBits, n)) {
+      return sign_of_integer(det3_integers(n, n + 3, n + 6));
+    }
+    if (to_integers<9>(x, kWideIntegerBits, n)) return sign_of_wide(det3_wide(n, n + 3, n + 6));
+  }
   // det(p+tp, q+tq, r+tr) = det(p,q,r) + [det(tp,q,r) + det(p,tq,r) + det(p,q,tr)] + R, with
   // |R| <= (3u^2 + u^3) perm(p,q,r) since |t| <= u|D| entrywise. The first-order sum is
   // evaluated in floating point: each det3_value errs by at most 6u of its permanent, which is
@@ -301,6 +489,14 @@ Sign insphere_exact(const double* a, const double* b, const double* c, const dou
   const bool eq = split_differences<3>(b, e, q, xq);
   const bool er = split_differences<3>(c, e, r, xr);
   const bool es = split_differences<3>(d, e, s, xs);
+  if (ep && eq && er && es) {
+    // Exact differences spanning few bits (lattice and CAD coordinates, where most calls are
+    // exact zeros: cospherical points): integers.
+    const double x[12] = {p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2], s[0], s[1], s[2]};
+    std::int64_t n[12];
+    if (to_integers<12>(x, kInsphereIntegerBits, n)) return insphere_integers(n, n + 3, n + 6, n + 9);
+    if (to_integers<12>(x, kWideIntegerBits, n)) return insphere_wide(n, n + 3, n + 6, n + 9);
+  }
   // lp det3(q,r,s) - lq det3(p,r,s) + lr det3(p,q,s) - ls det3(p,q,r), relative to e.
   // Adaptive stage: the value at the rounded differences plus the first-order effect of the
   // tails, d(l_x) = 2 x.xt and d(det3) = one row replaced by its tails at a time.
@@ -339,22 +535,16 @@ Sign insphere_exact(const double* a, const double* b, const double* c, const dou
   const double wsum = wdet.h + (wdet.l + first);
   const Sign wsign = decided(wsum, 2 * kU * std::fabs(wsum) + 512 * kU * kU * perm, perm);
   if (wsign != Sign::Zero) return wsign;
-  if (ep && eq && er && es) {
-    // No tails: the exact value of the differences is the answer (short expansions on lattice
-    // and other low-precision input).
-    const auto tp = lift_times_3d(det3(q, r, s), p);
-    const auto tq = lift_times_3d(det3(p, r, s), q);
-    const auto tr = lift_times_3d(det3(p, q, s), r);
-    const auto ts = lift_times_3d(det3(p, q, r), s);
-    return ((tp - tq) + (tr - ts)).sign();
-  }
-  // Second try: the value at the rounded differences exactly.
-  // Full-precision rounded differences make long minors: compress each determinant and lift
-  // before their product (a few components each instead of 24 and 6).
+  // The value at the rounded differences exactly. Full-precision differences make long minors:
+  // compress each determinant and lift before their product (a few components each instead of
+  // 24 and 6).
   auto term = [](const double* u, const double* v, const double* w, const double* x) {
     return expansion::compress(det3(u, v, w)) * lift_of<3>(x);
   };
   const auto det = (term(q, r, s, p) - term(p, r, s, q)) + (term(p, q, s, r) - term(p, q, r, s));
+  // No tails: that value is the answer.
+  if (ep && eq && er && es) return det.sign();
+  // Second try: that value plus the first-order effect of the tails.
   const double sum = det.estimate() + first;
   const double err = estimate_error(det) + kU * std::fabs(sum) + 256 * kU * kU * perm;
   const Sign sign = decided(sum, err, perm);

@@ -271,5 +271,79 @@ TEST(PredicateExact, ExactStagesAlone) {
       [](Reference& r, const Case& c) { return r.insphere(c.a(), c.b(), c.c(), c.d(), c.e()); });
 }
 
+/// Exact differences whose integer range (bits between the lowest set bit and the top of the
+/// largest) lies around the limits of the exact stages' integer paths (41 bits for orient3d, 24
+/// for insphere in 128 bits; 62 in several limbs): cospherical and coplanar lattice points scaled by an integer, the same with
+/// one coordinate moved by one unit of the lattice, random integers of a given width, and
+/// integers of mixed magnitudes around the 62-bit limit of the multi-limb paths; each set scaled
+/// by 2^s and (but the last) translated by a multiple of its unit.
+TEST(PredicateExact, IntegerRangeLimits) {
+  std::mt19937_64 rng(909);
+  auto int_in = [&](long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(rng); };
+  const auto& spheres = testing::lattice_spheres(3);
+  Reference ref;
+  long bad = 0, zeros = 0, n = 0;
+  for (int it = 0; it < 60000; ++it) {
+    const bool sphere = it % 2 == 0;
+    const int bits = static_cast<int>(int_in(sphere ? 18 : 36, sphere ? 30 : 46));
+    const int npts = sphere ? 5 : 4;
+    Case c;
+    long v[5][3];
+    const int variant = static_cast<int>(int_in(0, 3));
+    if (variant == 3) {
+      // Integers of 20 bits times 2^0..2^42: exact differences up to about 63 bits wide (and
+      // inexact ones), around the limit of the multi-limb paths; sometimes a repeated point.
+      for (int i = 0; i < npts; ++i)
+        for (int k = 0; k < 3; ++k) v[i][k] = int_in(-(1L << 20), 1L << 20) << int_in(0, 42);
+      if (int_in(0, 2) == 0) {
+        const long i = int_in(0, npts - 1), j = int_in(0, npts - 1);
+        for (int k = 0; k < 3; ++k) v[i][k] = v[j][k];
+      }
+    } else if (variant == 2) {
+      for (int i = 0; i < npts; ++i)
+        for (int k = 0; k < 3; ++k) v[i][k] = int_in(-(1L << (bits - 1)), 1L << (bits - 1));
+    } else if (sphere) {
+      const auto& pts = spheres[static_cast<std::size_t>(int_in(0, long(spheres.size()) - 1))];
+      const long scale = int_in(1L << (bits - 7), 1L << (bits - 5));
+      for (int i = 0; i < npts; ++i) {
+        const auto& q = pts[static_cast<std::size_t>(int_in(0, long(pts.size()) - 1))];
+        for (int k = 0; k < 3; ++k) v[i][k] = scale * q[k];
+      }
+    } else {
+      // o + s u + t v: coplanar.
+      const long big = 1L << (bits / 2 - 1);
+      long o[3], u[3], w[3];
+      for (int k = 0; k < 3; ++k) o[k] = int_in(-big, big), u[k] = int_in(-big, big), w[k] = int_in(-big, big);
+      for (int i = 0; i < npts; ++i) {
+        const long s = int_in(-big, big), t = int_in(-big, big);
+        for (int k = 0; k < 3; ++k) v[i][k] = o[k] + s * u[k] + t * w[k];
+      }
+    }
+    if (variant == 1) v[int_in(0, npts - 1)][int_in(0, 2)] += int_in(0, 1) ? 1 : -1;
+    const int e = static_cast<int>(int_in(-100, 60));
+    const long shift = variant == 3 ? 0 : int_in(-(1L << 20), 1L << 20);
+    for (int i = 0; i < npts; ++i)
+      for (int k = 0; k < 3; ++k) c.p[i][k] = std::ldexp(static_cast<double>(v[i][k] + shift), e);
+    int got, want;
+    if (sphere) {
+      want = ref.insphere(c.a(), c.b(), c.c(), c.d(), c.e());
+      got = to_int(detail::insphere_exact(c.a(), c.b(), c.c(), c.d(), c.e()));
+      bad += to_int(insphere(c.a(), c.b(), c.c(), c.d(), c.e())) != want;
+    } else {
+      want = ref.orient3d(c.a(), c.b(), c.c(), c.d());
+      got = to_int(detail::orient3d_exact(c.a(), c.b(), c.c(), c.d()));
+      bad += to_int(orient3d(c.a(), c.b(), c.c(), c.d())) != want;
+    }
+    zeros += want == 0;
+    ++n;
+    if (got != want) {
+      if (bad++ < 5) ADD_FAILURE() << (sphere ? "insphere" : "orient3d") << " got " << got << " want " << want << " for\n" << c.str(npts, 3);
+    }
+  }
+  std::printf("integer-range limits: %ld cases, %ld exact zeros\n", n, zeros);
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(zeros, n / 10);  // the degenerate sets do reach the zeros
+}
+
 }  // namespace
 }  // namespace delmesh::geom

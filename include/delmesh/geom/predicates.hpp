@@ -100,6 +100,16 @@ Sign orient3d_exact(const double* a, const double* b, const double* c, const dou
 Sign insphere_exact(const double* a, const double* b, const double* c, const double* d,
                     const double* e);
 
+/// insphere_sos without insphere's floating-point filter, for callers whose own filter has just
+/// failed on these points (the Delaunay kernel): the same result.
+Sign insphere_sos_exact(const double* a, const double* b, const double* c, const double* d,
+                        const double* e, std::uint64_t ia, std::uint64_t ib, std::uint64_t ic,
+                        std::uint64_t id, std::uint64_t ie);
+/// The symbolic tie-break of insphere_sos, for points whose insphere is exactly zero.
+Sign insphere_sos_tie(const double* a, const double* b, const double* c, const double* d,
+                      const double* e, std::uint64_t ia, std::uint64_t ib, std::uint64_t ic,
+                      std::uint64_t id, std::uint64_t ie);
+
 /// Unit roundoff of double, u = 2^-53.
 inline constexpr double kUnitRoundoff = 0x1p-53;
 
