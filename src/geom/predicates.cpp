@@ -87,41 +87,50 @@ __extension__ typedef __int128 Int128;
 __extension__ typedef unsigned __int128 UInt128;
 
 /// Exact doubles as integers on one scale. For non-zero x_i = m_i 2^(e_i) with m_i odd, let
-/// lo = min e_i and hi = max of the least h_i with |x_i| < 2^(h_i); when hi - lo <= max_bits,
-/// writes out[i] = x_i 2^-lo (exact integers, |out[i]| < 2^max_bits) and returns true. False
-/// when the range is wider (or an input is infinite or NaN). Zeros are zero on any scale.
+/// lo = min e_i and hi = max of the least h_i with |x_i| < 2^(h_i): then every x_i 2^-lo is an
+/// integer below 2^(hi - lo) in magnitude. `bits` is hi - lo (0 when every x_i is zero, and
+/// more than any limit below when one is infinite or NaN).
 template <int N>
-bool to_integers(const double* x, int max_bits, std::int64_t* out) {
+struct IntegerScale {
   std::uint64_t mant[N];
-  int exp[N];
-  int lo = 1 << 20, hi = -(1 << 20);
-  for (int i = 0; i < N; ++i) {
-    std::uint64_t u;
-    std::memcpy(&u, &x[i], sizeof u);
-    const int biased = static_cast<int>((u >> 52) & 0x7ff);
-    std::uint64_t m = u & ((std::uint64_t{1} << 52) - 1);
-    if (biased == 0x7ff) return false;
-    if (biased != 0) m |= std::uint64_t{1} << 52;
-    mant[i] = m;
-    exp[i] = (biased == 0 ? 1 : biased) - 1075;  // |x| = m 2^exp
-    if (m == 0) continue;
-    lo = std::min(lo, exp[i] + __builtin_ctzll(m));
-    hi = std::max(hi, exp[i] + 64 - __builtin_clzll(m));
-  }
-  if (hi - lo > max_bits) return false;
-  for (int i = 0; i < N; ++i) {
-    if (mant[i] == 0) {
-      out[i] = 0;
-      continue;
+  int exp[N];  ///< |x_i| = mant[i] 2^exp[i]
+  int lo = 1 << 20;
+  int bits = 0;
+
+  explicit IntegerScale(const double* x) {
+    int hi = -(1 << 20);
+    bool finite = true;
+    for (int i = 0; i < N; ++i) {
+      std::uint64_t u;
+      std::memcpy(&u, &x[i], sizeof u);
+      const int biased = static_cast<int>((u >> 52) & 0x7ff);
+      std::uint64_t m = u & ((std::uint64_t{1} << 52) - 1);
+      finite = finite && biased != 0x7ff;
+      if (biased != 0) m |= std::uint64_t{1} << 52;
+      mant[i] = m;
+      exp[i] = (biased == 0 ? 1 : biased) - 1075;
+      if (m == 0) continue;
+      lo = std::min(lo, exp[i] + __builtin_ctzll(m));
+      hi = std::max(hi, exp[i] + 64 - __builtin_clzll(m));
     }
-    // The shift keeps every set bit: exp[i] + ctz(m) >= lo, and m 2^(exp[i]-lo) < 2^max_bits.
-    const int shift = exp[i] - lo;
-    const std::uint64_t m = shift >= 0 ? mant[i] << shift : mant[i] >> -shift;
-    const std::int64_t v = static_cast<std::int64_t>(m);
-    out[i] = std::signbit(x[i]) ? -v : v;
+    bits = !finite ? 1 << 20 : (hi < lo ? 0 : hi - lo);
   }
-  return true;
-}
+
+  /// out[i] = x_i 2^-lo; for bits <= 63 only.
+  void integers(const double* x, std::int64_t* out) const {
+    for (int i = 0; i < N; ++i) {
+      if (mant[i] == 0) {
+        out[i] = 0;
+        continue;
+      }
+      // The shift keeps every set bit (exp[i] + ctz(m) >= lo) and the result is below 2^bits.
+      const int shift = exp[i] - lo;
+      const std::uint64_t m = shift >= 0 ? mant[i] << shift : mant[i] >> -shift;
+      const std::int64_t v = static_cast<std::int64_t>(m);
+      out[i] = std::signbit(x[i]) ? -v : v;
+    }
+  }
+};
 
 /// det[u; v; w] of integer rows as det3 (the same expansion), for |entries| < 2^41: the minors
 /// stay below 2^83 and the result below 2^126.
@@ -132,7 +141,9 @@ Int128 det3_integers(const std::int64_t* u, const std::int64_t* v, const std::in
   return (mvw * u[2] - muw * v[2]) + muv * w[2];
 }
 
-Sign sign_of_integer(Int128 x) { return x > 0 ? Sign::Positive : (x < 0 ? Sign::Negative : Sign::Zero); }
+Sign sign_of_integer(Int128 x) {
+  return x > 0 ? Sign::Positive : (x < 0 ? Sign::Negative : Sign::Zero);
+}
 
 /// Widest integer range (bits) of the differences for which the integer stages cannot overflow.
 /// orient3d: |det3| < 3 2^(3B+1) <= 2^126 for B = 41.
@@ -246,12 +257,38 @@ Sign insphere_wide(const std::int64_t* p, const std::int64_t* q, const std::int6
                       (term(p, q, s, r) - term(p, q, r, s)));
 }
 
+/// incircle of integer differences p, q, r (2 each) from the fourth point, with the expansion of
+/// incircle_exact: lp m(q,r) - lq m(p,r) + lr m(p,q). Below 2^30 the minors and lifts (< 2^61)
+/// fit in 64 bits and the sum (< 2^124) in 128; below 2^62 they fit in 128 bits and the sum
+/// (< 2^(4B+4) = 2^252) in four limbs.
+Sign incircle_integers(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r,
+                       int bits) {
+  if (bits <= 30) {
+    auto minor = [](const std::int64_t* u, const std::int64_t* v) {
+      return u[0] * v[1] - u[1] * v[0];
+    };
+    auto lift = [](const std::int64_t* u) { return u[0] * u[0] + u[1] * u[1]; };
+    const Int128 det = (Int128(lift(p)) * minor(q, r) - Int128(lift(q)) * minor(p, r)) +
+                       Int128(lift(r)) * minor(p, q);
+    return sign_of_integer(det);
+  }
+  auto minor = [](const std::int64_t* u, const std::int64_t* v) {
+    return wide<4>(Int128(u[0]) * v[1] - Int128(u[1]) * v[0]);
+  };
+  auto lift = [](const std::int64_t* u) {
+    return wide<4>(Int128(u[0]) * u[0] + Int128(u[1]) * u[1]);
+  };
+  return sign_of_wide((lift(p) * minor(q, r) - lift(q) * minor(p, r)) + lift(r) * minor(p, q));
+}
+
 /// insphere of integer differences p, q, r, s (3 each, |entries| < 2^24) from the fifth point,
 /// with the expansion of insphere_exact: lp det3(q,r,s) - lq det3(p,r,s) + lr det3(p,q,s)
 /// - ls det3(p,q,r).
 Sign insphere_integers(const std::int64_t* p, const std::int64_t* q, const std::int64_t* r,
                        const std::int64_t* s) {
-  auto minor = [](const std::int64_t* u, const std::int64_t* v) { return u[0] * v[1] - u[1] * v[0]; };
+  auto minor = [](const std::int64_t* u, const std::int64_t* v) {
+    return u[0] * v[1] - u[1] * v[0];
+  };
   auto lift = [](const std::int64_t* u) { return (u[0] * u[0] + u[1] * u[1]) + u[2] * u[2]; };
   const std::int64_t mpq = minor(p, q), mpr = minor(p, r), mps = minor(p, s);
   const std::int64_t mqr = minor(q, r), mqs = minor(q, s), mrs = minor(r, s);
@@ -439,11 +476,15 @@ Sign orient3d_exact(const double* a, const double* b, const double* c, const dou
   if (ep && eq && er) {
     // Exact differences spanning few bits (lattice and CAD coordinates): integers.
     const double x[9] = {p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2]};
-    std::int64_t n[9];
-    if (to_integers<9>(x, kOrient3dIntegerBits, n)) {
-      return sign_of_integer(det3_integers(n, n + 3, n + 6));
+    const IntegerScale<9> scale(x);
+    if (scale.bits <= kWideIntegerBits) {
+      std::int64_t n[9];
+      scale.integers(x, n);
+      if (scale.bits <= kOrient3dIntegerBits) {
+        return sign_of_integer(det3_integers(n, n + 3, n + 6));
+      }
+      return sign_of_wide(det3_wide(n, n + 3, n + 6));
     }
-    if (to_integers<9>(x, kWideIntegerBits, n)) return sign_of_wide(det3_wide(n, n + 3, n + 6));
   }
   // det(p+tp, q+tq, r+tr) = det(p,q,r) + [det(tp,q,r) + det(p,tq,r) + det(p,q,tr)] + R, with
   // |R| <= (3u^2 + u^3) perm(p,q,r) since |t| <= u|D| entrywise. The first-order sum is
@@ -473,6 +514,13 @@ Sign incircle_exact(const double* a, const double* b, const double* c, const dou
   const bool eq = exact_differences<2>(b, d, q);
   const bool er = exact_differences<2>(c, d, r);
   if (ep && eq && er) {
+    const double x[6] = {p[0], p[1], q[0], q[1], r[0], r[1]};
+    const IntegerScale<6> scale(x);
+    if (scale.bits <= kWideIntegerBits) {
+      std::int64_t n[6];
+      scale.integers(x, n);
+      return incircle_integers(n, n + 2, n + 4, scale.bits);
+    }
     // lp m(q,r) - lq m(p,r) + lr m(p,q), relative to d (docs/predicates.md §1).
     const Expansion<4> mqr = two_by_two(q[0], r[1], q[1], r[0]);
     const Expansion<4> mpr = two_by_two(p[0], r[1], p[1], r[0]);
@@ -493,9 +541,13 @@ Sign insphere_exact(const double* a, const double* b, const double* c, const dou
     // Exact differences spanning few bits (lattice and CAD coordinates, where most calls are
     // exact zeros: cospherical points): integers.
     const double x[12] = {p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2], s[0], s[1], s[2]};
-    std::int64_t n[12];
-    if (to_integers<12>(x, kInsphereIntegerBits, n)) return insphere_integers(n, n + 3, n + 6, n + 9);
-    if (to_integers<12>(x, kWideIntegerBits, n)) return insphere_wide(n, n + 3, n + 6, n + 9);
+    const IntegerScale<12> scale(x);
+    if (scale.bits <= kWideIntegerBits) {
+      std::int64_t n[12];
+      scale.integers(x, n);
+      if (scale.bits <= kInsphereIntegerBits) return insphere_integers(n, n + 3, n + 6, n + 9);
+      return insphere_wide(n, n + 3, n + 6, n + 9);
+    }
   }
   // lp det3(q,r,s) - lq det3(p,r,s) + lr det3(p,q,s) - ls det3(p,q,r), relative to e.
   // Adaptive stage: the value at the rounded differences plus the first-order effect of the

@@ -272,15 +272,17 @@ TEST(PredicateExact, ExactStagesAlone) {
 }
 
 /// Exact differences whose integer range (bits between the lowest set bit and the top of the
-/// largest) lies around the limits of the exact stages' integer paths (41 bits for orient3d, 24
-/// for insphere in 128 bits; 62 in several limbs): cospherical and coplanar lattice points scaled by an integer, the same with
-/// one coordinate moved by one unit of the lattice, random integers of a given width, and
-/// integers of mixed magnitudes around the 62-bit limit of the multi-limb paths; each set scaled
-/// by 2^s and (but the last) translated by a multiple of its unit.
+/// largest) lies around the limits of the exact stages' integer paths (41 bits for orient3d and
+/// 24 for insphere in 128 bits; 62 for both in several limbs): cospherical and coplanar lattice
+/// points scaled by an integer (cocircular ones for incircle, whose limits are 30 and 62 bits),
+/// the same with one coordinate moved by one unit of the lattice,
+/// random integers of a given width, and integers of mixed magnitudes around the 62-bit limit;
+/// each set scaled by 2^s and (but the last) translated by a multiple of its unit.
 TEST(PredicateExact, IntegerRangeLimits) {
   std::mt19937_64 rng(909);
   auto int_in = [&](long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(rng); };
   const auto& spheres = testing::lattice_spheres(3);
+  const auto& circles = testing::lattice_spheres(2);
   Reference ref;
   long bad = 0, zeros = 0, n = 0;
   for (int it = 0; it < 60000; ++it) {
@@ -303,7 +305,9 @@ TEST(PredicateExact, IntegerRangeLimits) {
       for (int i = 0; i < npts; ++i)
         for (int k = 0; k < 3; ++k) v[i][k] = int_in(-(1L << (bits - 1)), 1L << (bits - 1));
     } else if (sphere) {
-      const auto& pts = spheres[static_cast<std::size_t>(int_in(0, long(spheres.size()) - 1))];
+      // Every fourth case: incircle on a circle of the plane (the first four points' x, y).
+      const auto& set = it % 4 == 2 ? circles : spheres;
+      const auto& pts = set[static_cast<std::size_t>(int_in(0, long(set.size()) - 1))];
       const long scale = int_in(1L << (bits - 7), 1L << (bits - 5));
       for (int i = 0; i < npts; ++i) {
         const auto& q = pts[static_cast<std::size_t>(int_in(0, long(pts.size()) - 1))];
@@ -313,7 +317,11 @@ TEST(PredicateExact, IntegerRangeLimits) {
       // o + s u + t v: coplanar.
       const long big = 1L << (bits / 2 - 1);
       long o[3], u[3], w[3];
-      for (int k = 0; k < 3; ++k) o[k] = int_in(-big, big), u[k] = int_in(-big, big), w[k] = int_in(-big, big);
+      for (int k = 0; k < 3; ++k) {
+        o[k] = int_in(-big, big);
+        u[k] = int_in(-big, big);
+        w[k] = int_in(-big, big);
+      }
       for (int i = 0; i < npts; ++i) {
         const long s = int_in(-big, big), t = int_in(-big, big);
         for (int k = 0; k < 3; ++k) v[i][k] = o[k] + s * u[k] + t * w[k];
@@ -325,7 +333,19 @@ TEST(PredicateExact, IntegerRangeLimits) {
     for (int i = 0; i < npts; ++i)
       for (int k = 0; k < 3; ++k) c.p[i][k] = std::ldexp(static_cast<double>(v[i][k] + shift), e);
     int got, want;
-    if (sphere) {
+    if (sphere && it % 4 == 2) {
+      // incircle of the first four points' (x, y): integer paths below 2^30 and 2^62.
+      const double* q[4];
+      double xy[4][2];
+      for (int i = 0; i < 4; ++i) {
+        xy[i][0] = c.p[i][0];
+        xy[i][1] = c.p[i][1];
+        q[i] = xy[i];
+      }
+      want = ref.incircle(q[0], q[1], q[2], q[3]);
+      got = to_int(detail::incircle_exact(q[0], q[1], q[2], q[3]));
+      bad += to_int(incircle(q[0], q[1], q[2], q[3])) != want;
+    } else if (sphere) {
       want = ref.insphere(c.a(), c.b(), c.c(), c.d(), c.e());
       got = to_int(detail::insphere_exact(c.a(), c.b(), c.c(), c.d(), c.e()));
       bad += to_int(insphere(c.a(), c.b(), c.c(), c.d(), c.e())) != want;
@@ -337,7 +357,11 @@ TEST(PredicateExact, IntegerRangeLimits) {
     zeros += want == 0;
     ++n;
     if (got != want) {
-      if (bad++ < 5) ADD_FAILURE() << (sphere ? "insphere" : "orient3d") << " got " << got << " want " << want << " for\n" << c.str(npts, 3);
+      if (bad++ < 5) {
+        const char* name = !sphere ? "orient3d" : (it % 4 == 2 ? "incircle" : "insphere");
+        ADD_FAILURE() << name << " got " << got << " want " << want << " for\n"
+                      << c.str(npts, 3);
+      }
     }
   }
   std::printf("integer-range limits: %ld cases, %ld exact zeros\n", n, zeros);
