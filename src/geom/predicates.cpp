@@ -86,51 +86,41 @@ constexpr double kU = 0x1p-53;  // unit roundoff
 __extension__ typedef __int128 Int128;
 __extension__ typedef unsigned __int128 UInt128;
 
-/// Exact doubles as integers on one scale. For non-zero x_i = m_i 2^(e_i) with m_i odd, let
-/// lo = min e_i and hi = max of the least h_i with |x_i| < 2^(h_i): then every x_i 2^-lo is an
-/// integer below 2^(hi - lo) in magnitude. `bits` is hi - lo (0 when every x_i is zero, and
-/// more than any limit below when one is infinite or NaN).
+/// Exact doubles as integers on one scale: with hi the least h such that |x_i| < 2^h for all i,
+/// when every x_i is an integer multiple of 2^(hi - max_bits), writes out[i] = x_i 2^(max_bits -
+/// hi) (exact integers, |out[i]| < 2^max_bits) and returns true. Equivalently: with x_i = m_i
+/// 2^(e_i), m_i odd, the integer range hi - min e_i is at most max_bits. False otherwise, and
+/// when the largest |x_i| or the scale factor is not a normal double (the exact stages then take
+/// their expansion paths). In floating point, so that the loops vectorize: the scaling by a power
+/// of two is exact unless its result is subnormal (then not an integer) or zero (checked).
 template <int N>
-struct IntegerScale {
-  std::uint64_t mant[N];
-  int exp[N];  ///< |x_i| = mant[i] 2^exp[i]
-  int lo = 1 << 20;
-  int bits = 0;
-
-  explicit IntegerScale(const double* x) {
-    int hi = -(1 << 20);
-    bool finite = true;
-    for (int i = 0; i < N; ++i) {
-      std::uint64_t u;
-      std::memcpy(&u, &x[i], sizeof u);
-      const int biased = static_cast<int>((u >> 52) & 0x7ff);
-      std::uint64_t m = u & ((std::uint64_t{1} << 52) - 1);
-      finite = finite && biased != 0x7ff;
-      if (biased != 0) m |= std::uint64_t{1} << 52;
-      mant[i] = m;
-      exp[i] = (biased == 0 ? 1 : biased) - 1075;
-      if (m == 0) continue;
-      lo = std::min(lo, exp[i] + __builtin_ctzll(m));
-      hi = std::max(hi, exp[i] + 64 - __builtin_clzll(m));
-    }
-    bits = !finite ? 1 << 20 : (hi < lo ? 0 : hi - lo);
+bool to_integers(const double* x, int max_bits, std::int64_t* out) {
+  double m = 0;
+  for (int i = 0; i < N; ++i) m = std::max(m, std::fabs(x[i]));
+  if (m == 0) {
+    for (int i = 0; i < N; ++i) out[i] = 0;
+    return true;
   }
-
-  /// out[i] = x_i 2^-lo; for bits <= 63 only.
-  void integers(const double* x, std::int64_t* out) const {
-    for (int i = 0; i < N; ++i) {
-      if (mant[i] == 0) {
-        out[i] = 0;
-        continue;
-      }
-      // The shift keeps every set bit (exp[i] + ctz(m) >= lo) and the result is below 2^bits.
-      const int shift = exp[i] - lo;
-      const std::uint64_t m = shift >= 0 ? mant[i] << shift : mant[i] >> -shift;
-      const std::int64_t v = static_cast<std::int64_t>(m);
-      out[i] = std::signbit(x[i]) ? -v : v;
-    }
+  std::uint64_t u;
+  std::memcpy(&u, &m, sizeof u);
+  const int biased = static_cast<int>(u >> 52);  // m > 0: no sign bit
+  if (biased == 0 || biased == 0x7ff) return false;
+  // m < 2^hi with hi = biased - 1022; the scale is 2^(max_bits - hi).
+  const int scale_biased = max_bits - (biased - 1022) + 1023;
+  if (scale_biased <= 0 || scale_biased >= 0x7ff) return false;
+  const std::uint64_t su = static_cast<std::uint64_t>(scale_biased) << 52;
+  double scale;
+  std::memcpy(&scale, &su, sizeof scale);
+  double y[N];
+  bool integral = true;
+  for (int i = 0; i < N; ++i) {
+    y[i] = x[i] * scale;
+    integral = integral & (y[i] == std::trunc(y[i])) & ((y[i] != 0) | (x[i] == 0));
   }
-};
+  if (!integral) return false;
+  for (int i = 0; i < N; ++i) out[i] = static_cast<std::int64_t>(y[i]);
+  return true;
+}
 
 /// det[u; v; w] of integer rows as det3 (the same expansion), for |entries| < 2^41: the minors
 /// stay below 2^83 and the result below 2^126.
@@ -476,15 +466,11 @@ Sign orient3d_exact(const double* a, const double* b, const double* c, const dou
   if (ep && eq && er) {
     // Exact differences spanning few bits (lattice and CAD coordinates): integers.
     const double x[9] = {p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2]};
-    const IntegerScale<9> scale(x);
-    if (scale.bits <= kWideIntegerBits) {
-      std::int64_t n[9];
-      scale.integers(x, n);
-      if (scale.bits <= kOrient3dIntegerBits) {
-        return sign_of_integer(det3_integers(n, n + 3, n + 6));
-      }
-      return sign_of_wide(det3_wide(n, n + 3, n + 6));
+    std::int64_t n[9];
+    if (to_integers<9>(x, kOrient3dIntegerBits, n)) {
+      return sign_of_integer(det3_integers(n, n + 3, n + 6));
     }
+    if (to_integers<9>(x, kWideIntegerBits, n)) return sign_of_wide(det3_wide(n, n + 3, n + 6));
   }
   // det(p+tp, q+tq, r+tr) = det(p,q,r) + [det(tp,q,r) + det(p,tq,r) + det(p,q,tr)] + R, with
   // |R| <= (3u^2 + u^3) perm(p,q,r) since |t| <= u|D| entrywise. The first-order sum is
@@ -515,11 +501,10 @@ Sign incircle_exact(const double* a, const double* b, const double* c, const dou
   const bool er = exact_differences<2>(c, d, r);
   if (ep && eq && er) {
     const double x[6] = {p[0], p[1], q[0], q[1], r[0], r[1]};
-    const IntegerScale<6> scale(x);
-    if (scale.bits <= kWideIntegerBits) {
-      std::int64_t n[6];
-      scale.integers(x, n);
-      return incircle_integers(n, n + 2, n + 4, scale.bits);
+    std::int64_t n[6];
+    if (to_integers<6>(x, 30, n)) return incircle_integers(n, n + 2, n + 4, 30);
+    if (to_integers<6>(x, kWideIntegerBits, n)) {
+      return incircle_integers(n, n + 2, n + 4, kWideIntegerBits);
     }
     // lp m(q,r) - lq m(p,r) + lr m(p,q), relative to d (docs/predicates.md §1).
     const Expansion<4> mqr = two_by_two(q[0], r[1], q[1], r[0]);
@@ -541,13 +526,11 @@ Sign insphere_exact(const double* a, const double* b, const double* c, const dou
     // Exact differences spanning few bits (lattice and CAD coordinates, where most calls are
     // exact zeros: cospherical points): integers.
     const double x[12] = {p[0], p[1], p[2], q[0], q[1], q[2], r[0], r[1], r[2], s[0], s[1], s[2]};
-    const IntegerScale<12> scale(x);
-    if (scale.bits <= kWideIntegerBits) {
-      std::int64_t n[12];
-      scale.integers(x, n);
-      if (scale.bits <= kInsphereIntegerBits) return insphere_integers(n, n + 3, n + 6, n + 9);
-      return insphere_wide(n, n + 3, n + 6, n + 9);
+    std::int64_t n[12];
+    if (to_integers<12>(x, kInsphereIntegerBits, n)) {
+      return insphere_integers(n, n + 3, n + 6, n + 9);
     }
+    if (to_integers<12>(x, kWideIntegerBits, n)) return insphere_wide(n, n + 3, n + 6, n + 9);
   }
   // lp det3(q,r,s) - lq det3(p,r,s) + lr det3(p,q,s) - ls det3(p,q,r), relative to e.
   // Adaptive stage: the value at the rounded differences plus the first-order effect of the
