@@ -279,10 +279,12 @@ struct Box {
   double lo[3], hi[3];
 };
 
+/// Without early exits: the six comparisons are cheaper than the branches they would take,
+/// which the leaf pairs of a surface mesh mispredict often.
 bool overlap(const Box& a, const Box& b) {
-  for (int k = 0; k < 3; ++k)
-    if (a.hi[k] < b.lo[k] || b.hi[k] < a.lo[k]) return false;
-  return true;
+  const bool apart = (a.hi[0] < b.lo[0]) | (b.hi[0] < a.lo[0]) | (a.hi[1] < b.lo[1]) |
+                     (b.hi[1] < a.lo[1]) | (a.hi[2] < b.lo[2]) | (b.hi[2] < a.lo[2]);
+  return !apart;
 }
 
 /// Binary AABB tree over triangle boxes; leaves hold up to kLeaf triangles of `order`.
@@ -294,12 +296,11 @@ class AabbTree {
   /// computed where needed (the centres first, the leaves' boxes at the end), not stored per
   /// triangle.
   AabbTree(const double* points, const std::vector<std::uint32_t>& triangles)
-      : points_(points), triangles_(triangles), items_(triangles.size() / 3),
-        leaf_first_(items_.size()) {
-    for (std::size_t i = 0; i < items_.size(); ++i) {
-      items_[i].box = box_of(i);
-      items_[i].id = static_cast<std::uint32_t>(i);
-    }
+      : points_(points), triangles_(triangles), leaf_first_(triangles.size() / 3) {
+    // Filled in one pass (no value-initialization first: the items are 56 bytes each).
+    const std::size_t n = triangles.size() / 3;
+    items_.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) items_.push_back({box_of(i), static_cast<std::uint32_t>(i)});
     nodes_.reserve(2 * items_.size() / kLeaf + 2);
     if (!items_.empty()) {
       nodes_.emplace_back();
