@@ -600,7 +600,7 @@ class Refiner {
 void Refiner::build_maps() {
   const std::size_t nt = r_.surface_facet.size();
   tri_dead_.assign(nt, 0);
-  tri_index_.reserve(2 * nt);
+  tri_index_.reserve(nt + nt / 2);  // room to grow; the slots are written when reserved
   std::uint32_t max_facet = 0;
   for (std::uint32_t i = 0; i < nt; ++i) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
@@ -651,7 +651,7 @@ void Refiner::build_maps() {
   seg_dead_.assign(ns, 0);
   seg_missing_.assign(ns, 0);
   seg_ends_.assign(m_.num_vertices(), {kNone, kNone});
-  seg_index_.reserve(2 * std::size_t(ns));
+  seg_index_.reserve(ns + ns / 2);
   for (std::uint32_t i = 0; i < ns; ++i) {
     const VertexId a = r_.segments[2 * i], b = r_.segments[2 * i + 1];
     if (seg_index_.try_emplace(edge_key(a, b), i).second) link_segment_ends(a, b);
@@ -663,18 +663,19 @@ void Refiner::build_maps() {
 
 void Refiner::compute_floors() {
   const std::size_t n = m_.num_vertices();
+  // Squared lengths first, one square root per vertex at the end (the root is monotone, so
+  // the minimum is the same).
   h_.assign(n, std::numeric_limits<double>::infinity());
   for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
     if (m_.is_deleted(t)) continue;
     for (const auto& e : geom::kTetEdges) {
       const VertexId a = m_.vertex(t, e[0]), b = m_.vertex(t, e[1]);
-      const double d = geom::distance(pt(a), pt(b));
-      h_[a] = std::min(h_[a], d);
-      h_[b] = std::min(h_[b], d);
+      const double d2 = geom::norm2(geom::sub(pt(a), pt(b)));
+      h_[a] = std::min(h_[a], d2);
+      h_[b] = std::min(h_[b], d2);
     }
   }
-  for (double& h : h_)
-    if (!std::isfinite(h)) h = 0;
+  for (double& h : h_) h = std::isfinite(h) ? std::sqrt(h) : 0;
 }
 
 /// Smallest angle between input features at each initial vertex: between two subsegments
@@ -818,7 +819,7 @@ void Refiner::build_surface() {
   tri_missing_.assign(nt, 0);
   tri_side_.assign(nt, {kOutsideRegion, kOutsideRegion});
   edge_tris_.clear();
-  edge_tris_.reserve(3 * nt);
+  edge_tris_.reserve(2 * nt);  // about 3nt/2 (edge, facet) pairs
   std::vector<Vec3> normal(facet_marker_.size(), Vec3{0, 0, 0});
   for (std::uint32_t i = 0; i < nt; ++i) {
     const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
@@ -835,7 +836,25 @@ void Refiner::build_surface() {
     facet_axis_[f] = k;
   }
   // Face markers of every tet face, and the regions on the sides of every surface triangle.
-  // A face between two tets is looked up once, from the tet of the smaller slot.
+  // A face between two tets is looked up once, from the tet of the smaller slot. Most faces
+  // are no surface triangle; a per-vertex mask of the (hashed) vertices sharing a surface
+  // triangle with it tells most of them without the index (it never misses a triangle). On
+  // the full tetrahedralization every marker is unset already, so such faces are not written.
+  const std::size_t nv = m_.num_vertices();
+  std::vector<std::uint64_t> tri_nb(nv, 0);
+  auto bit = [](VertexId v) { return std::uint64_t{1} << ((v * 0x9E3779B97F4A7C15ull) >> 58); };
+  for (std::uint32_t i = 0; i < nt; ++i) {
+    const std::uint32_t* v = &r_.surface_triangles[3 * std::size_t(i)];
+    for (int k = 0; k < 3; ++k) tri_nb[v[k]] |= bit(v[(k + 1) % 3]) | bit(v[(k + 2) % 3]);
+  }
+  auto may_be_triangle = [&](FaceId fid) {
+    const TetId t = fid >> 2;
+    const auto& fv = kFaceVertex[fid & 3];
+    const VertexId x = m_.vertex(t, fv[0]), y = m_.vertex(t, fv[1]), z = m_.vertex(t, fv[2]);
+    if (x >= nv || y >= nv || z >= nv) return false;  // a ghost's face
+    return (tri_nb[x] & bit(y)) && (tri_nb[x] & bit(z)) && (tri_nb[y] & bit(z));
+  };
+  const bool unmarked = full_;
   std::vector<std::uint8_t> found(nt, 0);
   for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
     if (m_.is_deleted(t)) continue;
@@ -843,7 +862,9 @@ void Refiner::build_surface() {
       const FaceId fid = 4 * t + static_cast<FaceId>(f);
       const FaceId adj = m_.adjacent(t, f);
       if (adj != kNone && (adj >> 2) < t) continue;
-      const std::uint32_t ti = face_triangle(fid);
+      const bool may = may_be_triangle(fid);
+      if (!may && unmarked) continue;
+      const std::uint32_t ti = may ? face_triangle(fid) : kNone;
       const int marker = ti == kNone ? kNoFaceMarker : facet_marker_[r_.surface_facet[ti]];
       r_.face_marker[fid] = marker;
       if (adj != kNone) r_.face_marker[adj] = marker;
