@@ -1,11 +1,14 @@
 /// \file
 /// Exact stages of the predicates and their plain floating-point values.
 ///
-/// Three paths per predicate (docs/predicates.md §2):
+/// Four paths per predicate (docs/predicates.md §4):
 ///  - the differences of the coordinates (relative to one point) are computed with two-sum,
 ///    d = D + t exactly with D the rounded difference and |t| <= u|D|; when every tail t is zero
-///    (the common case for degenerate input: lattice points, points that share exponents), the
-///    determinant of the differences is evaluated in expansion arithmetic with double entries;
+///    and the differences span a narrow integer range (at most 41 bits for orient3d, 30 for
+///    incircle, 24 for insphere; 62 for all three in several 64-bit limbs), they are scaled to
+///    integers and the determinant is evaluated in 128-bit or multi-limb integer arithmetic;
+///  - other exact differences (the common case for degenerate input: lattice points, points that
+///    share exponents): the determinant of the differences in expansion arithmetic;
 ///  - otherwise (orient3d and insphere) an adaptive stage in the manner of Shewchuk's stages B
 ///    and C: the determinant of the rounded differences D exactly, plus the first-order effect of
 ///    the tails in floating point, accepted when it exceeds a bound on everything neglected

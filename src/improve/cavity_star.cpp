@@ -17,10 +17,6 @@
 namespace delmesh::improve_detail {
 namespace {
 
-bool contains(const std::vector<TetId>& v, TetId t) {
-  return std::find(v.begin(), v.end(), t) != v.end();
-}
-
 /// The area vector of the face of tet p opposite vertex k, as unoriented_signed_cos2 computes
 /// it (before it is turned away from vertex k), and its squared length. p[k] is not read.
 CavityStar::FixedFace fixed_face(const std::array<const double*, 4>& p, int k) {

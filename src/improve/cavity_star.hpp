@@ -16,6 +16,7 @@
 ///     or as the cheaper signed cos² ranking (star_worst_cos2), with a cut that ends the scan
 ///     as soon as the point is known to be no better, and "hot" tets that are looked at first;
 ///   - the compass search over 14 directions (compass_search).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -31,6 +32,11 @@ namespace delmesh::improve_detail {
 /// below which the search stops (as a fraction of the first step).
 inline constexpr double kCompassFirstStep = 0.25;
 inline constexpr double kCompassLastStep = 1.0 / 256;
+
+/// Whether the (short) list v holds t.
+inline bool contains(const std::vector<TetId>& v, TetId t) {
+  return std::find(v.begin(), v.end(), t) != v.end();
+}
 
 /// A cavity and its boundary: each boundary face as (tet, face), whose star tet is the cavity
 /// tet with the face's opposite vertex replaced by the point.

@@ -355,6 +355,10 @@ class Driver {
         save(snapshot_);
         saved = true;
       };
+      struct Reset {  // the hook captures this frame: cleared however first_step returns
+        std::function<void()>& hook;
+        ~Reset() { hook = nullptr; }
+      } reset{ctx_.before_change};
       const bool applied = first_step(cavity_bad);
       ctx_.before_change = nullptr;
       if (!applied) return Attempt::NotApplied;

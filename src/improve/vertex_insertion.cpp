@@ -41,10 +41,6 @@ constexpr double kBoundMargin = 1e-4;
 /// Cavities tried: the bad tet with one, two, ... layers of neighbours.
 constexpr int kLayers = 3;
 
-bool contains(const std::vector<TetId>& v, TetId t) {
-  return std::find(v.begin(), v.end(), t) != v.end();
-}
-
 /// Add to `c` the tets around each edge of tet t, rotating across faces inside the region
 /// until a surface face (or a tet of another region, or a ghost) stops the turn. With them
 /// every edge of t lies inside the cavity or between two surface faces, so the cavity's angle
@@ -98,9 +94,9 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
   std::vector<std::array<VertexId, 4>> best_star;
   std::vector<int> best_apex;
   std::size_t best_old_bad = 0;
+  TetAngles known_angles;
   // The star of the best point of cavity c (its boundary computed), kept when it beats the
   // best so far.
-  TetAngles known_angles;
   auto evaluate = [&](CavityStar& c, geom::Vec3 x, double step, double* bound) {
     double old_min = 180;
     std::size_t old_bad = 0;

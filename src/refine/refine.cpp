@@ -97,7 +97,7 @@ constexpr int kMaxDeferrals = 1;
 constexpr std::size_t kMaxListed = 200;
 
 /// Scratch bit of the cavity search: the tet was tested and is not in conflict (cleared when the
-/// search ends; TetFlag leaves the high bits to algorithms).
+/// search ends; one of the bits TetFlag leaves to algorithms).
 constexpr std::uint8_t kTetNoConflict = 1u << 7;
 
 /// What a point is inserted as.
@@ -165,9 +165,10 @@ constexpr std::uint32_t kGenMask = (std::uint32_t{1} << kGenBits) - 1;
 static_assert(kMaxDeferrals < (1 << (32 - kGenBits)));
 
 /// A queued tet: its slot and the slot's generation then (16 bytes, so the heap stays small).
-/// The slot still holds the queued tet exactly when its generation is unchanged: a slot's
-/// generation grows whenever its tet is deleted, and a tet made later has the newer point, so
-/// it is never the queued one again.
+/// The slot still holds the queued tet when its generation is unchanged: a slot's generation
+/// grows whenever its tet is deleted, and a tet made later has the newer point, so it is never
+/// the queued one again. Generations are kept modulo 2^28: a stale item would be taken for the
+/// slot's tet only if the slot were deleted a multiple of 2^28 times while the item waited.
 struct QueueItem {
   double priority;
   TetId tet;
@@ -220,7 +221,7 @@ class Refiner {
   const double* pt(VertexId v) const { return m_.point(v); }
   bool is_surface(FaceId f) const { return r_.face_marker[f] != kNoFaceMarker; }
   bool is_outside(TetId t) const { return m_.tet_region[t] == kOutsideRegion; }
-  /// The queued tet is still live, inside, and the one that was queued (same vertices).
+  /// The queued tet is still live, inside, and the one that was queued (same generation).
   bool still_queued_tet(const QueueItem& item) const {
     const TetId t = item.tet;
     return t < m_.num_tet_slots() && !m_.is_deleted(t) && !is_outside(t) &&
@@ -892,9 +893,14 @@ void Refiner::build_surface() {
 
 void Refiner::reserve_growth() {
   // Reserved memory that is never used is never touched either (it costs address space, not
-  // pages), so the estimate errs on the large side; beyond it the arrays double as usual.
-  constexpr std::size_t kGrowth = 4;
-  const std::size_t slots = kGrowth * m_.num_tet_slots() + 4096;
+  // pages), so the estimate errs on the large side: four times the start, but at most 8 Mi tet
+  // slots (about 0.5 GiB) and 2 Mi vertices more, so that a large input does not reserve
+  // gigabytes of address space (which `ulimit -v` or strict overcommit would refuse); beyond the
+  // estimate the arrays double as usual.
+  auto grown = [](std::size_t n, std::size_t most_extra) {
+    return n + std::min(3 * n, most_extra);
+  };
+  const std::size_t slots = grown(m_.num_tet_slots(), std::size_t{8} << 20) + 4096;
   m_.tet_vertices.reserve(4 * slots);
   m_.tet_adjacent.reserve(4 * slots);
   m_.tet_flags.reserve(slots);
@@ -902,7 +908,7 @@ void Refiner::reserve_growth() {
   r_.face_marker.reserve(4 * slots);
   tet_bits_.reserve(slots);
   tet_gen_.reserve(slots);
-  const std::size_t verts = kGrowth * m_.num_vertices() + 1024;
+  const std::size_t verts = grown(m_.num_vertices(), std::size_t{2} << 20) + 1024;
   m_.coords.reserve(3 * verts);
   m_.vertex_tet.reserve(verts);
   h_.reserve(verts);

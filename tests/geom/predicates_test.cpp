@@ -369,5 +369,68 @@ TEST(PredicateExact, IntegerRangeLimits) {
   EXPECT_GT(zeros, n / 10);  // the degenerate sets do reach the zeros
 }
 
+/// The largest determinants each integer path must hold: every difference from the reference
+/// point (a for orient3d, d for incircle, e for insphere) in {-M, 0, M} with M = 2^B - 1 or
+/// 2^B - 2 (and a unit moved), at B on both sides of each limit (orient3d 41, incircle 30,
+/// insphere 24 in 128 bits; 62 in limbs; 63 takes the expansions), scaled by 2^s. Vertices of
+/// the box [-M, M] come near the bounds the limits are derived from (orient3d's 4 M^3 needs
+/// 3B + 2 bits and a sign); each path scales its integers up to its limit, so a limit too wide
+/// or a limb too few gets wrong signs at every width (incircle's 30 has one bit of slack against
+/// the vertices: 8 M^4 at 31 bits still fits, 32 does not; docs/predicates.md §4).
+TEST(PredicateExact, IntegerRangeWorstCases) {
+  std::mt19937_64 rng(2417);
+  auto int_in = [&](long lo, long hi) { return std::uniform_int_distribution<long>(lo, hi)(rng); };
+  Reference ref;
+  long bad = 0, n = 0;
+  const int widths[] = {23, 24, 25, 29, 30, 31, 40, 41, 42, 61, 62, 63};
+  for (int b : widths) {
+    for (int it = 0; it < 3000; ++it) {
+      const long m = static_cast<long>((1UL << b) - 1 - static_cast<unsigned long>(int_in(0, 1)));
+      long v[4][3];
+      for (auto& row : v)
+        for (long& x : row) x = m * int_in(-1, 1);
+      if (int_in(0, 2) == 0 && b < 63) v[int_in(0, 3)][int_in(0, 2)] -= int_in(0, 1) ? 1 : -1;
+      const int e = static_cast<int>(int_in(-60, 60));
+      double pts[5][3] = {};  // pts[0] is the reference point, the origin
+      for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) pts[i + 1][k] = std::ldexp(static_cast<double>(v[i][k]), e);
+      const double* o = pts[0];
+      int got, want;
+      const char* name;
+      switch (it % 3) {
+        case 0:
+          name = "orient3d";
+          want = ref.orient3d(o, pts[1], pts[2], pts[3]);
+          got = to_int(detail::orient3d_exact(o, pts[1], pts[2], pts[3]));
+          break;
+        case 1: {
+          name = "incircle";
+          double xy[4][2];
+          for (int i = 0; i < 4; ++i) xy[i][0] = pts[i][0], xy[i][1] = pts[i][1];
+          want = ref.incircle(xy[1], xy[2], xy[3], xy[0]);
+          got = to_int(detail::incircle_exact(xy[1], xy[2], xy[3], xy[0]));
+          break;
+        }
+        default:
+          name = "insphere";
+          want = ref.insphere(pts[1], pts[2], pts[3], pts[4], o);
+          got = to_int(detail::insphere_exact(pts[1], pts[2], pts[3], pts[4], o));
+          break;
+      }
+      ++n;
+      if (got != want && bad++ < 5) {
+        Case c;
+        for (int i = 0; i < 5; ++i)
+          for (int k = 0; k < 3; ++k) c.p[i][k] = pts[i][k];
+        ADD_FAILURE() << name << " at " << b << " bits: got " << got << " want " << want
+                      << " for (origin first)\n"
+                      << c.str(5, 3);
+      }
+    }
+  }
+  std::printf("integer-range worst cases: %ld cases\n", n);
+  EXPECT_EQ(bad, 0);
+}
+
 }  // namespace
 }  // namespace delmesh::geom

@@ -4,9 +4,10 @@
 ///
 /// Every predicate evaluates the sign of a polynomial in the input coordinates exactly:
 /// a semi-static floating-point filter with a proven error bound decides almost all calls; the
-/// rest go to an exact stage built on floating-point expansions (two-sum, two-product via FMA;
-/// Shewchuk 1997, "Adaptive precision floating-point arithmetic and fast robust geometric
-/// predicates"). The `_sos` variants add Simulation of Simplicity (Edelsbrunner & Mücke 1990):
+/// rest go to an exact stage: integer arithmetic (128 bits or several 64-bit limbs) when the
+/// coordinate differences are exact and span a narrow integer range, else floating-point
+/// expansions (two-sum, two-product via FMA; Shewchuk 1997, "Adaptive precision floating-point
+/// arithmetic and fast robust geometric predicates"). The `_sos` variants add Simulation of Simplicity (Edelsbrunner & Mücke 1990):
 /// ties are broken by a symbolic perturbation ordered by the caller's point indices, so every
 /// algorithm in the project makes the same decision on the same points.
 ///

@@ -48,7 +48,8 @@ inline constexpr VertexId kGhost = 0xFFFFFFFEu;
 inline constexpr std::array<std::array<int, 3>, 4> kFaceVertex = {
     {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}};
 
-/// Per-tet flag bits.
+/// Per-tet flag bits. Bits 2-7 are free for an algorithm's own scratch flags, cleared before it
+/// returns (the refinement's cavity search uses bit 7).
 enum TetFlag : std::uint8_t {
   kTetDeleted = 1u << 0,  ///< slot is on the free list
   kTetMarked = 1u << 1,   ///< scratch bit for algorithms (cavity membership etc.); clear after use
