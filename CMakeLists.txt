@@ -34,15 +34,54 @@ if(DELMESH_SANITIZE)
   target_link_options(delmesh_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/delmesh_layer.cmake)
 
+# What every user of the library must compile with (exported): the predicates' inline parts
+# rely on IEEE-754 rounding of every operation, so no fused contraction and no fast-math in
+# the code that includes the headers either.
+add_library(delmesh_usage INTERFACE)
+target_compile_options(delmesh_usage INTERFACE -ffp-contract=off -fno-fast-math)
+if(DELMESH_SANITIZE)
+  target_link_options(delmesh_usage INTERFACE -fsanitize=address,undefined)
+endif()
+set_target_properties(delmesh_usage PROPERTIES EXPORT_NAME usage)
+
 # Layers, in dependency order (DESIGN.md §2). A layer links only layers listed before it.
-set(DELMESH_LAYERS geom mesh delaunay front surface volume refine improve io apps)
+set(DELMESH_LAYERS geom mesh delaunay front surface volume refine improve io pipeline apps)
 foreach(layer IN LISTS DELMESH_LAYERS)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${layer}/CMakeLists.txt)
-    add_subdirectory(src/${layer})
+  add_subdirectory(src/${layer})
+endforeach()
+
+# delmesh::delmesh: the whole library (every layer), for programs that use it.
+add_library(delmesh_library INTERFACE)
+target_link_libraries(delmesh_library INTERFACE delmesh_pipeline)
+set_target_properties(delmesh_library PROPERTIES EXPORT_NAME delmesh)
+add_library(delmesh::delmesh ALIAS delmesh_library)
+
+# `cmake --install build --prefix P` installs the static libraries, the public headers, the
+# delmesh program and a CMake package: find_package(delmesh) and delmesh::delmesh.
+include(CMakePackageConfigHelpers)
+set(delmesh_layer_targets)
+foreach(layer IN LISTS DELMESH_LAYERS)
+  if(TARGET delmesh_${layer})
+    list(APPEND delmesh_layer_targets delmesh_${layer})
   endif()
 endforeach()
+install(TARGETS ${delmesh_layer_targets} delmesh_usage delmesh_library EXPORT delmeshTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/delmesh DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT delmeshTargets NAMESPACE delmesh::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/delmesh)
+configure_package_config_file(cmake/delmeshConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/delmeshConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/delmesh)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/delmeshConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/delmeshConfig.cmake
+              ${PROJECT_BINARY_DIR}/delmeshConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/delmesh)
 
 if(DELMESH_BUILD_TESTS)
   enable_testing()

@@ -90,7 +90,12 @@ def run_one(binary, path, setting, flags, tmp):
         first = err[0] if err else ""
     except subprocess.TimeoutExpired:
         code, first = "timeout", ""
-    label = "demo/mosfet.poly" if path.startswith(tmp) else os.path.relpath(path, os.path.dirname(ROOT))
+    if path.startswith(tmp):
+        label = "demo/mosfet.poly"
+    elif path.startswith(ROOT + os.sep):
+        label = os.path.relpath(path, ROOT)
+    else:
+        label = os.path.relpath(path, os.path.dirname(ROOT))
     key = label + "\t" + setting
     if code != 0:
         return key + "\t%s\t%s" % (code, first.replace("\t", " "))
@@ -129,11 +134,15 @@ def compare(a, b):
         return rows
     ra, rb = load(a), load(b)
     bad = 0
-    for key in sorted(set(ra) | set(rb)):
-        if ra.get(key) != rb.get(key):
+    for key in sorted(set(ra) & set(rb)):
+        if ra[key] != rb[key]:
             bad += 1
-            print("DIFF %s %s\n  a: %s\n  b: %s" % (key[0], key[1], ra.get(key), rb.get(key)))
-    print("%d rows, %d differ" % (len(set(ra) | set(rb)), bad))
+            print("DIFF %s %s\n  a: %s\n  b: %s" % (key[0], key[1], ra[key], rb[key]))
+    for key in sorted(set(ra) ^ set(rb)):
+        side = "only in a" if key in ra else "only in b"
+        print("%s: %s %s %s" % (side, key[0], key[1], (ra.get(key) or rb.get(key))[:2]))
+    print("%d rows in both, %d differ; %d only in one" % (len(set(ra) & set(rb)), bad,
+                                                         len(set(ra) ^ set(rb))))
     return 1 if bad else 0
 
 

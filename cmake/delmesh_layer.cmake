@@ -1,14 +1,20 @@
 # delmesh_add_layer(NAME SOURCES... DEPENDS layers...)
-# One static library per layer of DESIGN.md §2, named delmesh_<NAME>.
+# One static library per layer of DESIGN.md §2, named delmesh_<NAME> (delmesh::<NAME>). Public
+# headers in include/delmesh/<NAME>/, private ones in src/<NAME>/. The build's own flags
+# (warnings, -march, sanitizers) reach the targets of this build only; users of an installed
+# library get delmesh_usage.
 function(delmesh_add_layer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(delmesh_${name} STATIC ${ARG_SOURCES})
-  target_include_directories(delmesh_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
-                                              PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(delmesh_${name} PUBLIC delmesh_flags)
+  target_include_directories(delmesh_${name}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(delmesh_${name} PUBLIC $<BUILD_INTERFACE:delmesh_flags> delmesh_usage)
   foreach(dep IN LISTS ARG_DEPENDS)
     target_link_libraries(delmesh_${name} PUBLIC delmesh_${dep})
   endforeach()
+  set_target_properties(delmesh_${name} PROPERTIES EXPORT_NAME ${name}
+                                                   POSITION_INDEPENDENT_CODE ON)
   add_library(delmesh::${name} ALIAS delmesh_${name})
 endfunction()
 

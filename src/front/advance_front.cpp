@@ -1,3 +1,4 @@
+#include "delmesh/error.hpp"
 #include "delmesh/front/advance_front.hpp"
 
 #include <algorithm>
@@ -230,7 +231,7 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
   cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
   for (const VertexId v : cand)
     if (v >= m_.num_vertices())
-      throw std::out_of_range("advance_front: candidate vertex " + std::to_string(v) +
+      throw Error(ErrorKind::InvalidArgument, "advance_front: candidate vertex " + std::to_string(v) +
                               " is not a vertex of the mesh");
   st_.points = cand.size();
 

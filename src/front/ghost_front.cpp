@@ -4,13 +4,14 @@
 #include <tuple>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/front/advance_front.hpp"
 
 namespace delmesh {
 
 std::vector<FaceId> ghost_front(TetMesh& mesh, std::span<const VertexId> triangles) {
   if (triangles.size() % 3 != 0)
-    throw std::invalid_argument("ghost_front: triangles must hold 3 vertex ids each");
+    throw Error(ErrorKind::InvalidArgument, "ghost_front: triangles must hold 3 vertex ids each");
   std::vector<FaceId> front;
   front.reserve(triangles.size() / 3);
   // (edge min, edge max, direction, face handle) for every ghost face holding kGhost; faces
@@ -21,7 +22,7 @@ std::vector<FaceId> ghost_front(TetMesh& mesh, std::span<const VertexId> triangl
     const VertexId a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
     for (const VertexId v : {a, b, c})
       if (v >= mesh.num_vertices())
-        throw std::out_of_range("ghost_front: vertex " + std::to_string(v) + " out of range");
+        throw Error(ErrorKind::InvalidArgument, "ghost_front: vertex " + std::to_string(v) + " out of range");
     const TetId g = mesh.new_tet(a, c, b, kGhost);
     front.push_back(4 * g + 3);
     for (int f = 0; f < 3; ++f) {

@@ -1,3 +1,4 @@
+#include "delmesh/error.hpp"
 #include "delmesh/front/point_octree.hpp"
 
 #include <algorithm>
@@ -26,15 +27,15 @@ float round_up(double x) {
 
 void PointOctree::build(std::span<const double> coords, std::span<const VertexId> ids,
                         std::size_t bucket_size) {
-  if (bucket_size == 0) throw std::invalid_argument("PointOctree: bucket_size must be >= 1");
-  if (ids.size() >= std::size_t(kNone)) throw std::length_error("PointOctree: too many points");
+  if (bucket_size == 0) throw Error(ErrorKind::InvalidArgument, "PointOctree: bucket_size must be >= 1");
+  if (ids.size() >= std::size_t(kNone)) throw Error(ErrorKind::InvalidArgument, "PointOctree: too many points");
   nodes_.clear();
   boxes_.clear();
   ids_.assign(ids.begin(), ids.end());
   xyz_.resize(3 * ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const std::size_t v = ids[i];
-    if (3 * v + 2 >= coords.size()) throw std::out_of_range("PointOctree: vertex id out of range");
+    if (3 * v + 2 >= coords.size()) throw Error(ErrorKind::InvalidArgument, "PointOctree: vertex id out of range");
     for (int k = 0; k < 3; ++k) xyz_[3 * i + k] = coords[3 * v + k];
   }
   scratch_xyz_.resize(xyz_.size());

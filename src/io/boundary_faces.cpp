@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/io/mesh_writers.hpp"
 
 namespace delmesh::io {
@@ -72,7 +73,7 @@ std::vector<FaceId> partners_by_matching(const TetMesh& mesh) {
     std::size_t j = i + 1;
     while (j < keys.size() && keys[j].v == keys[i].v) ++j;
     if (j - i > 2) {
-      throw std::runtime_error("boundary faces: face (" + std::to_string(keys[i].v[0]) + ", " +
+      throw Error(ErrorKind::InvalidArgument, "boundary faces: face (" + std::to_string(keys[i].v[0]) + ", " +
                                std::to_string(keys[i].v[1]) + ", " +
                                std::to_string(keys[i].v[2]) + ") is shared by " +
                                std::to_string(j - i) + " tets");
@@ -92,11 +93,11 @@ BoundaryFaces boundary_faces(const TetMesh& mesh, std::span<const int> face_mark
   const std::size_t slots = mesh.num_tet_slots();
   const bool regions = !mesh.tet_region.empty();
   if (regions && mesh.tet_region.size() != slots) {
-    throw std::runtime_error("tet_region has " + std::to_string(mesh.tet_region.size()) +
+    throw Error(ErrorKind::InvalidArgument, "tet_region has " + std::to_string(mesh.tet_region.size()) +
                              " entries for " + std::to_string(slots) + " tet slots");
   }
   if (!face_marker.empty() && face_marker.size() != 4 * slots) {
-    throw std::runtime_error("face_marker has " + std::to_string(face_marker.size()) +
+    throw Error(ErrorKind::InvalidArgument, "face_marker has " + std::to_string(face_marker.size()) +
                              " entries for " + std::to_string(4 * slots) + " faces");
   }
   const std::vector<FaceId> partner =

@@ -18,12 +18,12 @@ std::string located(const std::string& file, std::size_t line, const std::string
 }  // namespace
 
 ReadError::ReadError(std::string file, std::size_t line, const std::string& what)
-    : std::runtime_error(located(file, line, what)),
+    : Error(ErrorKind::Read, located(file, line, what)),
       file_(std::move(file)),
       line_(line),
       detail_(what) {}
 
 WriteError::WriteError(std::string file, const std::string& what)
-    : std::runtime_error(located(file, 0, what)), file_(std::move(file)) {}
+    : Error(ErrorKind::Write, located(file, 0, what)), file_(std::move(file)) {}
 
 }  // namespace delmesh::io

@@ -3,6 +3,7 @@
 #include "delmesh/io/mesh_io.hpp"
 
 #include <string>
+#include <vector>
 
 #include "delmesh/io/error.hpp"
 #include "delmesh/io/mesh_writers.hpp"
@@ -22,35 +23,40 @@ std::optional<MeshFormat> mesh_format_for(const std::string& path) {
 namespace {
 const char* const kMeshExtensions = "expected .node, .ele, .face, .vtu, .msh or .mesh";
 
-/// "out.face" → "out"; any other path unchanged (write_tetgen and read_tetgen strip .node/.ele).
+/// "out.face" → "out"; any other path unchanged (read_tetgen strips .node/.ele).
 std::string strip_face(const std::string& path) {
   const std::string ext = detail::extension_of(path);
   return ext == ".face" ? path.substr(0, path.size() - ext.size()) : path;
 }
+
 }  // namespace
 
-void write_mesh(const TetMesh& mesh, const std::string& path) {
+std::vector<std::string> write_mesh(const TetMesh& mesh, const std::string& path,
+                                    const BoundaryFaces* faces) {
   std::optional<MeshFormat> format = mesh_format_for(path);
   if (!format) throw WriteError(path, std::string("unknown mesh format; ") + kMeshExtensions);
   switch (*format) {
-    case MeshFormat::TetGen:
-      if (detail::extension_of(path) == ".face") {
-        write_tetgen(mesh, strip_face(path));
-        write_tetgen_face(mesh, path);
-      } else {
-        write_tetgen(mesh, path);
+    case MeshFormat::TetGen: {
+      const std::string ext = detail::extension_of(path);
+      const std::string base = path.substr(0, path.size() - ext.size());
+      write_tetgen(mesh, base);
+      if (faces != nullptr || ext == ".face") {
+        write_tetgen_face(mesh, base + ".face", faces);
+        return {base + ".node", base + ".ele", base + ".face"};
       }
-      break;
+      return {base + ".node", base + ".ele"};
+    }
     case MeshFormat::Vtu:
-      write_vtu(mesh, path);
+      write_vtu(mesh, path, faces);
       break;
     case MeshFormat::Gmsh:
-      write_msh(mesh, path);
+      write_msh(mesh, path, faces);
       break;
     case MeshFormat::Medit:
-      write_medit(mesh, path);
+      write_medit(mesh, path, faces);
       break;
   }
+  return {path};
 }
 
 TetMesh read_mesh(const std::string& path) {

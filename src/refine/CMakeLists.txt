@@ -1,6 +1,3 @@
 # The refine layer: Delaunay refinement of a conforming mesh (DESIGN.md §9).
 file(GLOB refine_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT refine_sources OR NOT TARGET delmesh_volume)
-  return()
-endif()
 delmesh_add_layer(refine SOURCES ${refine_sources} DEPENDS volume surface front delaunay mesh)

@@ -1,7 +1,3 @@
 # The surface layer sits above `front` in DESIGN.md §2 (and through it delaunay, mesh, geom).
 file(GLOB surface_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-set(surface_depends mesh delaunay)
-if(TARGET delmesh_front)
-  list(APPEND surface_depends front)
-endif()
-delmesh_add_layer(surface SOURCES ${surface_sources} DEPENDS ${surface_depends})
+delmesh_add_layer(surface SOURCES ${surface_sources} DEPENDS front delaunay mesh)

@@ -194,7 +194,7 @@ FacetTriangulation triangulate_facet(std::span<const double> points,
   try {
     cdt = cdt2d(xy, segments, hole_xy);
   } catch (const Cdt2dError& e) {
-    if (e.kind() != Cdt2dErrorKind::IntersectingSegments) {
+    if (e.reason() != Cdt2dErrorKind::IntersectingSegments) {
       throw FacetError(FacetErrorKind::InvalidInput, std::string("triangulate_facet: ") + e.what());
     }
     const std::uint32_t la = segment_loop[e.segment_a()];

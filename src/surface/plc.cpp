@@ -1,3 +1,4 @@
+#include "delmesh/error.hpp"
 #include "delmesh/surface/plc.hpp"
 
 #include <cmath>
@@ -8,7 +9,7 @@ namespace delmesh {
 namespace {
 
 [[noreturn]] void invalid(const std::string& what) {
-  throw std::invalid_argument("invalid Plc: " + what);
+  throw Error(ErrorKind::InvalidInput, "invalid Plc: " + what);
 }
 
 void check_offsets(const std::vector<std::uint32_t>& offsets, std::size_t total, const char* name) {

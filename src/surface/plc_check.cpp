@@ -1,6 +1,7 @@
 /// check_plc: the input checks of DESIGN.md §7 (see surface/plc_check.hpp for the list), and
 /// the exact-duplicate vertex merge.
 
+#include "delmesh/error.hpp"
 #include "delmesh/surface/plc_check.hpp"
 
 #include <algorithm>
@@ -69,7 +70,7 @@ std::string PlcCheckReport::summary() const {
 }
 
 PlcError::PlcError(PlcCheckReport report)
-    : std::runtime_error("invalid boundary description:\n" + report.summary()),
+    : Error(ErrorKind::InvalidInput, "invalid boundary description:\n" + report.summary()),
       report_(std::move(report)) {}
 
 PlcCheckReport require_valid_plc(const Plc& plc, const PlcCheckOptions& options) {
@@ -254,7 +255,7 @@ Plc remove_duplicate_facets(const Plc& plc, std::vector<std::uint32_t>* kept) {
 MergedPlc merge_duplicate_vertices(const Plc& plc) {
   plc.validate_indices();
   for (double c : plc.points)
-    if (!std::isfinite(c)) throw std::invalid_argument("invalid Plc: non-finite coordinate");
+    if (!std::isfinite(c)) throw Error(ErrorKind::InvalidInput, "invalid Plc: non-finite coordinate");
   MergedPlc m;
   const std::vector<std::uint32_t> first = first_copies(plc);
   const std::size_t n = plc.num_points();
@@ -288,9 +289,9 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
     plc.validate_indices();
     for (std::size_t i = 0; i < plc.points.size(); ++i)
       if (!std::isfinite(plc.points[i]))
-        throw std::invalid_argument("invalid Plc: point " + std::to_string(i / 3) +
+        throw Error(ErrorKind::InvalidInput, "invalid Plc: point " + std::to_string(i / 3) +
                                     " has a non-finite coordinate");
-  } catch (const std::invalid_argument& e) {
+  } catch (const Error& e) {
     rep.count(PlcProblemKind::InvalidInput);
     PlcProblem p;
     p.kind = PlcProblemKind::InvalidInput;

@@ -1,6 +1,3 @@
-# The volume layer: region classification, the front and insert fills, the mesh() pipeline.
+# The volume layer: region classification, the front and insert fills, the mesh() stage.
 file(GLOB volume_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(NOT volume_sources)
-  return()
-endif()
 delmesh_add_layer(volume SOURCES ${volume_sources} DEPENDS surface front delaunay mesh)

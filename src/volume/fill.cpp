@@ -137,10 +137,10 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     try {
       advance_front(out, part, candidates);
     } catch (const FrontError& e) {
-      throw MeshError(MeshError::Kind::Fill, std::string("front fill: ") + e.what());
+      throw MeshError(MeshError::Kind::Internal, std::string("front fill: ") + e.what());
     }
     if (col == 254)
-      throw MeshError(MeshError::Kind::Fill, "front fill: more than 254 colours of cells");
+      throw MeshError(MeshError::Kind::Internal, "front fill: more than 254 colours of cells");
   }
 
   // Cells from the surface sides: front tets of different cells are never linked (ghosts lie
@@ -153,7 +153,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
   for (std::size_t k = 0; k < front.size(); ++k) {
     const FaceId inner = out.tet_adjacent[front[k]];
     if (inner == kNone || out.is_ghost(inner >> 2))
-      throw MeshError(MeshError::Kind::Fill, "front fill: front face of surface triangle " +
+      throw MeshError(MeshError::Kind::Internal, "front fill: front face of surface triangle " +
                                                  std::to_string(front_tri[k]) + " left open");
     faces.push_back({inner, front_tri[k]});
     auto& tf = tri_faces[front_tri[k]];
@@ -161,7 +161,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     const TetId r = inner >> 2;
     if (cell_of[r] == front_cell[k]) continue;
     if (cell_of[r] != kNone)
-      throw MeshError(MeshError::Kind::Fill,
+      throw MeshError(MeshError::Kind::Internal,
                       "front fill: tet " + std::to_string(r) + " reached from two cells");
     cell_of[r] = front_cell[k];
     stack.assign(1, r);
@@ -174,7 +174,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
         const TetId u = n >> 2;
         if (cell_of[u] == front_cell[k]) continue;
         if (cell_of[u] != kNone)
-          throw MeshError(MeshError::Kind::Fill,
+          throw MeshError(MeshError::Kind::Internal,
                           "front fill: tet " + std::to_string(u) + " reached from two cells");
         cell_of[u] = front_cell[k];
         stack.push_back(u);
@@ -189,7 +189,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
       continue;
     }
     if (cell_of[t] == kNone)
-      throw MeshError(MeshError::Kind::Fill,
+      throw MeshError(MeshError::Kind::Internal,
                       "front fill: tet " + std::to_string(t) + " touches no surface triangle");
     out.tet_region[t] = c.cell_region[cell_of[t]];
   }
@@ -205,7 +205,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     const FaceId F =
         find_face(out, triangles[3 * i], triangles[3 * i + 1], triangles[3 * i + 2], scratch, seen);
     if (F == kNone || out.is_deleted(F >> 2))
-      throw MeshError(MeshError::Kind::Fill, "front fill: surface triangle " + std::to_string(i) +
+      throw MeshError(MeshError::Kind::Internal, "front fill: surface triangle " + std::to_string(i) +
                                                  " inside a region is no face of the fill");
     faces.push_back({F, static_cast<std::uint32_t>(i)});
     if (out.tet_adjacent[F] != kNone)

@@ -13,14 +13,10 @@
 
 #include "delmesh/mesh/check.hpp"
 #include "delmesh/surface/plc_check.hpp"
-#ifdef DELMESH_HAVE_VOLUME
 #include "delmesh/volume/check_mesh.hpp"
 #include "delmesh/volume/mesh.hpp"
-#endif
-#ifdef DELMESH_HAVE_REFINE
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/refine/refine.hpp"
-#endif
 
 namespace {
 
@@ -97,7 +93,6 @@ TEST(Mosfet, MarkersAndRegions) {
   EXPECT_EQ(zmin, -1.0);
 }
 
-#ifdef DELMESH_HAVE_VOLUME
 
 void expect_mesh_matches_geometry(const Plc& plc, const MeshResult& r) {
   const CheckResult valid = check(r.mesh, CheckLevel::Delaunay);
@@ -135,7 +130,6 @@ TEST(Mosfet, MeshedRegionsHaveTheirVolumes) {
   EXPECT_EQ(front.stats.vertices, insert.stats.vertices);
 }
 
-#ifdef DELMESH_HAVE_REFINE
 // The thin gate oxide refines like everything else: a point on one of its faces removes faces
 // of the other side from the tetrahedralization, which are split in turn (lost subfacets), so
 // every tet meets the bound and the regions keep their volumes.
@@ -163,8 +157,6 @@ TEST(Mosfet, RefinesThinOxideToTheBound) {
   // A tet of ratio <= 2 in a layer of thickness 1/50 has edges of that order: many of them.
   EXPECT_GT(oxide, 1000u);
 }
-#endif
 
-#endif
 
 }  // namespace

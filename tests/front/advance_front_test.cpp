@@ -195,7 +195,7 @@ TEST(AdvanceFrontErrors, CandidateOutOfRange) {
   std::vector<FaceId> front;
   TetMesh m = big_tet_shell(test::uniform_points(10, 2), front);
   const std::vector<VertexId> pts = {999};
-  EXPECT_THROW(advance_front(m, front, pts), std::out_of_range);
+  EXPECT_THROW(advance_front(m, front, pts), delmesh::Error);
 }
 
 // --- regridding without the kernel -------------------------------------------------------------

@@ -544,7 +544,7 @@ TEST(Cdt2d, IntersectingSegmentsAreReported) {
     cdt2d(in.points, in.segments);
     FAIL() << "expected an error";
   } catch (const Cdt2dError& e) {
-    EXPECT_EQ(e.kind(), Cdt2dErrorKind::IntersectingSegments);
+    EXPECT_EQ(e.reason(), Cdt2dErrorKind::IntersectingSegments);
     EXPECT_EQ(e.segment_a(), 4u);
     EXPECT_EQ(e.segment_b(), 5u);
     EXPECT_NE(std::string(e.what()).find("segments 4 and 5"), std::string::npos) << e.what();

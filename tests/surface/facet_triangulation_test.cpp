@@ -272,7 +272,7 @@ TEST(FacetTriangulation, DegenerateFacetsAreReported) {
     triangulate_facet(f.points, f.loop_vertices, f.loop_offsets);
     FAIL() << "expected an error";
   } catch (const FacetError& e) {
-    EXPECT_EQ(e.kind, FacetErrorKind::Degenerate) << e.what();
+    EXPECT_EQ(e.reason, FacetErrorKind::Degenerate) << e.what();
   }
   Facet g;
   g.add_loop({{{0, 0}}, {{1, 0}}});
@@ -289,7 +289,7 @@ TEST(FacetTriangulation, SelfIntersectingLoopsAreReported) {
     triangulate_facet(f.points, f.loop_vertices, f.loop_offsets);
     FAIL() << "expected an error";
   } catch (const FacetError& e) {
-    EXPECT_EQ(e.kind, FacetErrorKind::SelfIntersecting) << e.what();
+    EXPECT_EQ(e.reason, FacetErrorKind::SelfIntersecting) << e.what();
     EXPECT_EQ(e.loop_a, 0u);
     EXPECT_EQ(e.loop_b, 0u);
     EXPECT_EQ(std::min(e.edge_a, e.edge_b), 0u);
@@ -304,7 +304,7 @@ TEST(FacetTriangulation, SelfIntersectingLoopsAreReported) {
     triangulate_facet(g.points, g.loop_vertices, g.loop_offsets);
     FAIL() << "expected an error";
   } catch (const FacetError& e) {
-    EXPECT_EQ(e.kind, FacetErrorKind::SelfIntersecting) << e.what();
+    EXPECT_EQ(e.reason, FacetErrorKind::SelfIntersecting) << e.what();
     EXPECT_EQ(e.loop_a, 0u);
     EXPECT_EQ(e.loop_b, 1u);
     EXPECT_NE(std::string(e.what()).find("loop 0 edge"), std::string::npos) << e.what();
@@ -327,7 +327,7 @@ TEST(FacetTriangulation, DuplicatePointsAndNonPlanarProjection) {
     triangulate_facet(bent, bverts, boffs);
     FAIL() << "expected an error";
   } catch (const FacetError& e) {
-    EXPECT_EQ(e.kind, FacetErrorKind::NonPlanar) << e.what();
+    EXPECT_EQ(e.reason, FacetErrorKind::NonPlanar) << e.what();
     EXPECT_EQ(e.point_a, 4u);
     EXPECT_EQ(e.point_b, 5u);
   }

@@ -78,7 +78,7 @@ TEST(PlcCheck, InvalidInputStopsEarly) {
   plc.points[4] = std::nan("");
   r = check_plc(plc);
   EXPECT_EQ(r.count(K::InvalidInput), 1u);
-  EXPECT_THROW(delmesh::merge_duplicate_vertices(plc), std::invalid_argument);
+  EXPECT_THROW(delmesh::merge_duplicate_vertices(plc), delmesh::Error);
 }
 
 TEST(PlcCheck, DuplicateVerticesMergedAndReported) {

@@ -34,16 +34,16 @@ TEST(Plc, ValidateIndicesNamesTheProblem) {
   try {
     plc.validate_indices();
     FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const delmesh::Error& e) {
     EXPECT_NE(std::string(e.what()).find("polygon 0 uses vertex 3 of 1"), std::string::npos) << e.what();
   }
   Plc bad;
   bad.points = {0, 0};
-  EXPECT_THROW(bad.validate_indices(), std::invalid_argument);
+  EXPECT_THROW(bad.validate_indices(), delmesh::Error);
   Plc bad2;
   bad2.add_point(0, 0, 0);
   bad2.point_markers = {1, 2};
-  EXPECT_THROW(bad2.validate_indices(), std::invalid_argument);
+  EXPECT_THROW(bad2.validate_indices(), delmesh::Error);
 }
 
 TEST(Plc, RegionIdAndAppend) {

@@ -3,12 +3,8 @@ file(GLOB volume_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER volume_tests EXCLUDE REGEX "_data_test\\.cpp$")
 file(GLOB volume_data_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_data_test.cpp)
 file(GLOB volume_long_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_longtest.cpp)
-if(TARGET delmesh_volume)
-  delmesh_add_test(volume_tests SOURCES ${volume_tests} LIBS delmesh::volume)
-endif()
-if(TARGET delmesh_volume AND TARGET delmesh_io)
-  delmesh_add_test(volume_data_tests SOURCES ${volume_data_tests} LIBS delmesh::volume delmesh::io
-                   TIMEOUT 600)
-  delmesh_add_test(volume_long_tests SOURCES ${volume_long_tests} LIBS delmesh::volume delmesh::io
-                   LABELS long TIMEOUT 3600)
-endif()
+delmesh_add_test(volume_tests SOURCES ${volume_tests} LIBS delmesh::volume)
+delmesh_add_test(volume_data_tests SOURCES ${volume_data_tests} LIBS delmesh::volume delmesh::io
+                 TIMEOUT 600)
+delmesh_add_test(volume_long_tests SOURCES ${volume_long_tests} LIBS delmesh::volume delmesh::io
+                 LABELS long TIMEOUT 3600)

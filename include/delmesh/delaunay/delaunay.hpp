@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
 
 namespace delmesh {
@@ -47,9 +48,9 @@ struct DelaunayStats {
 
 /// Raised for input that is not a point set (non-finite coordinates, size not a multiple of 3)
 /// or that the exact predicates cannot handle (a coordinate outside geom::coordinate_in_range).
-class InvalidInputError : public std::runtime_error {
+class InvalidInputError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit InvalidInputError(const std::string& what) : Error(ErrorKind::InvalidInput, what) {}
 };
 
 struct DelaunayResult {
@@ -62,9 +63,9 @@ struct DelaunayResult {
 };
 
 /// Raised when the points span no volume (fewer than four distinct points, or all coplanar).
-class DegenerateInputError : public std::runtime_error {
+class DegenerateInputError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit DegenerateInputError(const std::string& what) : Error(ErrorKind::Degenerate, what) {}
 };
 
 /// Delaunay tetrahedralization of `xyz` (3 doubles per point). Ties (cospherical points) are

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
 
 namespace delmesh {
@@ -67,7 +68,7 @@ struct FrontStats {
 
 /// Raised for a front that cannot be filled. `face()` holds the offending front face's vertex
 /// ids in front orientation (for OpenFront: the face holding the unmatched edge).
-class FrontError : public std::runtime_error {
+class FrontError : public Error {
  public:
   enum class Reason {
     NotOpen,       ///< a given face handle is not an open face of a live tet
@@ -77,7 +78,7 @@ class FrontError : public std::runtime_error {
                    ///< or the tets built exceed the volume the front encloses)
   };
   FrontError(Reason reason, std::array<VertexId, 3> face, const std::string& what)
-      : std::runtime_error(what), reason_(reason), face_(face) {}
+      : Error(ErrorKind::Internal, what), reason_(reason), face_(face) {}
   Reason reason() const { return reason_; }
   const std::array<VertexId, 3>& face() const { return face_; }
 

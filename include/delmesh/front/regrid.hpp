@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/front/advance_front.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
 
@@ -24,9 +25,9 @@ namespace delmesh {
 
 /// Raised for an invalid cavity or point (before the mesh is changed), or when the refill
 /// leaves a given point unused (after rolling back).
-class RegridError : public std::runtime_error {
+class RegridError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit RegridError(const std::string& what) : Error(ErrorKind::InvalidArgument, what) {}
 };
 
 struct RegridResult {

@@ -9,10 +9,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "delmesh/error.hpp"
+
 namespace delmesh::io {
 
 /// A file could not be opened, or its content does not follow the format.
-class ReadError : public std::runtime_error {
+class ReadError : public Error {
  public:
   /// `line` is 1-based; 0 when the problem has no line (binary data, missing file).
   ReadError(std::string file, std::size_t line, const std::string& what);
@@ -30,7 +32,7 @@ class ReadError : public std::runtime_error {
 
 /// A file could not be written (directory missing, disk full, ...). The destination is left as
 /// it was: writers write to a temporary name and rename it only once everything is on disk.
-class WriteError : public std::runtime_error {
+class WriteError : public Error {
  public:
   WriteError(std::string file, const std::string& what);
   const std::string& file() const { return file_; }

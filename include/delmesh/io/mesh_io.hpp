@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "delmesh/mesh/tet_mesh.hpp"
 
@@ -32,10 +33,13 @@ enum class MeshFormat {
 /// Vtu, .msh → Gmsh, .mesh → Medit; nullopt for any other extension.
 std::optional<MeshFormat> mesh_format_for(const std::string& path);
 
-/// Write `mesh` to `path` in the format its extension selects. For TetGen, `out.node`, `out.ele`
-/// and `out` all write `out.node` and `out.ele`; `out.face` writes `out.node`, `out.ele` and the
-/// boundary faces `out.face` (write_tetgen_face). Throws WriteError.
-void write_mesh(const TetMesh& mesh, const std::string& path);
+/// Write `mesh` to `path` in the format its extension selects, with the boundary triangles and
+/// their markers `faces` (mesh_writers.hpp; nullptr: boundary_faces(mesh) where the format
+/// has boundary triangles, .vtu then has none). For TetGen, `out.node`, `out.ele` and `out.face`
+/// all write `out.node` and `out.ele`, and `out.face` (write_tetgen_face) too when `faces` is
+/// given or the path ends in .face. Returns the files written. Throws WriteError.
+std::vector<std::string> write_mesh(const TetMesh& mesh, const std::string& path,
+                                    const BoundaryFaces* faces = nullptr);
 
 /// TetGen: `base.node` (`N 3 0 0`, then `i x y z`) and `base.ele` (`T 4 A`, then `t a b c d
 /// [region]`), numbered from 1. Coordinates are printed in shortest round-trip form, so reading

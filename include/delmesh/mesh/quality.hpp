@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
 
 namespace delmesh {
@@ -87,7 +88,7 @@ struct QualityReport {
 
 /// Quality statistics of the real tets of `mesh`. O(slots + vertices) time; one double per
 /// real tet of scratch memory (for the percentiles).
-/// Throws std::runtime_error when the per-tet arrays disagree in size (tet_vertices shorter
+/// Throws delmesh::Error (InvalidArgument) when the per-tet arrays disagree in size (tet_vertices shorter
 /// than 4 per slot, or tet_region non-empty with a size other than the slot count).
 QualityReport quality_report(const TetMesh& mesh);
 

@@ -45,6 +45,8 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
+
 namespace delmesh::surface {
 
 /// "No index": no neighbour, no segment, no point.
@@ -70,17 +72,18 @@ enum class Cdt2dErrorKind {
 
 /// Thrown by cdt2d(). `segment_a`/`segment_b` are input segment indices (kNoIndex when not
 /// applicable); for IntersectingSegments both are set.
-class Cdt2dError : public std::runtime_error {
+class Cdt2dError : public Error {
  public:
   Cdt2dError(Cdt2dErrorKind kind, const std::string& what, std::uint32_t segment_a = kNoIndex,
              std::uint32_t segment_b = kNoIndex)
-      : std::runtime_error(what), kind_(kind), segment_a_(segment_a), segment_b_(segment_b) {}
-  Cdt2dErrorKind kind() const { return kind_; }
+      : Error(ErrorKind::InvalidInput, what), reason_(kind), segment_a_(segment_a),
+        segment_b_(segment_b) {}
+  Cdt2dErrorKind reason() const { return reason_; }
   std::uint32_t segment_a() const { return segment_a_; }
   std::uint32_t segment_b() const { return segment_b_; }
 
  private:
-  Cdt2dErrorKind kind_;
+  Cdt2dErrorKind reason_;
   std::uint32_t segment_a_;
   std::uint32_t segment_b_;
 };

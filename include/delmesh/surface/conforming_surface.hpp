@@ -46,6 +46,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/delaunay/delaunay.hpp"
 #include "delmesh/surface/plc.hpp"
 
@@ -116,9 +117,9 @@ struct ConformingSurface {
 /// Raised when the surface cannot be made conforming: a patch cannot be triangulated (the
 /// message names the facet), or the Steiner limit is reached (the message names the place
 /// where splitting concentrated).
-class ConformingError : public std::runtime_error {
+class ConformingError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ConformingError(const std::string& what) : Error(ErrorKind::Surface, what) {}
 };
 
 /// The conforming Delaunay surface of `plc` (see the file comment for the preconditions).

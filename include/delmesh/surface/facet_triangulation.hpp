@@ -32,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/surface/cdt2d.hpp"
 
 namespace delmesh::surface {
@@ -47,11 +48,11 @@ enum class FacetErrorKind {
 
 /// Thrown by triangulate_facet(). Loop indices count loops of this facet (0-based); edge i of a
 /// loop joins its vertices i and i+1 (mod the loop size). Unused fields are kNoIndex.
-class FacetError : public std::runtime_error {
+class FacetError : public Error {
  public:
   FacetError(FacetErrorKind error_kind, const std::string& what)
-      : std::runtime_error(what), kind(error_kind) {}
-  FacetErrorKind kind;
+      : Error(ErrorKind::InvalidInput, what), reason(error_kind) {}
+  FacetErrorKind reason;
   std::uint32_t loop_a = kNoIndex, edge_a = kNoIndex;
   std::uint32_t loop_b = kNoIndex, edge_b = kNoIndex;
   std::uint32_t point_a = kNoIndex, point_b = kNoIndex;  ///< global point indices (NonPlanar)

@@ -41,6 +41,8 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
+
 namespace delmesh {
 
 /// A region seed: the connected part of space around `point` (bounded by facets) is a region.
@@ -144,8 +146,8 @@ struct Plc {
     return add_facet({a, b, c}, marker);
   }
 
-  /// Throws std::invalid_argument naming the first inconsistency: array sizes that do not match
-  /// the shapes above, offsets that decrease, or a vertex index >= #P.
+  /// Throws delmesh::Error (InvalidInput) naming the first inconsistency: array sizes that do
+  /// not match the shapes above, offsets that decrease, or a vertex index >= #P.
   void validate_indices() const;
 };
 

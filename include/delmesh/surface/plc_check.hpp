@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
 #include "delmesh/surface/plc.hpp"
 
@@ -112,10 +113,11 @@ struct PlcCheckReport {
 PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options = {});
 
 /// Thrown by require_valid_plc when the report has errors.
-class PlcError : public std::runtime_error {
+class PlcError : public Error {
  public:
   explicit PlcError(PlcCheckReport report);
   const PlcCheckReport& report() const { return report_; }
+  const PlcCheckReport* input_report() const noexcept override { return &report_; }
 
  private:
   PlcCheckReport report_;

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
 #include "delmesh/surface/plc.hpp"
 #include "delmesh/surface/plc_check.hpp"
@@ -134,21 +135,21 @@ struct MeshResult {
   MeshStats stats;
 };
 
-class MeshError : public std::runtime_error {
+/// Thrown by mesh(). kind() is ErrorKind::InvalidInput (the Plc has errors: report() lists
+/// them), Surface (the conforming surface failed: ConformingError's message), Internal (the
+/// front fill failed: FrontError's message; a bug if the surface is valid) or Empty (no
+/// region: every cell is outside or a hole).
+class MeshError : public Error {
  public:
-  enum class Kind {
-    InvalidInput,  ///< the Plc has errors (report() lists them)
-    Surface,       ///< the conforming surface failed (ConformingError's message)
-    Fill,          ///< the front fill failed (FrontError's message; a bug if the surface is valid)
-    Empty,         ///< no region: every cell is outside or a hole
-  };
+  using Kind = ErrorKind;
   MeshError(Kind kind, const std::string& what, PlcCheckReport report = {})
-      : std::runtime_error(what), kind_(kind), report_(std::move(report)) {}
-  Kind kind() const { return kind_; }
+      : Error(kind, what), report_(std::move(report)) {}
   const PlcCheckReport& report() const { return report_; }
+  const PlcCheckReport* input_report() const noexcept override {
+    return kind() == ErrorKind::InvalidInput ? &report_ : nullptr;
+  }
 
  private:
-  Kind kind_;
   PlcCheckReport report_;
 };
 

@@ -66,13 +66,5 @@ struct ConvertCommand {
 };
 int run_convert(const ConvertCommand& command);
 
-/// Whether `--algorithm front` is available in this build.
-bool have_front();
-/// Whether `mesh` and `demo` are available in this build (the volume layer is built).
-bool have_volume();
-/// Whether `--radius-edge` / `--max-volume` are available (the refine layer is built).
-bool have_refine();
-/// Whether refinement is followed by improvement (the improve layer is built).
-bool have_improve();
 
 }  // namespace delmesh::cli

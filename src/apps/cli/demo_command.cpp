@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "apps/cli/commands.hpp"
@@ -69,16 +70,16 @@ int run_demo(const DemoCommand& command) {
   log.stage("generate");
   Stopwatch generate_watch;
   const Plc plc = mosfet_plc();
-  run.phases.add("generate", generate_watch.seconds());
+  run.before.push_back({"generate", generate_watch.seconds()});
   if (!command.poly.empty()) write_poly(plc, command.poly);
 
-  MeshOptions options;
+  GenerateOptions options;
   options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;
-  RefineRequest refinement;
-  refinement.radius_edge = command.radius_edge;
-  refinement.max_volume = command.max_volume;
-  refinement.improve = command.improve;
-  run_pipeline(plc, options, refinement, command.check, "demo", {}, log, run);
+  options.radius_edge = command.radius_edge;
+  options.max_volume = command.max_volume;
+  options.delaunay = !command.improve;
+  options.check = command.check;
+  run.mesh = run_generate(plc, std::move(options), "demo", {}, log);
 
   if (!command.output_dir.empty()) {
     log.stage("write");
@@ -91,16 +92,14 @@ int run_demo(const DemoCommand& command) {
     }
     const std::string base = (std::filesystem::path(command.output_dir) / "mosfet").string();
     for (const char* ext : {".vtu", ".msh"}) {
-      for (std::string& f : write_mesh_result(run.result, base + ext)) {
-        run.written.push_back(f);
-      }
+      for (std::string& f : run.mesh.write(base + ext)) run.written.push_back(std::move(f));
     }
-    run.phases.add("write", write_watch.seconds());
+    run.after.push_back({"write", write_watch.seconds()});
   }
 
   // Surface triangles per facet marker: the contacts and interfaces as the mesh has them.
   std::map<int, std::size_t> per_marker;
-  for (std::uint32_t f : run.result.surface_facet) ++per_marker[plc.facet_markers[f]];
+  for (std::uint32_t f : run.mesh.result().surface_facet) ++per_marker[plc.facet_markers[f]];
 
   const RegionNamer region_name = [](int id) -> std::string {
     for (const MosfetRegionInfo& r : mosfet_regions()) {
@@ -111,7 +110,7 @@ int run_demo(const DemoCommand& command) {
   if (command.json) {
     JsonObject json;
     json.add("command", "demo").add("fill", command.fill);
-    add_mesh_json(json, plc, run, region_name);
+    add_mesh_json(json, run, region_name);
     std::string markers = "[";
     for (const auto& [marker, n] : per_marker) {
       JsonObject o;
@@ -125,7 +124,7 @@ int run_demo(const DemoCommand& command) {
     std::printf("%s\n", json.str().c_str());
   } else {
     TextTable table;
-    add_mesh_rows(table, plc, run, region_name);
+    add_mesh_rows(table, run, region_name);
     TextTable boundary;
     for (const auto& [marker, n] : per_marker) {
       boundary.row("marker " + std::to_string(marker),
@@ -137,8 +136,8 @@ int run_demo(const DemoCommand& command) {
         command.fill.c_str(), table.str().c_str(), boundary.str().c_str());
   }
   std::fflush(stdout);
-  if (!run.problems.empty()) {
-    throw Failure{kExitCheckFailed, "demo: the conformity check failed:\n" + run.problems};
+  if (const std::string problems = check_problems(run); !problems.empty()) {
+    throw Failure{kExitCheckFailed, "demo: the conformity check failed:\n" + problems};
   }
   return kExitOk;
 }

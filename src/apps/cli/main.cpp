@@ -52,21 +52,6 @@ void apply_q(delmesh::cli::MeshCommand& mesh, const std::vector<std::string>& va
 
 }  // namespace
 
-#ifndef DELMESH_HAVE_VOLUME
-// Without the volume layer the meshing commands are refused (exit code 2).
-namespace delmesh::cli {
-bool have_volume() {
-  return false;
-}
-int run_mesh(const MeshCommand&) {
-  throw Failure{kExitBadInput, "mesh: the volume layer is not part of this build"};
-}
-int run_demo(const DemoCommand&) {
-  throw Failure{kExitBadInput, "demo: the volume layer is not part of this build"};
-}
-}  // namespace delmesh::cli
-#endif
-
 int main(int argc, char** argv) {
   using namespace delmesh::cli;
   CLI::App app{
@@ -88,8 +73,7 @@ int main(int argc, char** argv) {
   del_cmd->add_flag("--json", del.json, "print one JSON object instead of text");
   del_cmd
       ->add_option("--algorithm", del.algorithm,
-                   have_front() ? "insert (Bowyer-Watson, default) or front (advancing front)"
-                                : "insert (Bowyer-Watson, default); front is not in this build")
+                   "insert (Bowyer-Watson, default) or front (advancing front)")
       ->check(CLI::IsMember({"insert", "front"}));
   del_cmd->add_flag("--check", del.check,
                     "run the validity checker (topology, orientation, Delaunay, hull)");
@@ -247,6 +231,14 @@ int main(int argc, char** argv) {
     return fail(kExitWriteError, e.what());
   } catch (const delmesh::DegenerateInputError& e) {
     return fail(kExitBadInput, e.what());
+  } catch (const delmesh::Error& e) {
+    switch (e.kind()) {
+      case delmesh::ErrorKind::Read: return fail(kExitReadError, e.what());
+      case delmesh::ErrorKind::Write: return fail(kExitWriteError, e.what());
+      case delmesh::ErrorKind::Cancelled: return fail(kExitInternal, "interrupted");
+      case delmesh::ErrorKind::Internal: return fail(kExitInternal, std::string("internal error: ") + e.what());
+      default: return fail(kExitBadInput, e.what());
+    }
   } catch (const std::bad_alloc&) {
     return fail(kExitInternal, "out of memory");
   } catch (const std::exception& e) {

@@ -1,13 +1,13 @@
 /// `delmesh mesh IN... [-o OUT]... [--fill insert|front] [--feature-angle DEG] [--extra NODE]
 /// [-q [R] | --radius-edge R] [--max-volume V] [--min-dihedral DEG] [--improve-time S]
-/// [--no-improve | --delaunay] [--json] [--check] [--quiet] [--no-check-input]`: the meshing
-/// pipeline (volume/mesh.hpp) on boundary descriptions read with io::read_plc, then
-/// refinement (refine/refine.hpp) and improvement (improve/improve.hpp).
+/// [--no-improve | --delaunay] [--json] [--check] [--quiet] [--no-check-input]`: generate()
+/// (pipeline/generate.hpp) on boundary descriptions read with io::read_plc.
 
 #include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/cli/commands.hpp"
@@ -16,10 +16,6 @@
 #include "delmesh/io/read_sizes.hpp"
 
 namespace delmesh::cli {
-
-bool have_volume() {
-  return true;
-}
 
 namespace {
 
@@ -71,31 +67,38 @@ int run_mesh(const MeshCommand& command) {
     for (int m : plc.facet_markers) max_marker = std::max(max_marker, m);
   }
   for (const std::string& extra : command.extra) io::read_extra_points(extra, plc);
-  run.phases.add("read", read_watch.seconds());
+  run.before.push_back({"read", read_watch.seconds()});
 
-  MeshOptions options;
+  GenerateOptions options;
   options.fill = command.fill == "front" ? FillMethod::Front : FillMethod::Insert;
-  options.feature_angle_degrees = command.feature_angle;
+  options.feature_angle = command.feature_angle;
   options.max_steiner_points = command.max_steiner;
-  options.plc_check.check_intersections = command.check_input_intersections;
+  options.input_check.check_intersections = command.check_input_intersections;
+  options.radius_edge = command.radius_edge;
+  options.max_volume = command.max_volume;
+  options.delaunay = !command.improve || command.delaunay;
+  options.min_dihedral = command.min_dihedral;
+  options.improve_time = command.improve_time;
+  options.sliver_angle = command.sliver_angle;
+  options.check = command.check;
   const std::string source = join(command.inputs, " + ");
-  RefineRequest refinement;
-  refinement.radius_edge = command.radius_edge;
-  refinement.max_volume = command.max_volume;
-  refinement.improve = command.improve && !command.delaunay;
-  refinement.min_dihedral = command.min_dihedral;
-  refinement.improve_time = command.improve_time;
-  refinement.sliver_angle = command.sliver_angle;
-  if (!command.size_file.empty()) refinement.input_sizes = io::read_sizes(command.size_file);
-  run_pipeline(plc, options, refinement, command.check, source, ranges, log, run);
+  if (!command.size_file.empty()) {
+    options.sizes = io::read_sizes(command.size_file);
+    if (options.sizes.size() != plc.num_points()) {
+      throw Failure{kExitBadInput, source + ": --size gives " +
+                                       std::to_string(options.sizes.size()) + " sizes for " +
+                                       std::to_string(plc.num_points()) + " input points"};
+    }
+  }
+  run.mesh = run_generate(plc, std::move(options), source, ranges, log);
 
   if (!command.outputs.empty()) {
     log.stage("write");
     Stopwatch write_watch;
     for (const std::string& out : command.outputs) {
-      for (std::string& f : write_mesh_result(run.result, out)) run.written.push_back(f);
+      for (std::string& f : run.mesh.write(out)) run.written.push_back(std::move(f));
     }
-    run.phases.add("write", write_watch.seconds());
+    run.after.push_back({"write", write_watch.seconds()});
   }
 
   if (command.json) {
@@ -107,19 +110,19 @@ int run_mesh(const MeshCommand& command) {
         .add("feature_angle", command.feature_angle)
         .add("radius_edge", command.radius_edge)
         .add("max_volume", command.max_volume)
-        .add_bool("improve", refinement.improve && have_improve())
+        .add_bool("improve", command.improve && !command.delaunay)
         .add("min_dihedral", command.min_dihedral);
-    add_mesh_json(json, plc, run);
+    add_mesh_json(json, run);
     std::printf("%s\n", json.str().c_str());
   } else {
     TextTable table;
-    add_mesh_rows(table, plc, run);
+    add_mesh_rows(table, run);
     std::printf("delmesh mesh %s (fill %s)\n%s", source.c_str(), command.fill.c_str(),
                 table.str().c_str());
   }
   std::fflush(stdout);
-  if (!run.problems.empty()) {
-    throw Failure{kExitCheckFailed, source + ": the conformity check failed:\n" + run.problems};
+  if (const std::string problems = check_problems(run); !problems.empty()) {
+    throw Failure{kExitCheckFailed, source + ": the conformity check failed:\n" + problems};
   }
   return kExitOk;
 }

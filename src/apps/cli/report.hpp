@@ -10,6 +10,9 @@
 #include <utility>
 #include <vector>
 
+#include "delmesh/pipeline/generate.hpp"
+#include "pipeline/json.hpp"
+
 namespace delmesh::cli {
 
 /// A command failure: the message (without the `delmesh: error: ` prefix) and the exit code.
@@ -39,31 +42,8 @@ class Stopwatch {
   std::chrono::steady_clock::time_point start_;
 };
 
-/// Peak resident set size of this process so far (getrusage ru_maxrss), in bytes.
-std::uint64_t peak_rss_bytes();
-
-/// A flat JSON object built key by key; values are numbers, strings, booleans or raw JSON.
-class JsonObject {
- public:
-  JsonObject& add(std::string_view key, std::uint64_t value);
-  JsonObject& add(std::string_view key, double value);
-  JsonObject& add(std::string_view key, std::string_view value);
-  JsonObject& add(std::string_view key, const char* value) {
-    return add(key, std::string_view(value));
-  }
-  JsonObject& add_bool(std::string_view key, bool value);
-  JsonObject& add_raw(std::string_view key, std::string_view json);
-  std::string str() const { return "{" + body_ + "}"; }
-
- private:
-  void key(std::string_view k);
-  std::string body_;
-};
-
-/// `s` as a JSON string literal.
-std::string json_string(std::string_view s);
-/// A JSON array of strings.
-std::string json_array(const std::vector<std::string>& items);
+/// Peak resident set size of this process so far, bytes.
+inline std::uint64_t peak_rss_bytes() { return peak_memory_bytes(); }
 
 /// Two-column text lines, the labels padded to a common width.
 class TextTable {

@@ -5,20 +5,9 @@
 #include "apps/cli/commands.hpp"
 #include "delmesh/mesh/check.hpp"
 
-#if defined(DELMESH_HAVE_FRONT) && __has_include("delmesh/front/delaunay_front.hpp")
 #include "delmesh/front/delaunay_front.hpp"
-#define DELMESH_CLI_FRONT 1
-#endif
 
 namespace delmesh::cli {
-
-bool have_front() {
-#ifdef DELMESH_CLI_FRONT
-  return true;
-#else
-  return false;
-#endif
-}
 
 DelaunayResult triangulate(const std::vector<double>& xyz, const std::string& algorithm,
                            const std::string& source, Phases& phases) {
@@ -28,21 +17,15 @@ DelaunayResult triangulate(const std::vector<double>& xyz, const std::string& al
                                      (n == 1 ? " point" : " points") +
                                      "; a tetrahedralization needs at least 4"};
   }
-  if (algorithm == "front" && !have_front()) {
-    throw Failure{kExitBadInput,
-                  "--algorithm front: the advancing-front layer is not part of this build"};
-  }
   try {
     DelaunayResult result;
     if (algorithm == "front") {
-#ifdef DELMESH_CLI_FRONT
       FrontStats front;
       result = delaunay_front(std::span<const double>(xyz), {}, {}, &front);
       phases.add("sort", result.stats.sort_seconds);
       phases.add("insert", result.stats.insert_seconds);
       phases.add("octree", front.octree_seconds);
       phases.add("front", front.fill_seconds);
-#endif
     } else {
       result = delaunay(std::span<const double>(xyz));
       phases.add("sort", result.stats.sort_seconds);

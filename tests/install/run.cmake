@@ -1,0 +1,28 @@
+# ctest's Install.OutsideProject: install the build tree into a fresh prefix, build
+# tests/install/project against it with find_package(delmesh), run it on a .poly, and check
+# that it wrote a .vtu. Arguments: -DBUILD_DIR= -DSOURCE_DIR= -DWORK_DIR= -DBUILD_TYPE=
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "failed (${code}): ${ARGN}\n${out}\n${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix)
+if(NOT EXISTS ${WORK_DIR}/prefix/include/delmesh/delmesh.hpp)
+  message(FATAL_ERROR "the umbrella header was not installed")
+endif()
+run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/install/project -B ${WORK_DIR}/build
+    -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run(${WORK_DIR}/build/mesh_poly ${SOURCE_DIR}/tests/data/two_boxes.poly ${WORK_DIR}/out.vtu)
+message(STATUS "${last_output}")
+if(NOT last_output MATCHES "[0-9]+ tets, smallest dihedral")
+  message(FATAL_ERROR "unexpected output: ${last_output}")
+endif()
+file(SIZE ${WORK_DIR}/out.vtu size)
+if(size LESS 1000)
+  message(FATAL_ERROR "out.vtu has only ${size} bytes")
+endif()
