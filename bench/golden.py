@@ -3,6 +3,8 @@
 
   bench/golden.py record BIN DIR [-j N] [--quick]   run BIN on every input, write DIR/golden.tsv
   bench/golden.py compare DIR_A DIR_B               exit 1 when any row differs
+  bench/golden.py outcomes BIN FILE                 write the expected-outcome manifest the
+                                                    data tests read (tests/data/expected_outcomes.tsv)
 
 Inputs: the built-in demo (written by `BIN demo --poly`), every 3D input of ../shared/data
 (tetgen-tests, thingi10k-small, multi-region-gmsh) and tests/data/*.poly|*.off|*.stl; each
@@ -146,12 +148,65 @@ def compare(a, b):
     return 1 if bad else 0
 
 
+# PlcProblemKind names (to_string in src/surface/plc_check.cpp).
+KINDS = ["invalid input", "duplicate vertex", "degenerate facet", "duplicate facet",
+         "non-planar facet", "invalid facet", "open edge", "non-manifold edge",
+         "inconsistent orientation", "non-manifold vertex", "intersecting facets"]
+
+
+def outcome_of(binary, path):
+    """(outcome, detail) of `BIN mesh path`: mesh / invalid (the error kinds of the report) /
+    surface, empty, other (a distinctive part of the message)."""
+    p = subprocess.run([binary, "mesh", path, "--quiet", "--json"], capture_output=True,
+                       text=True, timeout=900)
+    if p.returncode == 0:
+        regions = p.stdout.count('"id":')
+        return "mesh", "%d regions" % regions
+    err = p.stderr
+    if "invalid input:" in err:
+        kinds = []
+        for line in err.splitlines():
+            line = line.strip()
+            if line.endswith("(error)"):
+                label = line[:-len("(error)")]
+                kind = next((k for k in KINDS if k.split()[-1][:6] in label and
+                             k.split()[0][:6] in label), label)
+                kinds.append(kind)
+        return "invalid", ",".join(sorted(set(kinds)))
+    for key, name in (("coincide in the facet's plane", "surface"),
+                      ("Steiner points", "surface"), ("not finite or outside", "surface"),
+                      ("no region", "empty")):
+        if key in err:
+            return name, key
+    return "other", err.strip().splitlines()[0][:80] if err.strip() else ""
+
+
+def outcomes(binary, out):
+    rows = []
+    base = SHARED
+    for path in inputs(False):
+        if not path.startswith(base + os.sep):
+            continue
+        outcome, detail = outcome_of(binary, path)
+        rows.append("%s\t%s\t%s" % (os.path.relpath(path, base), outcome, detail))
+    with open(out, "w") as f:
+        f.write("# Expected outcome of meshing each input of ../shared/data (no bound): mesh, or\n"
+                "# invalid (the input check's error kinds), surface (the conforming surface\n"
+                "# fails; part of the message), empty. Written by bench/golden.py outcomes;\n"
+                "# read by the data tests, which fail on any other outcome.\n")
+        f.write("\n".join(rows) + "\n")
+    print("%d inputs -> %s" % (len(rows), out))
+
+
 def main(argv):
     if len(argv) >= 4 and argv[1] == "record":
         jobs = 2
         if "-j" in argv:
             jobs = int(argv[argv.index("-j") + 1])
         record(argv[2], argv[3], jobs, "--quick" in argv)
+        return 0
+    if len(argv) == 4 and argv[1] == "outcomes":
+        outcomes(os.path.abspath(argv[2]), argv[3])
         return 0
     if len(argv) == 4 and argv[1] == "compare":
         return compare(argv[2], argv[3])

@@ -43,20 +43,15 @@ std::string json_eval(const TempDir& dir, const std::string& json, const std::st
   return out;
 }
 
-/// The meshing commands and improvement in this build, and TetGen's example.poly.
-std::string example_or_skip(const TempDir& dir) {
+/// TetGen's example.poly from ../shared/data ("" when absent).
+std::string example_or_skip(const TempDir&) {
   const fs::path p = fs::path(DELMESH_SHARED_DATA) / "tetgen-tests/tetgen/example.poly";
-  if (!fs::exists(p)) return "";
-  const Outcome help = run(dir, {"mesh", "--help"});
-  if (help.code != 0 || help.out.find("--min-dihedral") == std::string::npos) return "";
-  const Outcome m = run(dir, {"mesh", "/nonexistent.poly"});
-  if (m.err.find("not part of this build") != std::string::npos) return "";
-  return p.string();
+  return fs::exists(p) ? p.string() : "";
 }
 
 #define REQUIRE_EXAMPLE(dir, path)               \
   const std::string path = example_or_skip(dir); \
-  if (path.empty()) GTEST_SKIP() << "no example.poly or no volume layer in this build"
+  if (path.empty()) GTEST_SKIP() << "shared data absent: no example.poly"
 
 TEST(CliImprove, OnByDefaultAfterRefinement) {
   TempDir dir;

@@ -43,18 +43,6 @@ Outcome delmesh(const TempDir& dir, const std::vector<std::string>& args, std::s
                                    cwd.empty() ? dir.path().string() : cwd);
 }
 
-bool have_volume(const TempDir& dir) {
-  static const bool have = [&dir] {
-    Outcome r = delmesh(dir, {"mesh", "--help"});
-    Outcome m = delmesh(dir, {"mesh", "/nonexistent.poly"});
-    return r.code == 0 && m.err.find("volume layer is not part of this build") == std::string::npos;
-  }();
-  return have;
-}
-
-#define REQUIRE_VOLUME(dir) \
-  if (!have_volume(dir)) GTEST_SKIP() << "delmesh built without the volume layer"
-
 bool have_meshio() {
   return std::system("/usr/bin/python3 -c 'import meshio' >/dev/null 2>&1") == 0;
 }
@@ -140,7 +128,6 @@ std::map<int, std::size_t> tets_per_region(const delmesh::TetMesh& m) {
 
 TEST(MeshCommand, WritesEveryFormatAndReadsItBack) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
   Outcome r = delmesh(dir, {"mesh", poly, "-o", "m.vtu", "-o", "m.msh", "-o", "m.mesh", "-o",
                             "m.face", "--check", "--json", "--quiet"});
@@ -213,7 +200,6 @@ TEST(MeshCommand, WritesEveryFormatAndReadsItBack) {
 
 TEST(MeshCommand, TextReportAndProgress) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
   Outcome r = delmesh(dir, {"mesh", poly});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -236,7 +222,6 @@ TEST(MeshCommand, TextReportAndProgress) {
 
 TEST(MeshCommand, FrontFillGivesTheSameTets) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   std::vector<std::string> inputs = {dir.write("cubes.poly", two_cubes_poly())};
   const std::string example =
       std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/tetgen/example.poly";
@@ -255,19 +240,11 @@ TEST(MeshCommand, FrontFillGivesTheSameTets) {
   }
 }
 
-/// Delaunay refinement when the refine layer is built; a clear refusal when it is not.
+/// Delaunay refinement: the bound met, the volumes kept, at least as many tets.
 TEST(MeshCommand, Refinement) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
   Outcome r = delmesh(dir, {"mesh", poly, "--radius-edge", "2", "--json", "--quiet", "--check"});
-  if (r.err.find("refine layer is not part of this build") != std::string::npos) {
-    EXPECT_EQ(r.code, 2);
-    EXPECT_EQ(r.err,
-              "delmesh: error: --radius-edge / --max-volume: the refine layer is not part of this "
-              "build\n");
-    return;
-  }
   ASSERT_EQ(r.code, 0) << r.err;
   Outcome plain = delmesh(dir, {"mesh", poly, "--json", "--quiet"});
   ASSERT_EQ(plain.code, 0) << plain.err;
@@ -288,14 +265,12 @@ TEST(MeshCommand, Refinement) {
 // --size: a TetGen .mtr of one target edge length per input point; --sliver-angle.
 TEST(MeshCommand, SizeFileAndSliverAngle) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
   std::string mtr = "12 1\n";
   for (int i = 0; i < 12; ++i) mtr += "0.3\n";
   const std::string sizes = dir.write("cubes.mtr", mtr);
   Outcome r = delmesh(dir, {"mesh", poly, "--size", sizes, "--delaunay", "--sliver-angle", "5",
                             "-o", "m.vtu", "--json", "--quiet", "--check"});
-  if (r.err.find("refine layer is not part of this build") != std::string::npos) return;
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(json_value(dir, r.out, "d['valid'] and d['refine']['remaining_bad'] == 0"), "True");
   const delmesh::TetMesh m = delmesh::io::read_mesh(dir.file("m.vtu"));
@@ -325,7 +300,6 @@ TEST(MeshCommand, SizeFileAndSliverAngle) {
 
 TEST(MeshCommand, ExtraPoints) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string poly = dir.write("cubes.poly", two_cubes_poly());
   const std::string node =
       dir.write("cubes.a.node", "4 3 0 0\n1 0.3 0.3 0.3\n2 0.7 0.4 0.6\n3 1.5 0.5 0.2\n4 5 5 5\n");
@@ -342,7 +316,6 @@ TEST(MeshCommand, ExtraPoints) {
 
 TEST(MeshCommand, SeveralInputFiles) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string base = std::string(DELMESH_SHARED_DATA) + "/multi-region-gmsh/sp2tmp01_";
   if (!std::filesystem::exists(base + "1.stl")) GTEST_SKIP() << "shared data not available";
   Outcome r = delmesh(dir, {"mesh", base + "1.stl", base + "2.stl", base + "3.stl", "--check",
@@ -374,7 +347,6 @@ TEST(MeshCommand, UsageAndFileErrors) {
   EXPECT_EQ(r.code, 106) << r.err;
   r = delmesh(dir, {"mesh", poly, "--fill", "magic"});
   EXPECT_EQ(r.code, 105) << r.err;
-  REQUIRE_VOLUME(dir);
   const std::string missing = dir.file("none.stl");
   r = delmesh(dir, {"mesh", "--quiet", missing});
   EXPECT_EQ(r.code, 1);
@@ -401,7 +373,6 @@ std::string first_stl(const std::string& folder) {
 
 TEST(MeshCommand, OpenSurfaceNamesTheEdge) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string stl = first_stl("thingi10k-small/holes");
   if (stl.empty()) GTEST_SKIP() << "shared data not available";
   Outcome r = delmesh(dir, {"mesh", "--quiet", stl, "-o", "x.vtu"});
@@ -415,7 +386,6 @@ TEST(MeshCommand, OpenSurfaceNamesTheEdge) {
 
 TEST(MeshCommand, SelfIntersectionNamesTwoFacets) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   const std::string stl = first_stl("thingi10k-small/self_intersecting");
   if (stl.empty()) GTEST_SKIP() << "shared data not available";
   Outcome r = delmesh(dir, {"mesh", "--quiet", stl});
@@ -427,7 +397,6 @@ TEST(MeshCommand, SelfIntersectionNamesTwoFacets) {
 /// What the README's first command runs (`build/delmesh demo -o out`).
 TEST(Demo, WritesTheTransistor) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   Outcome r = delmesh(dir, {"demo", "--quiet"});  // default directory: out
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_EQ(r.err, "");
@@ -479,7 +448,6 @@ TEST(Demo, WritesTheTransistor) {
 
 TEST(Demo, JsonAndFrontFill) {
   TempDir dir;
-  REQUIRE_VOLUME(dir);
   Outcome insert = delmesh(dir, {"demo", "--quiet", "--json", "-o", ""});
   Outcome front = delmesh(dir, {"demo", "--quiet", "--json", "-o", "", "--fill", "front"});
   ASSERT_EQ(insert.code, 0) << insert.err;

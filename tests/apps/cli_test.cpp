@@ -279,13 +279,6 @@ TEST(Cli, AlgorithmFront) {
   ASSERT_EQ(insert.code, 0) << insert.err;
   Outcome help = delmesh(dir, {"delaunay", "--help"});
   Outcome front = delmesh(dir, {"delaunay", pts, "--algorithm", "front", "--check"});
-  if (help.out.find("front is not in this build") != std::string::npos) {
-    EXPECT_EQ(front.code, 2);
-    EXPECT_EQ(front.err,
-              "delmesh: error: --algorithm front: the advancing-front layer is not part of this "
-              "build\n");
-    return;
-  }
   ASSERT_EQ(front.code, 0) << front.out << front.err;
   EXPECT_EQ(field(front.out, "tetrahedra"), field(insert.out, "tetrahedra"));
   EXPECT_EQ(field(front.out, "hull faces"), field(insert.out, "hull faces"));

@@ -1,5 +1,5 @@
 /// The demo's MOS transistor: a valid PLC (no errors from check_plc), the regions and contacts it
-/// declares, and, when the volume layer is built, a mesh whose regions have the boxes' volumes.
+/// declares, and a mesh whose regions have the boxes' volumes.
 
 #include "apps/cli/mosfet.hpp"
 
