@@ -29,7 +29,7 @@
 
 #include "delaunay/filters.hpp"
 #include "delaunay/huge_pages.hpp"
-#include "delmesh/delaunay/hilbert_sort.hpp"
+#include "delaunay/hilbert_sort.hpp"
 #include "delmesh/geom/predicates.hpp"
 
 namespace delmesh {

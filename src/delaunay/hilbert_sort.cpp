@@ -1,4 +1,4 @@
-#include "delmesh/delaunay/hilbert_sort.hpp"
+#include "delaunay/hilbert_sort.hpp"
 
 #include <algorithm>
 #include <bit>

@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include "delmesh/front/point_octree.hpp"
+#include "front/point_octree.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "front/face_table.hpp"
 

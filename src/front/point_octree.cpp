@@ -1,5 +1,5 @@
 #include "delmesh/error.hpp"
-#include "delmesh/front/point_octree.hpp"
+#include "front/point_octree.hpp"
 
 #include <algorithm>
 #include <array>

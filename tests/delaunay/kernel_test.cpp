@@ -10,7 +10,7 @@
 
 #include "delaunay/filters.hpp"
 #include "delmesh/delaunay/delaunay.hpp"
-#include "delmesh/delaunay/hilbert_sort.hpp"
+#include "delaunay/hilbert_sort.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/mesh/check.hpp"
 

@@ -8,7 +8,7 @@
 
 #include <numeric>
 
-#include "delmesh/front/point_octree.hpp"
+#include "front/point_octree.hpp"
 #include "delmesh/front/regrid.hpp"
 #include "delmesh/mesh/check.hpp"
 #include "front/front_test_util.hpp"
