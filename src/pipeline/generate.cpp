@@ -44,6 +44,21 @@ class Reporter {
   Clock clock_;
 };
 
+/// `stage()`, with the standard exceptions the stage throws for a bad option
+/// (std::invalid_argument) or a broken invariant (std::logic_error) as delmesh::Error.
+template <class Stage>
+auto as_error(const char* name, Stage&& stage) {
+  try {
+    return stage();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw Error(ErrorKind::InvalidArgument, std::string(name) + ": " + e.what());
+  } catch (const std::logic_error& e) {
+    throw Error(ErrorKind::Internal, std::string(name) + ": " + e.what());
+  }
+}
+
 bool wants_refinement(const GenerateOptions& o) {
   return o.radius_edge > 0 || o.max_volume > 0 || !o.sizes.empty() || o.size > 0;
 }
@@ -119,13 +134,7 @@ Mesh generate(const Plc& plc, const GenerateOptions& options) {
       };
     }
     const Clock clock;
-    try {
-      rep.refine = refine(result, ro);
-    } catch (const std::invalid_argument& e) {
-      throw Error(ErrorKind::InvalidArgument, std::string("refinement: ") + e.what());
-    } catch (const std::logic_error& e) {
-      throw Error(ErrorKind::Internal, std::string("refinement: ") + e.what());
-    }
+    rep.refine = as_error("refinement", [&] { return refine(result, ro); });
     rep.refined = true;
     rep.stages.push_back({"refine", clock.seconds()});
   }
@@ -143,13 +152,7 @@ Mesh generate(const Plc& plc, const GenerateOptions& options) {
       };
     }
     const Clock clock;
-    try {
-      rep.improve = improve(result, io);
-    } catch (const std::invalid_argument& e) {
-      throw Error(ErrorKind::InvalidArgument, std::string("improvement: ") + e.what());
-    } catch (const std::logic_error& e) {
-      throw Error(ErrorKind::Internal, std::string("improvement: ") + e.what());
-    }
+    rep.improve = as_error("improvement", [&] { return improve(result, io); });
     rep.improved = true;
     const ImproveStats& is = rep.improve;
     rep.delaunay = is.flips23 + is.flips32 + is.flips44 + is.edge_removals +
