@@ -1,20 +1,27 @@
 #pragma once
 /// \file
-/// Private pieces of the conforming Delaunay surface (conforming_surface*.cpp): the planar
-/// patches, the subsegments of the feature edges, and a uniform grid over points for the local
-/// (floating-point) encroachment pass.
+/// Private pieces of the conforming Delaunay surface (conforming_*.cpp): the planar patches, the
+/// subsegments of the feature edges, and the algorithm's state (Conformer), whose operations
+/// are defined one file each: setup of the patches (conforming_patches.cpp), their
+/// triangulation (conforming_triangulate.cpp) and facet lookup (conforming_facet_locator.cpp),
+/// subsegment splits (conforming_subsegment_split.cpp), facet points
+/// (conforming_facet_points.cpp), the local pass (conforming_local_pass.cpp), the exact rounds
+/// (conforming_exact_rounds.cpp), and the entry point (conforming_surface.cpp).
 
-#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "delmesh/surface/cdt2d.hpp"
+#include "delmesh/surface/conforming_surface.hpp"
+#include "surface/point_grid.hpp"
 
 namespace delmesh::conforming {
 
-using u32 = std::uint32_t;
 inline constexpr u32 kNo = surface::kNoIndex;
 /// High bit of a patch's subsegment entry: the subsegment toggles inside/outside parity.
 inline constexpr u32 kToggleBit = 0x80000000u;
@@ -78,8 +85,8 @@ struct SafeMemo {
 struct Patch {
   std::vector<u32> facets;
   Projection proj;
-  u32 holes = kNo;  ///< holes mode with hole points: its projected seeds (an index), else kNo
-  std::vector<u32> segs;        ///< subsegment ids, kToggleBit when crossing it flips parity
+  u32 holes = kNo;        ///< holes mode with hole points: its projected seeds (an index), else kNo
+  std::vector<u32> segs;  ///< subsegment ids, kToggleBit when crossing it flips parity
   std::vector<u32> points;  ///< vertices of the facets and interior points (input, extra, Steiner)
   // Current triangulation.
   std::vector<u32> tri;   ///< 3 per triangle, global point ids
@@ -106,106 +113,143 @@ struct Subseg {
   u32 edge = kNo;  ///< feature edge it belongs to
 };
 
-/// Uniform grid over points, rebuilt when points are added (CSR buckets).
-class PointGrid {
+using Clock = std::chrono::steady_clock;
+
+inline double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+inline std::uint64_t edge_key(u32 a, u32 b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(a) << 32) | b;
+}
+
+/// "(x, y, z)" with every digit, for messages.
+std::string point_text(const double* p);
+
+/// Verdict of the local (floating-point) test on a triangle.
+enum class Local { Safe, Unsafe, Unknown };
+
+/// The algorithm's state; one instance per conforming_surface() call.
+class Conformer {
  public:
-  void build(const std::vector<double>& xyz, const double lo[3], const double hi[3]);
-  /// Room for builds over up to `points` points: the arrays, rebuilt as points are added, then
-  /// stay in memory already touched instead of moving to fresh pages at each larger size.
-  void reserve(std::size_t points);
-  /// Calls f(point id) for points possibly within `radius` of `c` (a superset), until f
-  /// returns false. Returns false when stopped early.
-  template <class F>
-  bool visit(const double* c, double radius, F&& f) const;
-  /// The same for the points possibly in the box [lo, hi].
-  template <class F>
-  bool visit_box(const double lo[3], const double hi[3], F&& f) const;
-  /// The points that visit_box(lo, hi) would visit and that lie in the cells of the box
-  /// [lo2, hi2] (which hold every point in that box).
-  template <class F>
-  bool visit_cells_of_both(const double lo[3], const double hi[3], const double lo2[3],
-                           const double hi2[3], F&& f) const;
+  Conformer(const Plc& plc, const ConformingOptions& options, ConformingSurface& out)
+      : plc_(plc), opt_(options), out_(out), xyz_(out.points) {}
+
+  void run();
 
  private:
-  int cell_coord(double x, int axis) const;
-  double lo_[3] = {0, 0, 0};
-  double inv_h_ = 1;
-  int dims_[3] = {1, 1, 1};
-  std::vector<u32> start_, ids_;
-  std::vector<u32> cell_of_, fill_;  ///< scratch of build()
-  std::size_t n_ = 0;
+  // setup
+  void init_points();
+  void build_patches();
+  bool facet_triple(u32 f, std::array<u32, 3>& t) const;
+  bool exactly_coplanar(u32 f, u32 g) const;
+  std::array<double, 3> make_patch_projection(Patch& p);
+  void make_input_triangles(const Patch& p, FacetLocator& loc);
+  // triangulation
+  void triangulate(u32 pid);
+  void carry_memos(Patch& p);
+  void carry_facets(Patch& p);
+  void triangulate_dirty();
+  void assign_facets(Patch& p, std::size_t first_tri);
+  void build_locator(const Patch& p, FacetLocator& loc);
+  u32 locate_facet(const Patch& p, const double* xy) const;
+  // points and splits
+  u32 add_point(const double* p, SurfacePointKind kind);
+  void split_subseg(u32 s);
+  void apply_splits(std::vector<u32>& subsegs);
+  void check_limit();
+  void xy_of(const Patch& p, u32 v, double* xy) const {
+    p.proj.apply(frames_, &xyz_[3 * std::size_t(v)], xy);
+  }
+  // local pass
+  void rebuild_grids();
+  bool subseg_encroached(u32 s) const;
+  Local triangle_safe(u32 a, u32 b, u32 c, SafeMemo& memo) const;
+  bool memo_still_safe(const u32* v, const SafeMemo& m) const;
+  void insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
+                           std::vector<u32>& splits);
+  u32 walk(const Patch& p, u32 t, const double* target, u32& crossed) const;
+  bool adopt_extra_point(u32 pid, u32 t);
+  void local_pass();
+  // exact rounds
+  void build_vertex_tets(const TetMesh& m);
+  bool is_edge(u32 a, u32 b) const;
+  bool is_face(u32 a, u32 b, u32 c) const;
+  u32 face_of(u32 a, u32 b, u32 c) const;
+  bool try_flip(u32 pid, u32 t, u32 e);
+  void exact_rounds();
+  void write_output();
+  std::string concentration() const;
+
+  const Plc& plc_;
+  const ConformingOptions& opt_;
+  ConformingSurface& out_;
+  std::vector<double>& xyz_;
+
+  std::vector<Patch> patches_;
+  std::vector<Frame> frames_;  ///< of the general projections
+  // Projected hole seeds of the holes-mode patches with holes (CSR; Patch::holes).
+  std::vector<double> hole_xy_;
+  std::vector<std::size_t> hole_start_{0};
+  std::vector<FacetLocator> locators_;
+  std::vector<u32> facet_patch_;
+  std::vector<Subseg> subs_;
+  // feature edges: endpoints and the patches using them (CSR, kToggleBit on patch ids)
+  std::vector<u32> edge_ends_;
+  std::vector<u32> edge_patch_start_, edge_patch_;
+  std::vector<u32> edge_splits_;
+  std::vector<char> edge_gabriel_;
+  std::vector<char> adopted_;  ///< per kept extra point: a vertex of some patch
+  std::vector<std::array<u32, 3>> facet_triples_;
+  std::vector<char> facet_has_triple_;
+
+  // scratch
+  std::vector<u32> stamp_, local_;
+  std::vector<u32> tri_g_, tri_segs_, tri_stack_, tri_renum_;  // triangulate()
+  std::vector<char> used_;                                     // insert_facet_points()
+  std::vector<u32> used_first_, used_stack_;
+  std::vector<double> tri_xy_;
+  std::vector<char> tri_keep_;
+  std::vector<signed char> tri_state_;
+  surface::Cdt2dResult tri_cdt_;
+  std::vector<u32> old_tri_;  // carry_memos(), carry_facets()
+  std::vector<u32> old_tri_facet_;
+  std::vector<SafeMemo> old_memo_;
+  struct OldKey {
+    std::uint64_t k;
+    u32 c, index;
+  };
+  std::vector<OldKey> old_keys_;
+  u32 stamp_now_ = 0;
+
+  // local pass structures
+  double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
+  PointGrid grid_;
+  std::size_t grid_points_ = ~std::size_t(0);
+  // subsegment grid: same cells as a PointGrid over subsegment midpoints, radius bound
+  PointGrid seg_grid_;
+  std::vector<double> seg_mid_;
+  double max_seg_radius_ = 0;
+
+  // exact rounds
+  std::vector<u32> vt_start_, vt_tets_;
+  const TetMesh* dt_ = nullptr;
+
+  std::size_t steiner_ = 0;
+  std::size_t iterations_ = 0;
+  std::size_t checked_points_ = 0;  ///< points that existed at the last local test
+  std::size_t steiner_limit_ = 0;   ///< max_steiner_points, or the automatic limit
+  /// The points added since the last test (coordinates) and a grid over them.
+  std::vector<double> new_xyz_;
+  PointGrid new_grid_;
+  double new_lo_[3] = {0, 0, 0}, new_hi_[3] = {0, 0, 0};
+  /// Calls f(coordinates) for the new points possibly in the box [lo, hi], until f returns
+  /// false.
+  template <class F>
+  void visit_new_points(const double* lo, const double* hi, F&& f) const {
+    new_grid_.visit_box(lo, hi, [&](u32 j) { return f(&new_xyz_[3 * std::size_t(j)]); });
+  }
 };
-
-inline int PointGrid::cell_coord(double x, int axis) const {
-  const double f = (x - lo_[axis]) * inv_h_;
-  if (!(f > 0)) return 0;
-  if (f >= dims_[axis] - 1) return dims_[axis] - 1;
-  return static_cast<int>(f);
-}
-
-template <class F>
-bool PointGrid::visit(const double* c, double radius, F&& f) const {
-  const double lo[3] = {c[0] - radius, c[1] - radius, c[2] - radius};
-  const double hi[3] = {c[0] + radius, c[1] + radius, c[2] + radius};
-  return visit_box(lo, hi, f);
-}
-
-template <class F>
-bool PointGrid::visit_box(const double lo[3], const double hi[3], F&& f) const {
-  int a[3], b[3];
-  std::size_t cells = 1;
-  for (int k = 0; k < 3; ++k) {
-    a[k] = cell_coord(lo[k], k);
-    b[k] = cell_coord(hi[k], k);
-    if (b[k] < a[k]) return true;  // an empty box
-    cells *= std::size_t(b[k] - a[k] + 1);
-  }
-  if (cells > n_) {
-    for (u32 i : ids_) {
-      if (!f(i)) return false;
-    }
-    return true;
-  }
-  for (int z = a[2]; z <= b[2]; ++z) {
-    for (int y = a[1]; y <= b[1]; ++y) {
-      // The cells of a row are consecutive in ids_: one run, in cell order.
-      const std::size_t row = (std::size_t(z) * dims_[1] + y) * dims_[0];
-      const u32 end = start_[row + b[0] + 1];
-      for (u32 k = start_[row + a[0]]; k < end; ++k) {
-        if (!f(ids_[k])) return false;
-      }
-    }
-  }
-  return true;
-}
-
-template <class F>
-bool PointGrid::visit_cells_of_both(const double lo[3], const double hi[3], const double lo2[3],
-                                    const double hi2[3], F&& f) const {
-  int a[3], b[3];
-  std::size_t cells = 1;
-  for (int k = 0; k < 3; ++k) {
-    a[k] = cell_coord(lo[k], k);
-    b[k] = cell_coord(hi[k], k);
-    cells *= std::size_t(b[k] - a[k] + 1);
-  }
-  if (cells > n_) return visit_box(lo2, hi2, f);  // visit_box(lo, hi) would visit every point
-  for (int k = 0; k < 3; ++k) {
-    a[k] = std::max(a[k], cell_coord(lo2[k], k));
-    b[k] = std::min(b[k], cell_coord(hi2[k], k));
-    if (b[k] < a[k]) return true;
-  }
-  for (int z = a[2]; z <= b[2]; ++z) {
-    for (int y = a[1]; y <= b[1]; ++y) {
-      // The cells of a row are consecutive in ids_: one run, in cell order.
-      const std::size_t row = (std::size_t(z) * dims_[1] + y) * dims_[0];
-      const u32 end = start_[row + b[0] + 1];
-      for (u32 k = start_[row + a[0]]; k < end; ++k) {
-        if (!f(ids_[k])) return false;
-      }
-    }
-  }
-  return true;
-}
 
 }  // namespace delmesh::conforming
