@@ -4,12 +4,28 @@
 /// batch; extra points adopted as patch vertices.
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "delmesh/geom/constructions.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "surface/conforming_surface_impl.hpp"
 
 namespace delmesh::conforming {
+namespace {
+
+/// A facet point is not inserted closer than this fraction of its triangle's circumradius to a
+/// point inserted into the same patch earlier in its batch (docs/surface.md, "Points of one
+/// batch").
+constexpr double kBatchSeparation = 0x1p-20;
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+}  // namespace
 
 /// Walks from triangle t of patch p towards `target` (2D); returns the triangle containing it,
 /// or kNo with `crossed` = the subsegment met on the way (or kNo when the walk gave up).
@@ -88,16 +104,60 @@ bool Conformer::adopt_extra_point(u32 pid, u32 t) {
   return true;
 }
 
+/// Whether a point inserted into patch pid earlier in this batch lies within kBatchSeparation
+/// of the circumradius of triangle t from its circumcentre cc (floating point). Such a point
+/// lies strictly inside t's circumcircle, which the exact incircle of the patch's 2D map
+/// confirms: t is then no triangle of the patch's next triangulation (or, when the point is
+/// hidden from t behind a constraint, t is tested again), so cc is not needed. Two circumcentres
+/// of one batch can otherwise round to one point, or to points one ulp apart: triangles that
+/// share their circumcircle (the isosceles trapezoids that concentric shells make), or whose
+/// circumcentre falls into another point's cavity.
+bool Conformer::batch_point_near(u32 pid, u32 t, const double* cc) const {
+  const Patch& p = patches_[pid];
+  const std::size_t from = batch_first_[pid];
+  if (from == p.points.size()) return false;
+  const u32* v = &p.tri[3 * t];
+  const double r2 = geom::norm2(geom::sub(&xyz_[3 * std::size_t(v[0])], cc));
+  const double near2 = kBatchSeparation * kBatchSeparation * r2;
+  for (std::size_t k = from; k < p.points.size(); ++k) {
+    const u32 w = p.points[k];
+    const double* x = &xyz_[3 * std::size_t(w)];
+    if (!(geom::norm2(geom::sub(x, cc)) < near2)) continue;
+    double xa[2], xb[2], xc[2], xw[2];
+    xy_of(p, v[0], xa);
+    xy_of(p, v[1], xb);
+    xy_of(p, v[2], xc);
+    xy_of(p, w, xw);
+    if (geom::incircle(xa, xb, xc, xw) != Sign::Positive) {
+      // Only where the triangle is as small as the rounding of its coordinates.
+      throw ConformingError(
+          "conforming_surface: facet " + std::to_string(p.tri_facet[t]) +
+          ": the refinement reached the resolution of the coordinates: the circumcentre " +
+          point_text(cc) + " of a triangle of radius " + number_text(std::sqrt(r2)) +
+          " falls on the Steiner point " + std::to_string(w) + " " + point_text(x) +
+          " outside the triangle's circle; " + concentration() +
+          "; splitting that does not end means surfaces that nearly touch or meet at a tiny "
+          "angle there");
+    }
+    return true;
+  }
+  return false;
+}
+
 void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& candidates,
                                     std::vector<u32>& splits) {
   // Per candidate patch, its triangles' marks: a slice of one array (scratch kept between
   // calls; fresh memory is expensive).
   std::vector<u32>& first = used_first_;
   first.resize(patches_.size(), kNo);
+  // Per candidate patch, its number of points before the batch: the batch's points follow.
+  std::vector<u32>& batch_first = batch_first_;
+  batch_first.resize(patches_.size(), 0);
   used_.clear();
   for (auto [pid, t] : candidates) {
     if (first[pid] != kNo) continue;
     first[pid] = u32(used_.size());
+    batch_first[pid] = u32(patches_[pid].points.size());
     used_.resize(used_.size() + patches_[pid].tri.size() / 3, 0);
   }
   std::vector<u32>& stack = used_stack_;
@@ -158,6 +218,7 @@ void Conformer::insert_facet_points(const std::vector<std::pair<u32, u32>>& cand
       return !dup;
     });
     if (dup) continue;
+    if (batch_point_near(pid, t, cc.data())) continue;
     const u32 id = add_point(cc.data(), SurfacePointKind::Facet);
     p.points.push_back(id);
     p.dirty = true;

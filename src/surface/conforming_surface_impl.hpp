@@ -171,6 +171,7 @@ class Conformer {
                            std::vector<u32>& splits);
   u32 walk(const Patch& p, u32 t, const double* target, u32& crossed) const;
   bool adopt_extra_point(u32 pid, u32 t);
+  bool batch_point_near(u32 pid, u32 t, const double* cc) const;
   void local_pass();
   // exact rounds
   void build_vertex_tets(const TetMesh& m);
@@ -208,7 +209,7 @@ class Conformer {
   std::vector<u32> stamp_, local_;
   std::vector<u32> tri_g_, tri_segs_, tri_stack_, tri_renum_;  // triangulate()
   std::vector<char> used_;                                     // insert_facet_points()
-  std::vector<u32> used_first_, used_stack_;
+  std::vector<u32> used_first_, used_stack_, batch_first_;
   std::vector<double> tri_xy_;
   std::vector<char> tri_keep_;
   std::vector<signed char> tri_state_;

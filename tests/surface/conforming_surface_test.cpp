@@ -1,13 +1,16 @@
 // Conforming Delaunay surface on small PLCs built here: cubes as quads and as triangles, two
-// boxes sharing an interface, a facet with a hole, rotated cubes, segments and extra points.
+// boxes sharing an interface, a facet with a hole, rotated cubes, segments and extra points,
+// two boxes whose Steiner points met.
 
 #include "delmesh/surface/conforming_surface.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "surface/conforming_surface_verify.hpp"
 
@@ -318,6 +321,40 @@ TEST(ConformingSurface, ExtraPointsOnFacetsBecomeSurfaceVertices) {
   for (auto v : s.triangles) used += v == 9;
   EXPECT_GT(used, 0u);
   for (auto v : s.triangles) EXPECT_NE(v, 10u);  // the point inside the cube is not
+}
+
+TEST(ConformingSurface, CircumcentresOfOneBatchDoNotMeet) {
+  // Two boxes 0.5 apart (tests/data/coinciding_circumcentres.off). The near face y = 8 of the
+  // lower box gets points at 4 and 10 from its corner (0, 8, 0) on two of its edges (a
+  // concentric-shell point and a midpoint): the two triangles of that isosceles trapezoid share
+  // their circumcircle, whose centre (7, 8, 7) lies in a third triangle. Both centres went into
+  // one batch (the cavity of the first did not reach the second triangle), and the patch's
+  // triangulation refused the two equal points.
+  Plc plc;
+  // clang-format off
+  const double p[] = {0, 0, 0,   20, 0, 0,    20, 8, 0,    0, 8, 0,
+                      0, 0, 20,  20, 0, 20,   20, 8, 20,   0, 8, 20,
+                      -1, 8.5, -3,  9, 8.5, -3,  9, 32.5, -3,  -1, 32.5, -3,
+                      -1, 8.5, 27,  9, 8.5, 27,  9, 32.5, 27,  -1, 32.5, 27};
+  const std::uint32_t t[] = {0, 3, 2,     0, 2, 1,     4, 5, 6,     4, 6, 7,
+                             0, 1, 5,     0, 5, 4,     1, 2, 6,     1, 6, 5,
+                             2, 3, 7,     2, 7, 6,     3, 0, 4,     3, 4, 7,
+                             8, 11, 10,   8, 10, 9,    12, 13, 14,  12, 14, 15,
+                             8, 9, 13,    8, 13, 12,   9, 10, 14,   9, 14, 13,
+                             10, 11, 15,  10, 15, 14,  11, 8, 12,   11, 12, 15};
+  // clang-format on
+  for (std::size_t i = 0; i < std::size(p); i += 3) plc.add_point(p[i], p[i + 1], p[i + 2]);
+  for (std::size_t i = 0; i < std::size(t); i += 3) plc.add_triangle(t[i], t[i + 1], t[i + 2], 0);
+  const auto s = conforming_surface(plc);
+  conforming_test::verify(plc, s);
+  EXPECT_GT(s.stats.facet_splits, 0u);
+  // No two points of the surface coincide.
+  std::vector<std::array<double, 3>> xyz;
+  for (std::size_t i = 0; i < s.points.size(); i += 3) {
+    xyz.push_back({s.points[i], s.points[i + 1], s.points[i + 2]});
+  }
+  std::sort(xyz.begin(), xyz.end());
+  EXPECT_EQ(std::adjacent_find(xyz.begin(), xyz.end()), xyz.end());
 }
 
 TEST(ConformingSurface, SteinerLimitRaisesWithAPlace) {

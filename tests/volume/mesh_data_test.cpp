@@ -55,6 +55,15 @@ TEST(VolumeMeshData, TetgenExampleRegionsAndHoles) {
   }
 }
 
+TEST(VolumeMeshData, CoincidingCircumcentres) {
+  // Two boxes 0.5 apart whose surface needed two circumcentres of one circle in one batch of
+  // the conforming surface (they met in one point, and its facet could not be triangulated).
+  const fs::path p = fs::path(DELMESH_TEST_DATA) / "coinciding_circumcentres.off";
+  const Plc plc = io::read_plc(p.string());
+  const MeshResult r = test::mesh_both(plc, p.filename().string());
+  EXPECT_EQ(r.regions.size(), 2u);
+}
+
 TEST(VolumeMeshData, TestingDrafts) {
   const auto files = files_in(kShared / "tetgen-tests/testingdrafts", ".smesh");
   if (files.empty()) GTEST_SKIP() << "shared data absent";
