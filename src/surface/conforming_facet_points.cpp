@@ -134,8 +134,9 @@ bool Conformer::batch_point_near(u32 pid, u32 t, const double* cc) const {
           "conforming_surface: facet " + std::to_string(p.tri_facet[t]) +
           ": the refinement reached the resolution of the coordinates: the circumcentre " +
           point_text(cc) + " of a triangle of radius " + number_text(std::sqrt(r2)) +
-          " falls on the Steiner point " + std::to_string(w) + " " + point_text(x) +
-          " outside the triangle's circle; " + concentration() +
+          " is within 2^-20 of that radius of the point " + std::to_string(w) + " " +
+          point_text(x) + " of the same pass, which the exact test does not find inside the " +
+          "triangle's circle; " + concentration() +
           "; splitting that does not end means surfaces that nearly touch or meet at a tiny "
           "angle there");
     }
