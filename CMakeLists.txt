@@ -15,6 +15,7 @@ option(DELMESH_BUILD_BENCH "Build the benchmark programs in bench/" ON)
 option(DELMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DELMESH_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(DELMESH_WERROR "Treat warnings as errors" ON)
+option(DELMESH_PYTHON "Build the Python module (needs pybind11 and the Python headers)" ON)
 
 # Compiler flags shared by every delmesh target.
 add_library(delmesh_flags INTERFACE)
@@ -82,6 +83,26 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/delmeshConfigVersion.cmak
 install(FILES ${PROJECT_BINARY_DIR}/delmeshConfig.cmake
               ${PROJECT_BINARY_DIR}/delmeshConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/delmesh)
+
+# The Python module, for Python_EXECUTABLE (default: the system's /usr/bin/python3 where it
+# exists). An ASan-instrumented extension does not load into an interpreter built without it,
+# so sanitized builds leave it out.
+set(DELMESH_PYTHON_ENABLED OFF)
+if(DELMESH_PYTHON AND NOT DELMESH_SANITIZE)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    find_package(pybind11 CONFIG)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(DELMESH_PYTHON_ENABLED ON)
+    add_subdirectory(python)
+  else()
+    message(STATUS "delmesh: Python module not built (needs Python 3 headers and pybind11)")
+  endif()
+endif()
 
 if(DELMESH_BUILD_TESTS)
   enable_testing()
