@@ -30,12 +30,19 @@ add_custom_target(delmesh_python_package ALL DEPENDS ${delmesh_python_copies})
 add_dependencies(delmesh_python delmesh_python_package)
 
 # Default: lib/pythonX.Y/<site-packages|dist-packages> under the prefix, the folder the
-# interpreter searches for that prefix (Debian: /usr/local/lib/python3.11/dist-packages).
-get_filename_component(delmesh_site_name "${Python_SITEARCH}" NAME)
-set(DELMESH_PYTHON_INSTALL_DIR
-    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/${delmesh_site_name}"
+# interpreter searches for that prefix (Debian: /usr/local/lib/python3.11/dist-packages); in a
+# wheel build (scikit-build-core, pyproject.toml) the wheel's root.
+if(SKBUILD)
+  set(delmesh_python_default_dir ".")
+else()
+  get_filename_component(delmesh_site_name "${Python_SITEARCH}" NAME)
+  set(delmesh_python_default_dir
+      "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/${delmesh_site_name}")
+endif()
+set(DELMESH_PYTHON_INSTALL_DIR "${delmesh_python_default_dir}"
     CACHE STRING "Where `cmake --install` puts the Python package, relative to the prefix")
-install(TARGETS delmesh_python LIBRARY DESTINATION ${DELMESH_PYTHON_INSTALL_DIR}/delmesh)
+install(TARGETS delmesh_python LIBRARY DESTINATION ${DELMESH_PYTHON_INSTALL_DIR}/delmesh
+        COMPONENT python)
 foreach(f IN LISTS delmesh_python_files)
-  install(FILES delmesh/${f} DESTINATION ${DELMESH_PYTHON_INSTALL_DIR}/delmesh)
+  install(FILES delmesh/${f} DESTINATION ${DELMESH_PYTHON_INSTALL_DIR}/delmesh COMPONENT python)
 endforeach()

@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake make libgtest-dev libgmp-dev libbenchmark-dev libcli11-dev libfmt-dev
-          libcgal-dev tetgen gmsh python3-meshio)
+          libcgal-dev tetgen gmsh python3-meshio
+          pybind11-dev python3-dev python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
