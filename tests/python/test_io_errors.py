@@ -212,7 +212,8 @@ def test_memory_is_freed():
     def run():
         m = delmesh.tetrahedralize(points, quads, face_markers=markers, max_volume=0.002)
         return m.tets.shape, m.stats["tets"]
-    for _ in range(20):
+    # Warm up first: the allocator's arenas and mmap threshold settle over the first runs.
+    for _ in range(50):
         run()
     before = rss_bytes()
     for _ in range(200):
