@@ -35,6 +35,7 @@ __all__ = [
     "ArgumentError", "CancelledError", "DegenerateError", "EmptyError", "Error", "InputError",
     "InternalError", "Mesh", "Plc", "ReadError", "SurfaceError", "WriteError", "delaunay",
     "demo_plc", "quality", "read", "read_extra_points", "read_sizes", "tetrahedralize",
+    "__version__",
 ]
 
 

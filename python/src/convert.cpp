@@ -22,11 +22,17 @@ py::array as_array(py::handle obj, const char* name) {
   return a;
 }
 
-char kind_of(const py::array& a) { return a.dtype().kind(); }
+char kind_of(const py::array& a) {
+  return a.dtype().kind();
+}
 
-bool is_integer_kind(char k) { return k == 'i' || k == 'u'; }
+bool is_integer_kind(char k) {
+  return k == 'i' || k == 'u';
+}
 
-bool is_number_kind(char k) { return k == 'i' || k == 'u' || k == 'f'; }
+bool is_number_kind(char k) {
+  return k == 'i' || k == 'u' || k == 'f';
+}
 
 void require_number_kind(const py::array& a, const char* name) {
   if (!is_number_kind(kind_of(a))) {
@@ -82,8 +88,8 @@ bool is_sequence(py::handle obj) {
 int to_int(py::handle obj, const char* what) {
   if (py::isinstance<py::bool_>(obj) || !PyIndex_Check(obj.ptr())) {
     // Accept integral floats (3.0), as numpy rows of a float regions array give them.
-    if (py::isinstance<py::float_>(obj) || py::isinstance(obj, py::module_::import("numpy")
-                                                                   .attr("floating"))) {
+    if (py::isinstance<py::float_>(obj) ||
+        py::isinstance(obj, py::module_::import("numpy").attr("floating"))) {
       const double d = obj.cast<double>();
       if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) <= std::numeric_limits<int>::max())
         return static_cast<int>(d);
@@ -93,9 +99,15 @@ int to_int(py::handle obj, const char* what) {
   }
   const long long v = obj.cast<long long>();
   if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
-    throw py::value_error(std::string(what) + " does not fit a 32-bit integer: " +
-                          std::to_string(v));
+    throw py::value_error(std::string(what) +
+                          " does not fit a 32-bit integer: " + std::to_string(v));
   return static_cast<int>(v);
+}
+
+double to_double(py::handle obj, const std::string& what) {
+  if (py::isinstance<py::bool_>(obj) || !PyNumber_Check(obj.ptr()))
+    throw py::value_error(what + ": expected a number, got " + py::repr(obj).cast<std::string>());
+  return py::float_(py::reinterpret_borrow<py::object>(obj)).cast<double>();
 }
 
 }  // namespace
@@ -116,8 +128,8 @@ std::vector<double> to_points(py::handle obj, const char* name, bool allow_singl
     return {};
   const bool single = allow_single && a.ndim() == 1 && a.shape(0) == 3;
   if (!single && (a.ndim() != 2 || a.shape(1) != 3)) {
-    throw py::value_error(std::string(name) + " must be an (N, 3) array of coordinates, got shape " +
-                          shape_string(a));
+    throw py::value_error(std::string(name) +
+                          " must be an (N, 3) array of coordinates, got shape " + shape_string(a));
   }
   require_number_kind(a, name);
   DoubleArray c(a);
@@ -142,7 +154,8 @@ std::vector<double> to_doubles(py::handle obj, const char* name, std::size_t n) 
   DoubleArray c(a);
   std::vector<double> v(c.data(), c.data() + c.size());
   for (std::size_t k = 0; k < n; ++k) {
-    if (std::isnan(v[k])) throw py::value_error(std::string(name) + "[" + std::to_string(k) + "] is NaN");
+    if (std::isnan(v[k]))
+      throw py::value_error(std::string(name) + "[" + std::to_string(k) + "] is NaN");
   }
   return v;
 }
@@ -203,8 +216,10 @@ void add_faces(Plc& plc, py::handle faces, py::handle markers) {
       count = 0;
     } else {
       if (a.ndim() != 2 || a.shape(1) < 3) {
-        throw py::value_error("faces must be an (M, k) integer array with k >= 3 (or a list of "
-                              "polygons), got shape " + shape_string(a));
+        throw py::value_error(
+            "faces must be an (M, k) integer array with k >= 3 (or a list of "
+            "polygons), got shape " +
+            shape_string(a));
       }
       require_integer_kind(a, "faces");
       IndexArray ids(a);
@@ -239,7 +254,8 @@ void add_faces(Plc& plc, py::handle faces, py::handle markers) {
   }
   if (!markers.is_none()) {
     std::vector<int> m = to_ints(markers, "face_markers", count);
-    std::copy(m.begin(), m.end(), plc.facet_markers.begin() + static_cast<std::ptrdiff_t>(first_facet));
+    std::copy(m.begin(), m.end(),
+              plc.facet_markers.begin() + static_cast<std::ptrdiff_t>(first_facet));
   }
 }
 
@@ -249,7 +265,8 @@ std::size_t add_facet(Plc& plc, py::handle polygons, int marker, py::handle hole
   py::sequence seq = py::reinterpret_borrow<py::sequence>(polygons);
   // A flat sequence of integers is one polygon.
   bool single = seq.size() > 0 && !is_sequence(seq[0]);
-  if (py::isinstance<py::array>(polygons)) single = py::reinterpret_borrow<py::array>(polygons).ndim() == 1;
+  if (py::isinstance<py::array>(polygons))
+    single = py::reinterpret_borrow<py::array>(polygons).ndim() == 1;
   std::vector<std::vector<std::uint32_t>> loops;
   if (single) {
     loops.push_back(to_polygon(polygons, plc.num_points(), "polygons", 0));
@@ -286,14 +303,14 @@ void add_regions(Plc& plc, py::handle regions) {
     }
     PlcRegion region;
     for (int i = 0; i < 3; ++i) {
-      region.point[i] = t[i].cast<double>();
+      region.point[i] = to_double(t[i], what);
       if (!std::isfinite(region.point[i]))
         throw py::value_error(what + ": the seed point is not finite");
     }
     region.id = to_int(t[3], (what + " id").c_str());
     region.attribute = region.id;
     if (t.size() == 5 && !t[4].is_none()) {
-      region.max_volume = t[4].cast<double>();
+      region.max_volume = to_double(t[4], what);
       if (std::isnan(region.max_volume)) throw py::value_error(what + ": max_volume is NaN");
     }
     plc.regions.push_back(region);

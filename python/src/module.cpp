@@ -58,7 +58,9 @@ void define_errors(py::module_& m) {
                           "'invalid input', 'invalid argument', 'degenerate input', 'surface', "
                           "'empty', 'cancelled', 'internal') and report (the input check's "
                           "problems, a list of dicts, or None).");
-  auto both = [&](PyObject* other) { return py::make_tuple(py::handle(t.base), py::handle(other)); };
+  auto both = [&](PyObject* other) {
+    return py::make_tuple(py::handle(t.base), py::handle(other));
+  };
   py::tuple input_bases = both(PyExc_ValueError);
   py::tuple argument_bases = both(PyExc_ValueError);
   py::tuple read_bases = both(PyExc_OSError);
@@ -75,16 +77,16 @@ void define_errors(py::module_& m) {
       "range). `report` lists the problems with facet and vertex indices.");
   at(ErrorKind::InvalidArgument) = new_error_type(m, "ArgumentError", argument_bases.ptr(),
                                                   "An option out of its documented range.");
-  at(ErrorKind::Degenerate) = new_error_type(
-      m, "DegenerateError", t.base, "The input is degenerate (all points coplanar, ...).");
+  at(ErrorKind::Degenerate) = new_error_type(m, "DegenerateError", t.base,
+                                             "The input is degenerate (all points coplanar, ...).");
   at(ErrorKind::Surface) =
       new_error_type(m, "SurfaceError", t.base, "The conforming surface could not be built.");
   at(ErrorKind::Empty) = new_error_type(
       m, "EmptyError", t.base, "Nothing to mesh: every part of space is outside or a hole.");
-  at(ErrorKind::Cancelled) = new_error_type(m, "CancelledError", t.base,
-                                            "The progress callback returned False.");
-  at(ErrorKind::Internal) = new_error_type(m, "InternalError", t.base,
-                                           "A failure valid input should not cause (a bug).");
+  at(ErrorKind::Cancelled) =
+      new_error_type(m, "CancelledError", t.base, "The progress callback returned False.");
+  at(ErrorKind::Internal) =
+      new_error_type(m, "InternalError", t.base, "A failure valid input should not cause (a bug).");
 }
 
 py::object report_list(const PlcCheckReport& report) {
@@ -161,9 +163,9 @@ class ProgressBridge {
     if (failed_) return false;
     if (PyErr_CheckSignals() != 0) return keep_error();
     if (!callback_.is_none()) {
-      PyObject* r = PyObject_CallFunction(callback_.ptr(), "snn", p.stage,
-                                          static_cast<Py_ssize_t>(p.done),
-                                          static_cast<Py_ssize_t>(p.total));
+      PyObject* r =
+          PyObject_CallFunction(callback_.ptr(), "snn", p.stage, static_cast<Py_ssize_t>(p.done),
+                                static_cast<Py_ssize_t>(p.total));
       if (!r) return keep_error();
       const bool stop = r == Py_False;
       Py_DECREF(r);
@@ -264,7 +266,9 @@ struct PyMesh {
   std::string source;
 };
 
-const PyMesh& mesh_of(py::handle self) { return self.cast<const PyMesh&>(); }
+const PyMesh& mesh_of(py::handle self) {
+  return self.cast<const PyMesh&>();
+}
 
 // --- the calls --------------------------------------------------------------------------------
 
@@ -460,8 +464,7 @@ Array properties are copies (a Plc can still grow).)doc")
           [](PyPlc& self, py::handle polygons, int marker, py::handle holes) {
             return add_facet(self.plc, polygons, marker, holes);
           },
-          py::arg("polygons"), py::kw_only(), py::arg("marker") = 0,
-          py::arg("holes") = py::none(),
+          py::arg("polygons"), py::kw_only(), py::arg("marker") = 0, py::arg("holes") = py::none(),
           "Appends one facet: a polygon (a sequence of vertex indices) or a list of polygons in "
           "one plane (outer and inner loops; 2 vertices: a segment, 1: a point inside the "
           "facet). `holes`: points in the facet's plane inside the parts that are not part of "
@@ -487,7 +490,8 @@ Array properties are copies (a Plc can still grow).)doc")
             std::vector<double> p = to_points(point, "point", true);
             self.plc.holes.insert(self.plc.holes.end(), p.begin(), p.end());
           },
-          py::arg("point"), "Adds volume hole points: the parts of space around them are not meshed.")
+          py::arg("point"),
+          "Adds volume hole points: the parts of space around them are not meshed.")
       .def(
           "add_extra_points",
           [](PyPlc& self, py::handle points) {
@@ -516,9 +520,9 @@ Array properties are copies (a Plc can still grow).)doc")
           [](const PyPlc& p) {
             py::list out;
             for (const PlcRegion& r : p.plc.regions) {
-              out.append(py::make_tuple(r.point[0], r.point[1], r.point[2], r.id,
-                                        r.max_volume > 0 ? py::object(py::float_(r.max_volume))
-                                                         : py::none()));
+              out.append(py::make_tuple(
+                  r.point[0], r.point[1], r.point[2], r.id,
+                  r.max_volume > 0 ? py::object(py::float_(r.max_volume)) : py::none()));
             }
             return out;
           },
@@ -531,7 +535,8 @@ Array properties are copies (a Plc can still grow).)doc")
             for (std::size_t q = p.plc.facet_first_polygon(f);
                  q < p.plc.facet_first_polygon(f) + p.plc.facet_num_polygons(f); ++q) {
               std::span<const std::uint32_t> loop = p.plc.polygon(q);
-              loops.append(py::list(py::cast(std::vector<std::uint32_t>(loop.begin(), loop.end()))));
+              loops.append(
+                  py::list(py::cast(std::vector<std::uint32_t>(loop.begin(), loop.end()))));
             }
             return loops;
           },
@@ -602,8 +607,7 @@ signed ids where a library needs them (to_meshio() does that).)doc")
             return view(m.input_vertex().data(), m.input_vertex().size(), 1, self);
           },
           "(P,) uint32: the mesh vertex of each input point (0xFFFFFFFF for an unused one).")
-      .def_property_readonly("num_points",
-                             [](const PyMesh& p) { return p.mesh.num_vertices(); })
+      .def_property_readonly("num_points", [](const PyMesh& p) { return p.mesh.num_vertices(); })
       .def_property_readonly("num_tets", [](const PyMesh& p) { return p.mesh.num_tets(); })
       .def_property_readonly(
           "regions", [](const PyMesh& p) { return region_list(p.mesh.regions()); },
@@ -613,7 +617,8 @@ signed ids where a library needs them (to_meshio() does that).)doc")
           "The report of `delmesh mesh --json` as a dict: input and stage counts, refinement "
           "and improvement statistics, regions, quality, seconds per stage, warnings.")
       .def(
-          "quality", [](const PyMesh& p) { return json_loads(quality_report_json(p.mesh.quality())); },
+          "quality",
+          [](const PyMesh& p) { return json_loads(quality_report_json(p.mesh.quality())); },
           "The quality report (dihedral angles, radius-edge ratios, volumes, histograms) as a "
           "dict, the `quality` member of stats.")
       .def(
@@ -655,15 +660,15 @@ signed ids where a library needs them (to_meshio() does that).)doc")
 
   // --- functions -------------------------------------------------------------------------------
   module.def("tetrahedralize", &tetrahedralize, py::arg("points"), py::arg("faces") = py::none(),
-        py::kw_only(), py::arg("face_markers") = py::none(), py::arg("regions") = py::none(),
-        py::arg("holes") = py::none(), py::arg("radius_edge") = py::none(),
-        py::arg("max_volume") = py::none(), py::arg("sizes") = py::none(),
-        py::arg("min_dihedral") = 15.0, py::arg("delaunay") = false,
-        py::arg("feature_angle") = 0.0, py::arg("extra_points") = py::none(),
-        py::arg("fill") = "insert", py::arg("progress") = py::none(),
-        py::arg("improve_time") = py::none(), py::arg("sliver_angle") = 0.0,
-        py::arg("max_steiner") = 0, py::arg("check_input") = true, py::arg("check") = false,
-        R"doc(
+             py::kw_only(), py::arg("face_markers") = py::none(), py::arg("regions") = py::none(),
+             py::arg("holes") = py::none(), py::arg("radius_edge") = py::none(),
+             py::arg("max_volume") = py::none(), py::arg("sizes") = py::none(),
+             py::arg("min_dihedral") = 15.0, py::arg("delaunay") = false,
+             py::arg("feature_angle") = 0.0, py::arg("extra_points") = py::none(),
+             py::arg("fill") = "insert", py::arg("progress") = py::none(),
+             py::arg("improve_time") = py::none(), py::arg("sliver_angle") = 0.0,
+             py::arg("max_steiner") = 0, py::arg("check_input") = true, py::arg("check") = false,
+             R"doc(
 Mesh a closed surface or a Plc into quality tetrahedra (the `delmesh mesh` command).
 
 points        (N, 3) coordinates (any float or int dtype, any memory order), or a delmesh.Plc

@@ -96,6 +96,8 @@ def test_bad_options():
         delmesh.tetrahedralize(points, tris, regions=[(0.5, 0.5, 1)])
     with pytest.raises(ValueError, match=r"regions\[0\] id must be an integer"):
         delmesh.tetrahedralize(points, tris, regions=[(0.5, 0.5, 0.5, 1.5)])
+    with pytest.raises(ValueError, match=r"regions\[1\]: expected a number"):
+        delmesh.tetrahedralize(points, tris, regions=[(0.5, 0.5, 0.5, 1), ("x", 0.5, 0.5, 2)])
     with pytest.raises(ValueError, match="holes"):
         delmesh.tetrahedralize(points, tris, holes=[[1, 2]])
     with pytest.raises(ValueError, match="sizes must be a 1D array of 8"):
