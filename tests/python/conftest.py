@@ -17,7 +17,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 @pytest.fixture(scope="session")
 def cli():
-    path = pathlib.Path(os.environ.get("DELMESH_CLI", ROOT / "build" / "delmesh"))
+    path = pathlib.Path(os.environ.get("DELMESH_CLI", ROOT / "build" / "delmesh")).resolve()
     if not path.exists():
         pytest.skip(f"the delmesh program is not built ({path})")
     return str(path)
