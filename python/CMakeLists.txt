@@ -3,7 +3,9 @@
 # (PYTHONPATH=build/python); `cmake --install` puts the package into the interpreter's
 # site-packages (DELMESH_PYTHON_INSTALL_DIR, relative to the install prefix).
 
-pybind11_add_module(delmesh_python MODULE
+# NO_EXTRAS: no link-time optimisation (the library's static archives carry no LTO code, so it
+# would only cover the binding files) and no stripping.
+pybind11_add_module(delmesh_python MODULE NO_EXTRAS
   src/module.cpp
   src/convert.cpp
   # The demo's Plc (delmesh.demo_plc()) is the CLI's, compiled in rather than copied.
