@@ -220,3 +220,27 @@ def test_memory_is_freed():
         run()
     growth = rss_bytes() - before
     assert growth < 4 << 20, f"RSS grew by {growth} bytes over 200 runs"
+
+
+def test_cmake_install_gives_an_importable_package(tmp_path):
+    """`cmake --install --component python` puts the package where the interpreter of that
+    prefix looks (lib/pythonX.Y/...-packages) and it imports from there."""
+    import shutil
+    import sys
+
+    build = __import__("pathlib").Path(delmesh.__file__).resolve().parents[2]
+    if not (build / "CMakeCache.txt").exists() or not shutil.which("cmake"):
+        pytest.skip("not imported from a CMake build tree")
+    r = subprocess.run(["cmake", "--install", str(build), "--prefix", str(tmp_path),
+                        "--component", "python"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    inits = list(tmp_path.glob("lib/python3.*/*-packages/delmesh/__init__.py"))
+    assert len(inits) == 1
+    site = inits[0].parents[1]
+    assert {p.name for p in inits[0].parent.iterdir()} >= {"__init__.py", "__init__.pyi",
+                                                             "py.typed"}
+    code = "import delmesh; print(delmesh.__file__, delmesh.tetrahedralize(delmesh.demo_plc()).num_tets)"
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env={**os.environ, "PYTHONPATH": str(site)}, cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith(str(site)) and int(r.stdout.split()[1]) > 0
