@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "mesh/keys.hpp"
+
 namespace delmesh::refine_detail {
 
 /// Map from Key to Value: open addressing with linear probing in one array (load at most 1/2)
@@ -124,8 +126,7 @@ struct EdgeKeyTraits {
 /// Edge key -> subsegment index.
 using EdgeIndex = OpenIndex<std::uint64_t, std::uint32_t, EdgeKeyTraits>;
 
-/// Three vertex ids in increasing order (a triangle's key; never three times the largest id).
-using TriKey = std::array<std::uint32_t, 3>;
+/// TriKey (mesh/keys.hpp) never holds three times the largest id.
 struct TriKeyTraits {
   static constexpr TriKey empty() { return {~0u, ~0u, ~0u}; }
   static std::uint64_t hash(const TriKey& k) {
@@ -161,8 +162,7 @@ struct EdgeFacetTraits {
 /// (edge, facet) -> the facet's triangles at that edge (at most two).
 using EdgeFacetIndex = OpenIndex<EdgeFacetKey, std::array<std::uint32_t, 2>, EdgeFacetTraits>;
 
-/// Four vertex ids in increasing order (a tet's key; never four times the largest id).
-using TetKey = std::array<std::uint32_t, 4>;
+/// TetKey (mesh/keys.hpp) never holds four times the largest id.
 struct TetKeyTraits {
   static constexpr TetKey empty() { return {~0u, ~0u, ~0u, ~0u}; }
   static std::uint64_t hash(const TetKey& k) {
