@@ -31,6 +31,7 @@
 #include "delaunay/huge_pages.hpp"
 #include "delaunay/hilbert_sort.hpp"
 #include "delmesh/geom/predicates.hpp"
+#include "mesh/stopwatch.hpp"
 
 namespace delmesh {
 
@@ -678,10 +679,6 @@ bool collinear(const double* a, const double* b, const double* c) {
     if (geom::orient2d(a2, b2, c2) != Sign::Zero) return false;
   }
   return true;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "front/point_octree.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "front/face_table.hpp"
+#include "mesh/stopwatch.hpp"
 
 namespace delmesh {
 namespace {
@@ -66,10 +67,6 @@ bool opposite(const std::array<VertexId, 3>& f, const std::array<VertexId, 3>& g
   for (int s = 0; s < 3; ++s)
     if (g[0] == f[s] && g[1] == f[(s + 2) % 3] && g[2] == f[(s + 1) % 3]) return true;
   return false;
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 /// The face queue: a stack (depth first), a FIFO (breadth first), or a sweep: buckets of

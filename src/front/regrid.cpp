@@ -6,17 +6,12 @@
 #include <string>
 
 #include "delmesh/geom/predicates.hpp"
+#include "delmesh/mesh/traversal.hpp"
 
 namespace delmesh {
 namespace {
 
 bool marked(const TetMesh& m, TetId t) { return (m.tet_flags[t] & kTetMarked) != 0; }
-
-int local_index(const TetMesh& m, TetId t, VertexId v) {
-  for (int i = 0; i < 4; ++i)
-    if (m.vertex(t, i) == v) return i;
-  return -1;
-}
 
 /// True iff every tet around the edge (x,y) of tet t is marked, walking across the faces
 /// that contain the edge.
@@ -68,32 +63,6 @@ struct SavedTet {
 };
 
 }  // namespace
-
-std::vector<TetId> vertex_star(const TetMesh& m, VertexId v) {
-  std::vector<TetId> star;
-  if (v >= m.vertex_tet.size()) return star;
-  const TetId h = m.vertex_tet[v];
-  if (h == kNone || m.is_deleted(h) || local_index(m, h, v) < 0) return star;
-  std::vector<TetId> stack{h};
-  auto& flags = const_cast<TetMesh&>(m).tet_flags;  // scratch bit, cleared before return
-  flags[h] |= kTetMarked;
-  while (!stack.empty()) {
-    const TetId t = stack.back();
-    stack.pop_back();
-    star.push_back(t);
-    for (int f = 0; f < 4; ++f) {
-      if (m.vertex(t, f) == v) continue;  // face opposite v does not contain it
-      const FaceId A = m.adjacent(t, f);
-      if (A == kNone) continue;
-      const TetId n = A >> 2;
-      if (flags[n] & kTetMarked) continue;
-      flags[n] |= kTetMarked;
-      stack.push_back(n);
-    }
-  }
-  for (const TetId t : star) flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
-  return star;
-}
 
 RegridResult regrid(TetMesh& m, std::span<const TetId> cavity, std::span<const double> insert_xyz,
                     std::span<const VertexId> remove, const FrontOptions& options) {

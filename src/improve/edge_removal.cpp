@@ -19,72 +19,24 @@
 /// smallest cases.
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
+#include "delmesh/mesh/traversal.hpp"
 #include "improve/topology.hpp"
 
 namespace delmesh::improve_detail {
 
-namespace {
-
-/// Parity of the permutation (p0, p1, p2, p3) of (0, 1, 2, 3): true when even.
-bool even_permutation(int p0, int p1, int p2, int p3) {
-  const int p[4] = {p0, p1, p2, p3};
-  int inversions = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) inversions += p[i] > p[j];
-  return inversions % 2 == 0;
-}
-
-int local_index(const TetMesh& m, TetId t, VertexId v) {
-  for (int i = 0; i < 4; ++i)
-    if (m.vertex(t, i) == v) return i;
-  return -1;
-}
-
-}  // namespace
-
 bool edge_ring(const Context& ctx, TetId t, int ia, int ib, std::size_t max_n,
                std::vector<TetId>& tets, std::vector<VertexId>& ring) {
   const TetMesh& m = ctx.mesh();
-  tets.clear();
-  ring.clear();
-  const VertexId a = m.vertex(t, ia), b = m.vertex(t, ib);
-  int ic = -1, id = -1;
-  for (int i = 0; i < 4; ++i)
-    if (i != ia && i != ib) (ic < 0 ? ic : id) = i;
-  if (!even_permutation(ia, ib, ic, id)) std::swap(ic, id);
   const std::int32_t region = m.tet_region.empty() ? 0 : m.tet_region[t];
-  tets.push_back(t);
-  ring.push_back(m.vertex(t, ic));
-  ring.push_back(m.vertex(t, id));
-  // Walk: from tet i cross its face opposite ring[i] (it holds a, b, ring[i+1]).
-  for (;;) {
-    const TetId cur = tets.back();
-    const int opposite = local_index(m, cur, ring[ring.size() - 2]);
-    if (opposite < 0 || ctx.is_surface_face(cur, opposite)) return false;
-    const TetId next = m.adjacent(cur, opposite) >> 2;
-    if (next == t) break;
-    if (tets.size() >= max_n) return false;
-    if (!m.tet_region.empty() && m.tet_region[next] != region) return false;
-    const VertexId last = ring.back();
-    VertexId apex = kNone;
-    for (int i = 0; i < 4; ++i) {
-      const VertexId v = m.vertex(next, i);
-      if (v != a && v != b && v != last) apex = v;
-    }
-    if (apex == kNone) return false;
-    tets.push_back(next);
-    ring.push_back(apex);
-  }
-  // The walk closed at t: ring.back() is ring[0] again.
-  if (ring.size() != tets.size() + 1 || ring.back() != ring.front()) return false;
-  ring.pop_back();
-  for (std::size_t i = 0; i < ring.size(); ++i)
-    for (std::size_t j = i + 1; j < ring.size(); ++j)
-      if (ring[i] == ring[j]) return false;
-  return tets.size() >= 3;
+  // Across no surface face (nor a face without neighbour), into no tet of another region.
+  return delmesh::edge_ring(m, t, ia, ib, max_n, tets, ring, [&](TetId cur, int f) {
+    return !ctx.is_surface_face(cur, f) &&
+           (m.tet_region.empty() || m.tet_region[m.adjacent(cur, f) >> 2] == region);
+  });
 }
 
 bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, std::size_t max_n,
@@ -163,22 +115,6 @@ bool remove_edge_of(Context& ctx, TetId t, int ia, int ib, std::size_t min_n, st
     stack[top++] = {j, k};
   }
   return replace_tets(ctx, tets, fresh, changed, target);
-}
-
-bool find_edge_tet(const TetMesh& m, VertexId a, VertexId b, TetId& t, int& ia, int& ib) {
-  if (a >= m.num_vertices() || b >= m.num_vertices() || a == b) return false;
-  if (m.vertex_tet[a] == kNone) return false;
-  static thread_local std::vector<TetId> star;
-  vertex_star(m, a, star);
-  for (const TetId s : star) {
-    const int j = local_index(m, s, b);
-    if (j < 0) continue;
-    t = s;
-    ia = local_index(m, s, a);
-    ib = j;
-    return true;
-  }
-  return false;
 }
 
 bool remove_edge(Context& ctx, VertexId a, VertexId b, std::vector<TetId>& changed) {

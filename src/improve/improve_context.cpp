@@ -138,30 +138,6 @@ Context make_context(MeshResult& result, unsigned seed) {
   return ctx;
 }
 
-void vertex_star(const TetMesh& mesh, VertexId v, std::vector<TetId>& out) {
-  out.clear();
-  if (v >= mesh.vertex_tet.size()) return;
-  const TetId start = mesh.vertex_tet[v];
-  if (start == kNone || start >= mesh.num_tet_slots() || mesh.is_deleted(start)) return;
-  // A stale hint (a caller's bug) gives an empty star rather than the star of another vertex.
-  bool holds = false;
-  for (int i = 0; i < 4; ++i) holds |= mesh.vertex(start, i) == v;
-  if (!holds) return;
-  // Depth-first over the faces holding v; `out` doubles as the visited list (stars are small,
-  // so a linear membership test beats any set).
-  out.push_back(start);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const TetId t = out[i];
-    for (int f = 0; f < 4; ++f) {
-      if (mesh.vertex(t, f) == v) continue;  // the face opposite v does not hold v
-      const FaceId adj = mesh.adjacent(t, f);
-      if (adj == kNone) continue;
-      const TetId n = adj >> 2;
-      if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
-    }
-  }
-}
-
 double min_dihedral(const double* a, const double* b, const double* c, const double* d) {
   if (geom::orient3d(a, b, c, d) != Sign::Positive) return 0;
   return geom::tet_min_dihedral(a, b, c, d);

@@ -2,7 +2,8 @@
 /// \file
 /// Internals of the improve layer shared by its operation files. Not installed.
 ///
-/// Ownership: improve_context.cpp (Context, stars, quality helpers), smooth.cpp, perturb.cpp;
+/// Ownership: improve_context.cpp (Context, quality helpers; stars and edge rings are the mesh
+/// layer's, delmesh/mesh/traversal.hpp), smooth.cpp, perturb.cpp;
 /// flips.cpp, edge_removal.cpp, multi_face_removal.cpp, vertex_insertion.cpp and
 /// vertex_relocation.cpp (with cavity_star.hpp), improve.cpp (the pass driver).
 ///
@@ -27,6 +28,7 @@
 
 #include "delmesh/improve/improve.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
+#include "delmesh/mesh/traversal.hpp"
 #include "delmesh/volume/mesh.hpp"
 
 namespace delmesh::improve_detail {
@@ -97,10 +99,6 @@ struct Context {
 /// extra_vertex (Fixed), result.segments (Segment or Fixed) and result.surface_triangles
 /// (Facet: all incident surface triangles in one plane; else Fixed). (improve_context.cpp)
 Context make_context(MeshResult& result, unsigned seed = 1);
-
-/// Every live tet incident to v (a search over adjacency from mesh.vertex_tet[v], which must
-/// be a live tet holding v), in `out` (cleared first).
-void vertex_star(const TetMesh& mesh, VertexId v, std::vector<TetId>& out);
 
 /// The smallest dihedral angle of tet t in degrees (0 for a flat or inverted tet).
 double min_dihedral(const TetMesh& mesh, TetId t);

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "delmesh/mesh/traversal.hpp"
 #include "improve/topology.hpp"
 
 namespace delmesh::improve_detail {
@@ -37,12 +38,6 @@ struct RingEdge {
   TetId u2 = kNone, w2 = kNone;
   double qa = 0, qb = 0, old2 = 0;  ///< new tets (p, s, u, w), (s, next, u, w); old u2, w2
 };
-
-int local_index(const TetMesh& m, TetId t, VertexId v) {
-  for (int i = 0; i < 4; ++i)
-    if (m.vertex(t, i) == v) return i;
-  return -1;
-}
 
 /// The vertex of tet t other than x, y, z (kNone if t does not hold all three).
 VertexId fourth_vertex(const TetMesh& m, TetId t, VertexId x, VertexId y, VertexId z) {

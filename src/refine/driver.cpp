@@ -9,15 +9,10 @@
 #include <string>
 #include <unordered_map>
 
+#include "mesh/stopwatch.hpp"
+#include "volume/compact.hpp"
+
 namespace delmesh::refine_detail {
-
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
 
 void Refiner::push_tet(TetId t) {
   tet_bits_[t] &= static_cast<std::uint8_t>(~kGood);
@@ -294,15 +289,7 @@ void Refiner::finish() {
     m_.delete_tet(t);
   }
   // Compact: tets (face markers follow), surface triangles, subsegments.
-  {
-    std::vector<int> fm;
-    fm.reserve(4 * m_.num_live_tets());
-    for (TetId t = 0; t < m_.num_tet_slots(); ++t)
-      if (!m_.is_deleted(t))
-        for (int f = 0; f < 4; ++f) fm.push_back(r_.face_marker[4 * std::size_t(t) + f]);
-    m_.compact();
-    r_.face_marker.swap(fm);
-  }
+  volume_detail::compact_tets(r_);
   for (VertexId v = 0; v < m_.num_vertices(); ++v)
     if (m_.vertex_tet[v] != kNone && m_.vertex_tet[v] >= m_.num_tet_slots())
       m_.vertex_tet[v] = kNone;
@@ -334,19 +321,7 @@ void Refiner::finish() {
     r_.segments.swap(segs);
   }
   // Regions' counts and volumes; the result's stats.
-  for (RegionSummary& g : r_.regions) {
-    g.tets = 0;
-    g.volume = 0;
-  }
-  for (TetId t = 0; t < m_.num_tet_slots(); ++t) {
-    const auto it =
-        std::lower_bound(r_.regions.begin(), r_.regions.end(), m_.tet_region[t],
-                         [](const RegionSummary& g, std::int32_t id) { return g.id < id; });
-    if (it == r_.regions.end() || it->id != m_.tet_region[t]) continue;
-    ++it->tets;
-    it->volume += geom::tet_signed_volume(pt(m_.vertex(t, 0)), pt(m_.vertex(t, 1)),
-                                          pt(m_.vertex(t, 2)), pt(m_.vertex(t, 3)));
-  }
+  volume_detail::recount_regions(r_);
   st_.tets_after = m_.num_live_tets();
   r_.stats.vertices = m_.num_vertices();
   r_.stats.tets = m_.num_live_tets();
@@ -358,7 +333,6 @@ void Refiner::finish() {
 namespace delmesh {
 
 using refine_detail::Refiner;
-using refine_detail::seconds_since;
 
 RefineStats refine(MeshResult& result, const RefineOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -12,13 +12,10 @@
 #include "delmesh/front/regrid.hpp"
 #include "delmesh/geom/measures.hpp"
 #include "volume/volume_detail.hpp"
+#include "mesh/stopwatch.hpp"
 
 namespace delmesh::volume_detail {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Insert fill: the tetrahedralization itself, with every tet outside the regions deleted.
 /// A face handle of the fill's mesh and the surface triangle on it.

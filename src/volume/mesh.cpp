@@ -9,16 +9,9 @@
 #include "delmesh/delaunay/delaunay.hpp"
 #include "delmesh/surface/conforming_surface.hpp"
 #include "volume/volume_detail.hpp"
+#include "mesh/stopwatch.hpp"
 
 namespace delmesh {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
-
 MeshResult mesh(const Plc& plc, const MeshOptions& options) {
   const auto t_start = std::chrono::steady_clock::now();
   MeshResult res;

@@ -129,7 +129,7 @@ TEST(AngleCache, WorstAtWithCutIsExactAboveTheCut) {
   std::size_t above = 0, at_or_below = 0, reused = 0;
   for (VertexId v = 0; v < r.mesh.num_vertices() && above + at_or_below < 4000; v += 3) {
     if (ctx.freedom_of(v) != improve_detail::Freedom::Free) continue;
-    improve_detail::vertex_star(r.mesh, v, star);
+    vertex_star(r.mesh, v, star);
     improve_detail::VertexMove move;
     if (!improve_detail::setup_move(ctx, v, star, move)) continue;
     improve_detail::VertexMove fresh = move;  // scans every tet from the first

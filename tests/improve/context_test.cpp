@@ -157,7 +157,7 @@ TEST(ImproveContext, VertexStarMatchesBruteForce) {
   }
   std::vector<TetId> star;
   for (VertexId v = 0; v < m.num_vertices(); ++v) {
-    improve_detail::vertex_star(m, v, star);
+    vertex_star(m, v, star);
     std::sort(star.begin(), star.end());
     ASSERT_EQ(star, brute[v]) << "vertex " << v;
   }
@@ -174,10 +174,10 @@ TEST(ImproveContext, VertexStarOfAStaleHintIsEmpty) {
     ++other;
   m.vertex_tet[0] = other;
   std::vector<TetId> star{1, 2, 3};
-  improve_detail::vertex_star(m, 0, star);
+  vertex_star(m, 0, star);
   EXPECT_TRUE(star.empty());
   m.vertex_tet[0] = kNone;
-  improve_detail::vertex_star(m, 0, star);
+  vertex_star(m, 0, star);
   EXPECT_TRUE(star.empty());
 }
 

@@ -124,7 +124,7 @@ TEST(EdgeRemoval, RandomRingsMatchTheBestTriangulation) {
       EXPECT_NEAR(test::worst_angle(r.mesh), best, 1e-9);
       TetId t;
       int ia, ib;
-      EXPECT_FALSE(improve_detail::find_edge_tet(r.mesh, 0, 1, t, ia, ib));
+      EXPECT_FALSE(find_edge_tet(r.mesh, 0, 1, t, ia, ib));
     }
   }
   for (int n = 3; n <= 8; ++n) {

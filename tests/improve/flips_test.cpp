@@ -139,7 +139,7 @@ TEST(Flip32, NeedlesBecomeTwoTets) {
   // The edge is gone.
   TetId t;
   int ia, ib;
-  EXPECT_FALSE(improve_detail::find_edge_tet(r.mesh, 3, 4, t, ia, ib));
+  EXPECT_FALSE(find_edge_tet(r.mesh, 3, 4, t, ia, ib));
 }
 
 TEST(Flip32, RefusedWithoutGainOrOnSurfaceFaceOrNotAnEdge) {

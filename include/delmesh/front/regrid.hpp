@@ -20,6 +20,7 @@
 #include "delmesh/error.hpp"
 #include "delmesh/front/advance_front.hpp"
 #include "delmesh/mesh/tet_mesh.hpp"
+#include "delmesh/mesh/traversal.hpp"  // vertex_star: the cavity of a vertex removal
 
 namespace delmesh {
 
@@ -48,9 +49,5 @@ struct RegridResult {
 RegridResult regrid(TetMesh& mesh, std::span<const TetId> cavity,
                     std::span<const double> insert_xyz = {},
                     std::span<const VertexId> remove = {}, const FrontOptions& options = {});
-
-/// The tets incident to vertex v (found from its hint by crossing faces that contain v),
-/// ghosts included. Empty when v has no live tet.
-std::vector<TetId> vertex_star(const TetMesh& mesh, VertexId v);
 
 }  // namespace delmesh
