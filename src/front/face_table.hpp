@@ -12,16 +12,15 @@
 #include <vector>
 
 #include "delmesh/mesh/tet_mesh.hpp"
+#include "mesh/keys.hpp"
 
 namespace delmesh::front_detail {
 
 struct TripleKey {
   VertexId v[3];
   static TripleKey of(VertexId a, VertexId b, VertexId c) {
-    if (a > b) std::swap(a, b);
-    if (b > c) std::swap(b, c);
-    if (a > b) std::swap(a, b);
-    return TripleKey{{a, b, c}};
+    const TriKey k = sorted_triple(a, b, c);
+    return TripleKey{{k[0], k[1], k[2]}};
   }
   bool operator==(const TripleKey& o) const {
     return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2];

@@ -7,6 +7,7 @@
 
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/mesh/traversal.hpp"
+#include "geom/point_text.hpp"
 
 namespace delmesh {
 namespace {
@@ -43,15 +44,6 @@ bool edge_ring_marked(const TetMesh& m, TetId t, VertexId x, VertexId y) {
     leave = next;
   }
   return false;
-}
-
-std::string point_text(const double* p) {
-  std::string s = "(";
-  for (int k = 0; k < 3; ++k) {
-    s += std::to_string(p[k]);
-    s += k < 2 ? ", " : ")";
-  }
-  return s;
 }
 
 struct SavedTet {
@@ -141,10 +133,10 @@ RegridResult regrid(TetMesh& m, std::span<const TetId> cavity, std::span<const d
       }
       if (!inside) continue;
       found = true;
-      if (nz == 3) fail("point " + point_text(p) + " coincides with a vertex");
+      if (nz == 3) fail("point " + geom::point_text(p) + " coincides with a vertex");
       if (nz == 1) {
         const FaceId A = m.adjacent(t, zero[0]);
-        if (!marked(m, A >> 2)) fail("point " + point_text(p) + " lies on the cavity's boundary");
+        if (!marked(m, A >> 2)) fail("point " + geom::point_text(p) + " lies on the cavity's boundary");
       }
       if (nz == 2) {
         VertexId e[2];
@@ -152,11 +144,11 @@ RegridResult regrid(TetMesh& m, std::span<const TetId> cavity, std::span<const d
         for (int k = 0; k < 4; ++k)
           if (k != zero[0] && k != zero[1]) e[ne++] = m.vertex(t, k);
         if (!edge_ring_marked(m, t, e[0], e[1]))
-          fail("point " + point_text(p) + " lies on an edge of the cavity's boundary");
+          fail("point " + geom::point_text(p) + " lies on an edge of the cavity's boundary");
       }
       break;
     }
-    if (!found) fail("point " + point_text(p) + " is not inside the cavity");
+    if (!found) fail("point " + geom::point_text(p) + " is not inside the cavity");
   }
   {
     std::vector<std::array<double, 3>> pts(num_new);

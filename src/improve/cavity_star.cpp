@@ -13,6 +13,7 @@
 #include "delmesh/geom/predicates.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/topology.hpp"
+#include "mesh/keys.hpp"
 
 namespace delmesh::improve_detail {
 namespace {
@@ -256,9 +257,6 @@ double star_angle_bound(const TetMesh& m, const CavityStar& c, TetAngles* known)
   };
   static thread_local std::vector<EdgeAngle> edges;
   edges.clear();
-  auto key = [](VertexId a, VertexId b) {
-    return a < b ? (std::uint64_t(a) << 32) | b : (std::uint64_t(b) << 32) | a;
-  };
   for (const TetId t : c.tets) {
     const std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2),
                                     m.vertex(t, 3)};
@@ -267,7 +265,7 @@ double star_angle_bound(const TetMesh& m, const CavityStar& c, TetAngles* known)
               : geom::tet_dihedral_angles(m.point(q[0]), m.point(q[1]), m.point(q[2]),
                                           m.point(q[3]));
     for (int e = 0; e < 6; ++e)
-      edges.push_back({key(q[geom::kTetEdges[e][0]], q[geom::kTetEdges[e][1]]), a[e]});
+      edges.push_back({edge_key(q[geom::kTetEdges[e][0]], q[geom::kTetEdges[e][1]]), a[e]});
   }
   std::sort(edges.begin(), edges.end(),
             [](const EdgeAngle& x, const EdgeAngle& y) { return x.key < y.key; });
@@ -285,7 +283,7 @@ double star_angle_bound(const TetMesh& m, const CavityStar& c, TetAngles* known)
     const int f = c.apex[i];
     const auto& fv = kFaceVertex[f];
     for (int j = 0; j < 3; ++j) {
-      const std::uint64_t k = key(c.star[i][fv[j]], c.star[i][fv[(j + 1) % 3]]);
+      const std::uint64_t k = edge_key(c.star[i][fv[j]], c.star[i][fv[(j + 1) % 3]]);
       const auto it = std::lower_bound(edges.begin(), edges.end(), k,
                                        [](const EdgeAngle& x, std::uint64_t y) { return x.key < y; });
       if (it != edges.end() && it->key == k) bound = std::min(bound, it->angle / 2);

@@ -157,6 +157,9 @@ Summary Driver::run_compound(Summary s) {
   };
   auto always = [](double) { return true; };
   std::size_t relocations = 0, failed_in_a_row = 0;
+  auto relocations_left = [&] {
+    return relocations < kMaxRelocations && failed_in_a_row < kMaxFailedInARow && !out_of_time();
+  };
   for (std::size_t attempt = 0; attempt < kMaxCompound && !out_of_time(); ++attempt) {
     if (next == bad.size()) break;
     const Bad b = bad[next++];
@@ -183,7 +186,9 @@ Summary Driver::run_compound(Summary s) {
     }
     // Relocation of the interior vertices of the tet and of its face neighbours (only for
     // the last few tets below the target, a bounded number of times a run).
-    if (bad.size() - next + 1 > kRelocationTets || relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow) continue;
+    if (bad.size() - next + 1 > kRelocationTets || relocations >= kMaxRelocations ||
+        failed_in_a_row >= kMaxFailedInARow)
+      continue;
     // The interior vertices of the tet and of the tets sharing an edge with it, nearest to
     // its centroid first.
     std::vector<VertexId> movable;
@@ -216,29 +221,34 @@ Summary Driver::run_compound(Summary s) {
               [&](VertexId x, VertexId y) { return dist2(x) < dist2(y); });
     if (movable.size() > kRelocationsPerTet) movable.resize(kRelocationsPerTet);
     bool kept = false;
+    // The outcome of one relocation or slide counted; true when it was kept (the tet's turn
+    // ends).
+    auto tally = [&](Attempt a) {
+      if (a == Attempt::Kept) {
+        ++stats_.relocated;
+        kept = true;
+        failed_in_a_row = 0;
+      } else if (a == Attempt::Undone) {
+        ++failed_in_a_row;
+      }
+      return kept;
+    };
     for (const VertexId v : movable) {
-      if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
+      if (!relocations_left()) break;
       ++relocations;
       const Attempt a = attempt_with(
           [&](std::size_t& cavity_bad) {
             return relocate_vertex(ctx_, v, pick, changed_, target, &cavity_bad, false);
           },
           always);
-      if (a == Attempt::NotApplied) continue;
-      if (a == Attempt::Kept) {
-        ++stats_.relocated;
-        kept = true;
-        failed_in_a_row = 0;
-        break;
-      }
-      ++failed_in_a_row;
+      if (tally(a)) break;
     }
     // The subsegment vertices of the tet slide to a few places along their subsegment.
     for (int i = 0; i < 4 && !kept; ++i) {
       const VertexId v = pv[i];
       if (ctx_.freedom_of(v) != Freedom::Segment) continue;
       for (const double frac : kSlideFractions) {
-        if (relocations >= kMaxRelocations || failed_in_a_row >= kMaxFailedInARow || out_of_time()) break;
+        if (!relocations_left()) break;
         ++relocations;
         const Attempt a = attempt_with(
             [&](std::size_t& cavity_bad) {
@@ -247,14 +257,7 @@ Summary Driver::run_compound(Summary s) {
               return slide_vertex(ctx_, v, frac, changed_);
             },
             always);
-        if (a == Attempt::NotApplied) continue;
-        if (a == Attempt::Kept) {
-          ++stats_.relocated;
-          kept = true;
-          failed_in_a_row = 0;
-          break;
-        }
-        ++failed_in_a_row;
+        if (tally(a)) break;
       }
     }
     if (kept) list_bad();

@@ -5,7 +5,8 @@
 /// Ownership: improve_context.cpp (Context, quality helpers; stars and edge rings are the mesh
 /// layer's, delmesh/mesh/traversal.hpp), smooth.cpp, perturb.cpp;
 /// flips.cpp, edge_removal.cpp, multi_face_removal.cpp, vertex_insertion.cpp and
-/// vertex_relocation.cpp (with cavity_star.hpp), improve.cpp (the pass driver).
+/// vertex_relocation.cpp (with cavity_star.hpp), pass_driver.cpp, compound.cpp and
+/// failure_memo.cpp (the pass driver).
 ///
 /// Conventions for every operation:
 ///   - it changes the mesh only if every new tet is positively oriented (exact orient3d) and

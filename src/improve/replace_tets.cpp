@@ -7,20 +7,13 @@
 
 #include "delmesh/geom/predicates.hpp"
 #include "improve/topology.hpp"
+#include "mesh/keys.hpp"
 
 namespace delmesh::improve_detail {
 
 namespace {
 
-using Key = std::array<VertexId, 3>;
-
-Key sorted_key(VertexId x, VertexId y, VertexId z) {
-  Key k{x, y, z};
-  if (k[0] > k[1]) std::swap(k[0], k[1]);
-  if (k[1] > k[2]) std::swap(k[1], k[2]);
-  if (k[0] > k[1]) std::swap(k[0], k[1]);
-  return k;
-}
+using Key = TriKey;
 
 /// A face of the old set's boundary or of a fresh tet. `owner` is 4i+f for face f of fresh tet
 /// i, or kNone for a boundary face (then `across` and `marker` describe its outer side).
@@ -79,7 +72,7 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
         if (marker != kNoFaceMarker) return false;
         continue;
       }
-      faces.push_back({sorted_key(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2])),
+      faces.push_back({sorted_triple(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2])),
                        kNone, adj, marker});
       ++boundary;
     }
@@ -87,7 +80,7 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
   for (std::size_t i = 0; i < fresh.size(); ++i)
     for (int f = 0; f < 4; ++f) {
       const auto& fv = kFaceVertex[f];
-      faces.push_back({sorted_key(fresh[i][fv[0]], fresh[i][fv[1]], fresh[i][fv[2]]),
+      faces.push_back({sorted_triple(fresh[i][fv[0]], fresh[i][fv[1]], fresh[i][fv[2]]),
                        static_cast<std::uint32_t>(4 * i + f), kNone, kNoFaceMarker});
     }
   std::sort(faces.begin(), faces.end(), [](const FaceEntry& x, const FaceEntry& y) {

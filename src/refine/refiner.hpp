@@ -41,6 +41,7 @@
 #include "delmesh/geom/constructions.hpp"
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/geom/predicates.hpp"
+#include "delmesh/mesh/traversal.hpp"
 #include "delmesh/refine/refine.hpp"
 #include "mesh/keys.hpp"
 #include "refine/edge_index.hpp"
@@ -123,16 +124,6 @@ struct EdgeUse {
   FaceId face;
   VertexId apex;
   bool operator<(const EdgeUse& o) const { return key < o.key; }
-};
-
-/// Clears kTetMarked on the tets of a search when it goes out of scope (searches around an edge
-/// mark the tets they visit instead of looking them up).
-struct MarkGuard {
-  TetMesh& mesh;
-  const std::vector<TetId>& tets;
-  ~MarkGuard() {
-    for (TetId t : tets) mesh.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
-  }
 };
 
 /// Generations of a tet slot kept in a queue item: the low bits of Refiner::tet_gen_.
@@ -284,12 +275,12 @@ class Refiner {
   }
 
   // --- location (locate.cpp) -----------------------------------------------------------------
-  /// What a search does at face f of tet t.
-  enum class Step { Skip, Cross, Stop };
-  /// Depth-first search from `start` over live tets: each tet taken is passed to stop_at (true
-  /// ends the search there), then each of its faces to at_face (Cross: go to the neighbour
-  /// unless already reached; Stop: end the search at this tet). Returns the tet the search
-  /// ended at, or kNone. `reached`, when given, receives every tet reached, start first.
+  using Step = SearchStep;
+  /// marked_search (mesh/traversal.hpp) from `start` with the refiner's scratch: each tet taken
+  /// is passed to stop_at (true ends the search there), then each of its faces to at_face
+  /// (Cross: go to the neighbour unless already reached; Stop: end the search at this tet).
+  /// Returns the tet the search ended at, or kNone. `reached`, when given, receives every tet
+  /// reached, start first.
   template <class StopAt, class AtFace>
   TetId search(TetId start, StopAt stop_at, AtFace at_face,
                std::vector<TetId>* reached = nullptr) const;
@@ -538,30 +529,8 @@ class Refiner {
 template <class StopAt, class AtFace>
 TetId Refiner::search(TetId start, StopAt stop_at, AtFace at_face,
                       std::vector<TetId>* reached) const {
-  std::vector<TetId>& stack = search_stack_;
-  stack.assign(1, start);
-  std::vector<TetId>& seen = reached ? *reached : search_seen_;
-  seen.assign(1, start);
-  m_.tet_flags[start] |= kTetMarked;
-  const MarkGuard guard{m_, seen};
-  while (!stack.empty()) {
-    const TetId t = stack.back();
-    stack.pop_back();
-    if (stop_at(t)) return t;
-    for (int f = 0; f < 4; ++f) {
-      const Step step = at_face(t, f);
-      if (step == Step::Stop) return t;
-      if (step == Step::Skip) continue;
-      const FaceId adj = m_.adjacent(t, f);
-      if (adj == kNone) continue;
-      const TetId n = adj >> 2;
-      if (m_.tet_flags[n] & kTetMarked) continue;
-      m_.tet_flags[n] |= kTetMarked;
-      seen.push_back(n);
-      stack.push_back(n);
-    }
-  }
-  return kNone;
+  return marked_search(m_, start, stop_at, at_face, search_stack_,
+                       reached ? *reached : search_seen_);
 }
 
 }  // namespace delmesh::refine_detail

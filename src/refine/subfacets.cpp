@@ -9,6 +9,7 @@
 
 #include "delmesh/geom/constructions.hpp"
 #include "delmesh/geom/predicates.hpp"
+#include "geom/projection.hpp"
 
 namespace delmesh::refine_detail {
 
@@ -42,12 +43,7 @@ void Subfacets::build_edges() {
   }
   // Each facet is projected on the coordinate plane most nearly parallel to it.
   axis.assign(normal.size(), 2);
-  for (std::size_t f = 0; f < normal.size(); ++f) {
-    int k = 0;
-    for (int i = 1; i < 3; ++i)
-      if (std::fabs(normal[f][i]) > std::fabs(normal[f][k])) k = i;
-    axis[f] = k;
-  }
+  for (std::size_t f = 0; f < normal.size(); ++f) axis[f] = geom::dominant_axis(normal[f]);
 }
 
 void Subfacets::link_edges(const VertexId* v, std::uint32_t facet, std::uint32_t ti) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "delmesh/geom/predicates.hpp"
+#include "geom/projection.hpp"
 
 namespace delmesh::surface {
 namespace {
@@ -143,10 +144,7 @@ FacetTriangulation triangulate_facet(std::span<const double> points,
                        "triangulate_facet: facet has zero area (its vertices are collinear)");
     }
   }
-  int k = 0;
-  for (int c = 1; c < 3; ++c) {
-    if (std::abs(axis_normal[c]) > std::abs(axis_normal[k])) k = c;
-  }
+  const int k = geom::dominant_axis(axis_normal);
   out.dropped_axis = k;
   const int ax = (k + 1) % 3, ay = (k + 2) % 3;
   const bool flip = axis_normal[k] < 0;

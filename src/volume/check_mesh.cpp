@@ -16,11 +16,12 @@
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/surface/facet_triangulation.hpp"
+#include "mesh/keys.hpp"
 
 namespace delmesh {
 namespace {
 
-using Key = std::array<std::uint32_t, 3>;
+using Key = TriKey;
 
 struct KeyHash {
   std::size_t operator()(const Key& k) const {
@@ -30,12 +31,6 @@ struct KeyHash {
     return static_cast<std::size_t>(h ^ (h >> 32));
   }
 };
-
-Key sorted_key(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-  Key k{a, b, c};
-  std::sort(k.begin(), k.end());
-  return k;
-}
 
 struct Errors {
   CheckResult& r;
@@ -122,7 +117,7 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     if (m.is_deleted(t)) continue;
     for (int f = 0; f < 4; ++f) {
       const auto& fv = kFaceVertex[f];
-      FaceSides& s = faces[sorted_key(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]))];
+      FaceSides& s = faces[sorted_triple(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]))];
       if (s.n < 2) s.h[s.n] = 4 * t + static_cast<FaceId>(f);
       ++s.n;
     }
@@ -131,7 +126,7 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
   surface.reserve(2 * ns + 16);
   for (std::size_t i = 0; i < ns; ++i) {
     const std::uint32_t* t = &result.surface_triangles[3 * i];
-    auto [it, fresh] = surface.emplace(sorted_key(t[0], t[1], t[2]), static_cast<std::uint32_t>(i));
+    auto [it, fresh] = surface.emplace(sorted_triple(t[0], t[1], t[2]), static_cast<std::uint32_t>(i));
     if (!fresh)
       err.add("surface face: triangle " + std::to_string(i) + " " + tri_text(t) +
               " repeats triangle " + std::to_string(it->second));
@@ -141,7 +136,7 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
   for (std::size_t i = 0; i < ns; ++i) {
     const std::uint32_t* t = &result.surface_triangles[3 * i];
     const std::uint32_t facet = result.surface_facet[i];
-    auto it = faces.find(sorted_key(t[0], t[1], t[2]));
+    auto it = faces.find(sorted_triple(t[0], t[1], t[2]));
     if (it == faces.end()) {
       err.add("surface face: triangle " + std::to_string(i) + " " + tri_text(t) + " of facet " +
               std::to_string(facet) + " is not a face of the mesh");
@@ -160,7 +155,7 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     for (int f = 0; f < 4; ++f) {
       const FaceId h = 4 * t + static_cast<FaceId>(f);
       const auto& fv = kFaceVertex[f];
-      const Key k = sorted_key(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]));
+      const Key k = sorted_triple(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]));
       const bool on_surface = surface.count(k) != 0;
       if (on_surface) continue;
       if (result.face_marker[h] != kNoFaceMarker)
@@ -186,7 +181,7 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
   auto sides_of = [&](std::size_t i) {
     const std::uint32_t* t = &result.surface_triangles[3 * i];
     std::array<std::int64_t, 2> r{kNoRegion, kNoRegion};
-    auto it = faces.find(sorted_key(t[0], t[1], t[2]));
+    auto it = faces.find(sorted_triple(t[0], t[1], t[2]));
     if (it == faces.end()) return r;
     for (int k = 0; k < std::min(it->second.n, 2); ++k) {
       const FaceId h = it->second.h[k];

@@ -7,33 +7,22 @@
 #include <string>
 
 #include "delmesh/geom/predicates.hpp"
+#include "delmesh/mesh/traversal.hpp"
+#include "geom/point_text.hpp"
 #include "volume/volume_detail.hpp"
 
 namespace delmesh::volume_detail {
-namespace {
-
-std::string point_text(const double* p) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.17g, %.17g, %.17g)", p[0], p[1], p[2]);
-  return buf;
-}
-
-}  // namespace
+using geom::point_text;
 
 FaceId find_face(TetMesh& dt, VertexId a, VertexId b, VertexId c, std::vector<TetId>& stack,
                  std::vector<TetId>& seen) {
   const TetId start = a < dt.vertex_tet.size() ? dt.vertex_tet[a] : kNone;
   if (start == kNone || dt.is_deleted(start)) return kNone;
   FaceId found = kNone;
-  stack.clear();
-  seen.clear();
-  stack.push_back(start);
-  dt.tet_flags[start] |= kTetMarked;
-  seen.push_back(start);
-  while (!stack.empty() && found == kNone) {
-    const TetId t = stack.back();
-    stack.pop_back();
-    int ia = -1, hits = 0, other = -1;
+  int ia = -1;  // a's local number in the tet being looked at
+  auto stop_at = [&](TetId t) {
+    int hits = 0, other = -1;
+    ia = -1;
     for (int i = 0; i < 4; ++i) {
       const VertexId v = dt.vertex(t, i);
       if (v == a) {
@@ -44,23 +33,17 @@ FaceId find_face(TetMesh& dt, VertexId a, VertexId b, VertexId c, std::vector<Te
         other = i;
       }
     }
-    if (ia < 0) continue;  // a stale hint; cannot happen in a valid mesh
-    if (hits == 2) {
-      found = 4 * t + static_cast<FaceId>(other);
-      break;
-    }
-    for (int f = 0; f < 4; ++f) {
-      if (f == ia) continue;
-      const FaceId n = dt.adjacent(t, f);
-      if (n == kNone) continue;
-      const TetId u = n >> 2;
-      if ((dt.tet_flags[u] & kTetMarked) || dt.is_deleted(u)) continue;
-      dt.tet_flags[u] |= kTetMarked;
-      seen.push_back(u);
-      stack.push_back(u);
-    }
-  }
-  for (const TetId t : seen) dt.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
+    // (ia < 0: a stale hint; cannot happen in a valid mesh)
+    if (ia < 0 || hits != 2) return false;
+    found = 4 * t + static_cast<FaceId>(other);
+    return true;
+  };
+  auto at_face = [&](TetId t, int f) {
+    if (ia < 0 || f == ia) return SearchStep::Skip;
+    const FaceId n = dt.adjacent(t, f);
+    return n != kNone && dt.is_deleted(n >> 2) ? SearchStep::Skip : SearchStep::Cross;
+  };
+  marked_search(dt, start, stop_at, at_face, stack, seen);
   return found;
 }
 

@@ -11,8 +11,9 @@
 #include "delmesh/front/advance_front.hpp"
 #include "delmesh/front/regrid.hpp"
 #include "delmesh/geom/measures.hpp"
-#include "volume/volume_detail.hpp"
+#include "delmesh/mesh/traversal.hpp"
 #include "mesh/stopwatch.hpp"
+#include "volume/volume_detail.hpp"
 
 namespace delmesh::volume_detail {
 namespace {
@@ -217,34 +218,15 @@ bool has_edge(TetMesh& m, VertexId a, VertexId b, std::vector<TetId>& stack,
               std::vector<TetId>& seen) {
   if (a >= m.vertex_tet.size()) return false;
   const TetId h = m.vertex_tet[a];
-  if (h == kNone || m.is_deleted(h)) return false;
-  const VertexId* hv = &m.tet_vertices[4 * std::size_t(h)];
-  if (hv[0] != a && hv[1] != a && hv[2] != a && hv[3] != a) return false;
-  bool found = false;
-  stack.assign(1, h);
-  seen.assign(1, h);
-  m.tet_flags[h] |= kTetMarked;
-  while (!stack.empty() && !found) {
-    const TetId t = stack.back();
-    stack.pop_back();
-    const VertexId* tv = &m.tet_vertices[4 * std::size_t(t)];
-    if (tv[0] == b || tv[1] == b || tv[2] == b || tv[3] == b) {
-      found = true;
-      break;
-    }
-    for (int f = 0; f < 4; ++f) {
-      if (tv[f] == a) continue;  // the face opposite a does not hold it
-      const FaceId n = m.adjacent(t, f);
-      if (n == kNone) continue;
-      const TetId u = n >> 2;
-      if (m.tet_flags[u] & kTetMarked) continue;
-      m.tet_flags[u] |= kTetMarked;
-      seen.push_back(u);
-      stack.push_back(u);
-    }
-  }
-  for (const TetId t : seen) m.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
-  return found;
+  if (h == kNone || m.is_deleted(h) || local_index(m, h, a) < 0) return false;
+  const TetId at = marked_search(
+      m, h, [&](TetId t) { return local_index(m, t, b) >= 0; },
+      [&](TetId t, int f) {
+        // the face opposite a does not hold it
+        return m.vertex(t, f) == a ? SearchStep::Skip : SearchStep::Cross;
+      },
+      stack, seen);
+  return at != kNone;
 }
 
 /// Shared end of both fills: open the faces towards deleted tets, compact the tets, keep only

@@ -8,8 +8,8 @@
 
 #include "delmesh/delaunay/delaunay.hpp"
 #include "delmesh/surface/conforming_surface.hpp"
-#include "volume/volume_detail.hpp"
 #include "mesh/stopwatch.hpp"
+#include "volume/volume_detail.hpp"
 
 namespace delmesh {
 MeshResult mesh(const Plc& plc, const MeshOptions& options) {

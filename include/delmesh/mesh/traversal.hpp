@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// Traversal of a TetMesh by adjacency: local indices, the star of a vertex, a tet at an edge,
-/// the ring of tets around an edge (DESIGN.md §2: once, in the mesh layer, for every layer
+/// a marked depth-first search, the ring of tets around an edge (DESIGN.md §2: once, in the mesh layer, for every layer
 /// that walks the mesh). Numbering as in tet_mesh.hpp.
 
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -29,6 +30,49 @@ std::vector<TetId> vertex_star(const TetMesh& mesh, VertexId v);
 /// A live tet holding the edge (a, b) and the local indices of a and b in it (the first such
 /// tet of vertex_star(a)); false when there is no such edge.
 bool find_edge_tet(const TetMesh& mesh, VertexId a, VertexId b, TetId& t, int& ia, int& ib);
+
+/// What a marked search does at face f of tet t.
+enum class SearchStep { Skip, Cross, Stop };
+
+/// Depth-first search over adjacency from `start`: each tet taken from the stack is passed to
+/// `stop_at(t)` (true ends the search there), then each of its faces to `at_face(t, f)`
+/// (Cross: push the neighbour unless already reached or there is none; Stop: end the search at
+/// this tet). The tets reached are marked with kTetMarked while it runs (cleared before it
+/// returns, however it returns), so the mesh must have none marked. Returns the tet the search
+/// ended at, or kNone. `stack` is scratch; `seen` receives every tet reached, start first.
+template <class StopAt, class AtFace>
+TetId marked_search(TetMesh& mesh, TetId start, StopAt&& stop_at, AtFace&& at_face,
+                    std::vector<TetId>& stack, std::vector<TetId>& seen) {
+  struct Unmark {
+    TetMesh& mesh;
+    const std::vector<TetId>& tets;
+    ~Unmark() {
+      for (TetId t : tets) mesh.tet_flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
+    }
+  };
+  stack.assign(1, start);
+  seen.assign(1, start);
+  mesh.tet_flags[start] |= kTetMarked;
+  const Unmark unmark{mesh, seen};
+  while (!stack.empty()) {
+    const TetId t = stack.back();
+    stack.pop_back();
+    if (stop_at(t)) return t;
+    for (int f = 0; f < 4; ++f) {
+      const SearchStep step = at_face(t, f);
+      if (step == SearchStep::Stop) return t;
+      if (step == SearchStep::Skip) continue;
+      const FaceId adj = mesh.adjacent(t, f);
+      if (adj == kNone) continue;
+      const TetId n = adj >> 2;
+      if (mesh.tet_flags[n] & kTetMarked) continue;
+      mesh.tet_flags[n] |= kTetMarked;
+      seen.push_back(n);
+      stack.push_back(n);
+    }
+  }
+  return kNone;
+}
 
 namespace traversal_detail {
 /// Parity of the permutation (p0, p1, p2, p3) of (0, 1, 2, 3): true when even.
