@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "delmesh/mesh/tet_mesh.hpp"
+#include "mesh/keys.hpp"
 #include "refine/edge_index.hpp"
 
 namespace delmesh::refine_detail {
@@ -30,7 +31,7 @@ struct Subsegments {
   /// Edge k is a live subsegment: read from the ends' lists, the index probed only when both
   /// ends have more than two.
   bool contains(std::uint64_t k) const {
-    auto a = static_cast<VertexId>(k >> 32), b = static_cast<VertexId>(k & 0xFFFFFFFFu);
+    VertexId a = edge_key_lo(k), b = edge_key_hi(k);
     if (b >= ends.size()) return false;  // a is smaller; kGhost is beyond every vertex
     if (ends[a][0] == kManyEnds) std::swap(a, b);
     const std::array<VertexId, 2>& e = ends[a];

@@ -158,5 +158,37 @@ TEST(Traversal, EdgeRingWithAGapFails) {
                            [](TetId, int) { return true; }));
 }
 
+TEST(Traversal, MarkedSearchReachesTheStarAndClearsItsMarks) {
+  TetMesh m = ring_mesh(7);
+  ASSERT_TRUE(check(m, CheckLevel::Geometry).ok());
+  std::vector<TetId> stack, seen;
+  // Across the faces that hold vertex 2 (p_0): its two tets, nothing stops the search.
+  const TetId none = marked_search(
+      m, m.vertex_tet[2], [](TetId) { return false; },
+      [&](TetId t, int f) { return m.vertex(t, f) == 2 ? SearchStep::Skip : SearchStep::Cross; },
+      stack, seen);
+  EXPECT_EQ(none, kNone);
+  std::vector<TetId> star = vertex_star(m, 2);
+  std::sort(star.begin(), star.end());
+  std::vector<TetId> reached = seen;
+  std::sort(reached.begin(), reached.end());
+  EXPECT_EQ(reached, star);
+  // Around a = 0: stops at the first tet holding p_3 (vertex 5).
+  const TetId at = marked_search(
+      m, 0, [&](TetId t) { return local_index(m, t, 5) >= 0; },
+      [&](TetId t, int f) { return m.vertex(t, f) == 0 ? SearchStep::Skip : SearchStep::Cross; },
+      stack, seen);
+  ASSERT_NE(at, kNone);
+  EXPECT_GE(local_index(m, at, 5), 0);
+  EXPECT_EQ(seen.front(), 0u);
+  // Stop at a face: the search ends at the start.
+  EXPECT_EQ(marked_search(
+                m, 3, [](TetId) { return false; },
+                [](TetId, int) { return SearchStep::Stop; }, stack, seen),
+            3u);
+  for (TetId t = 0; t < m.num_tet_slots(); ++t) EXPECT_EQ(m.tet_flags[t] & kTetMarked, 0);
+  EXPECT_TRUE(check(m, CheckLevel::Geometry).ok());
+}
+
 }  // namespace
 }  // namespace delmesh
