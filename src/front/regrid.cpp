@@ -6,17 +6,13 @@
 #include <string>
 
 #include "delmesh/geom/predicates.hpp"
+#include "delmesh/mesh/traversal.hpp"
+#include "geom/point_text.hpp"
 
 namespace delmesh {
 namespace {
 
 bool marked(const TetMesh& m, TetId t) { return (m.tet_flags[t] & kTetMarked) != 0; }
-
-int local_index(const TetMesh& m, TetId t, VertexId v) {
-  for (int i = 0; i < 4; ++i)
-    if (m.vertex(t, i) == v) return i;
-  return -1;
-}
 
 /// True iff every tet around the edge (x,y) of tet t is marked, walking across the faces
 /// that contain the edge.
@@ -50,15 +46,6 @@ bool edge_ring_marked(const TetMesh& m, TetId t, VertexId x, VertexId y) {
   return false;
 }
 
-std::string point_text(const double* p) {
-  std::string s = "(";
-  for (int k = 0; k < 3; ++k) {
-    s += std::to_string(p[k]);
-    s += k < 2 ? ", " : ")";
-  }
-  return s;
-}
-
 struct SavedTet {
   TetId slot;
   std::array<VertexId, 4> v;
@@ -68,32 +55,6 @@ struct SavedTet {
 };
 
 }  // namespace
-
-std::vector<TetId> vertex_star(const TetMesh& m, VertexId v) {
-  std::vector<TetId> star;
-  if (v >= m.vertex_tet.size()) return star;
-  const TetId h = m.vertex_tet[v];
-  if (h == kNone || m.is_deleted(h) || local_index(m, h, v) < 0) return star;
-  std::vector<TetId> stack{h};
-  auto& flags = const_cast<TetMesh&>(m).tet_flags;  // scratch bit, cleared before return
-  flags[h] |= kTetMarked;
-  while (!stack.empty()) {
-    const TetId t = stack.back();
-    stack.pop_back();
-    star.push_back(t);
-    for (int f = 0; f < 4; ++f) {
-      if (m.vertex(t, f) == v) continue;  // face opposite v does not contain it
-      const FaceId A = m.adjacent(t, f);
-      if (A == kNone) continue;
-      const TetId n = A >> 2;
-      if (flags[n] & kTetMarked) continue;
-      flags[n] |= kTetMarked;
-      stack.push_back(n);
-    }
-  }
-  for (const TetId t : star) flags[t] &= static_cast<std::uint8_t>(~kTetMarked);
-  return star;
-}
 
 RegridResult regrid(TetMesh& m, std::span<const TetId> cavity, std::span<const double> insert_xyz,
                     std::span<const VertexId> remove, const FrontOptions& options) {
@@ -172,10 +133,10 @@ RegridResult regrid(TetMesh& m, std::span<const TetId> cavity, std::span<const d
       }
       if (!inside) continue;
       found = true;
-      if (nz == 3) fail("point " + point_text(p) + " coincides with a vertex");
+      if (nz == 3) fail("point " + geom::point_text(p) + " coincides with a vertex");
       if (nz == 1) {
         const FaceId A = m.adjacent(t, zero[0]);
-        if (!marked(m, A >> 2)) fail("point " + point_text(p) + " lies on the cavity's boundary");
+        if (!marked(m, A >> 2)) fail("point " + geom::point_text(p) + " lies on the cavity's boundary");
       }
       if (nz == 2) {
         VertexId e[2];
@@ -183,11 +144,11 @@ RegridResult regrid(TetMesh& m, std::span<const TetId> cavity, std::span<const d
         for (int k = 0; k < 4; ++k)
           if (k != zero[0] && k != zero[1]) e[ne++] = m.vertex(t, k);
         if (!edge_ring_marked(m, t, e[0], e[1]))
-          fail("point " + point_text(p) + " lies on an edge of the cavity's boundary");
+          fail("point " + geom::point_text(p) + " lies on an edge of the cavity's boundary");
       }
       break;
     }
-    if (!found) fail("point " + point_text(p) + " is not inside the cavity");
+    if (!found) fail("point " + geom::point_text(p) + " is not inside the cavity");
   }
   {
     std::vector<std::array<double, 3>> pts(num_new);
