@@ -141,6 +141,7 @@ std::string report_json_members(const Mesh& mesh, const ReportExtras& extras) {
     }
   }
   json.add_raw("input_warnings", input_warnings.str());
+  json.add("triple_lines", std::uint64_t{rep.input_report.triple_lines});
   json.add_raw("warnings", json_array(rep.warnings));
   json.add_raw("outputs", json_array(extras.outputs));
   if (rep.checked) json.add_bool("valid", rep.valid());

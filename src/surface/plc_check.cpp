@@ -190,6 +190,45 @@ struct EdgeUse {
   bool operator<(const EdgeUse& o) const { return key < o.key || (key == o.key && facet < o.facet); }
 };
 
+/// True when two of the facets using one edge (edges[i, j), single-loop facets only) leave it
+/// into the same half-plane: coplanar and on the same side, so the wedge between them is empty
+/// and they cannot both bound a region there. The facets of a triple line of a multi-region
+/// input (and of two solids sharing an edge) each leave it in their own direction, so that
+/// every wedge between two consecutive facets around it is one cell. A facet's side is
+/// n x e (n: its loop's Newell normal, e: the edge as the loop runs along it), which points
+/// into the facet; two sides count as one direction within a relative 1e-9. Facets of several
+/// loops (holes) have no known side and are taken to be consistent.
+bool folded_at_edge(const Plc& plc, const std::vector<EdgeUse>& edges, std::size_t i,
+                    std::size_t j, const std::vector<std::array<double, 3>>& loop_normal) {
+  const auto a = static_cast<std::uint32_t>(edges[i].key >> 32);
+  const auto b = static_cast<std::uint32_t>(edges[i].key & 0xFFFFFFFFu);
+  const double* pa = plc.point(a);
+  const double* pb = plc.point(b);
+  std::vector<std::array<double, 3>> sides;
+  for (std::size_t k = i; k < j; ++k) {
+    const std::array<double, 3>& n = loop_normal[edges[k].facet];
+    if (edges[k].dir == 0 || (n[0] == 0 && n[1] == 0 && n[2] == 0)) continue;
+    const double s = edges[k].dir;
+    const double e[3] = {s * (pb[0] - pa[0]), s * (pb[1] - pa[1]), s * (pb[2] - pa[2])};
+    sides.push_back({n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2],
+                     n[0] * e[1] - n[1] * e[0]});
+  }
+  for (std::size_t x = 0; x < sides.size(); ++x) {
+    for (std::size_t y = x + 1; y < sides.size(); ++y) {
+      const auto& u = sides[x];
+      const auto& v = sides[y];
+      const double dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+      const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                           u[0] * v[1] - u[1] * v[0]};
+      const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+      const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      if (dot > 0 && std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) <= 1e-9 * std::sqrt(uu * vv))
+        return true;
+    }
+  }
+  return false;
+}
+
 /// For each facet, the earlier facet it repeats (single polygon, same set of merged vertices),
 /// or kNone.
 std::vector<std::uint32_t> repeated_facets(const Plc& plc, const std::vector<std::uint32_t>& first) {
@@ -332,6 +371,9 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
   // --- per facet: degeneracy, planarity, edges ------------------------------------------------
   const std::size_t nf = plc.num_facets();
   std::vector<std::uint8_t> facet_ok(nf, 1);
+  // Newell normal of each single-loop facet (zero for the others): with the loop's direction
+  // along an edge it gives the side of the edge the facet lies on (triple lines below).
+  std::vector<std::array<double, 3>> loop_normal(nf, std::array<double, 3>{0, 0, 0});
   std::vector<EdgeUse> edges, local;
   edges.reserve(3 * nf);
   std::vector<std::uint32_t> loop, all, distinct;
@@ -377,6 +419,7 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
         continue;
       }
       ++good_loops;
+      if (single_loop) loop_normal[f] = newell(plc, loop);
       all.insert(all.end(), loop.begin(), loop.end());
       if (loop.size() > 3 || q1 - q0 > 1) {
         std::array<double, 3> n = newell(plc, loop);
@@ -467,6 +510,8 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
                   std::to_string(edges[i + 1].facet) + " both run along edge " + std::to_string(a) +
                   " - " + std::to_string(b) + " in the same direction: one of them is flipped";
       add(std::move(p));
+    } else if (uses > 2 && !folded_at_edge(plc, edges, i, j, loop_normal)) {
+      ++report.triple_lines;
     } else if (uses > 2) {
       PlcProblem p;
       p.kind = PlcProblemKind::NonManifoldEdge;
@@ -474,7 +519,7 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       p.vertices = {a, b};
       p.value = static_cast<double>(uses);
       p.message = "edge " + fmt_vertex(plc, a) + " - " + fmt_vertex(plc, b) + " is used by " +
-                  std::to_string(uses) + " facets:";
+                  std::to_string(uses) + " facets, two of them on the same side of it:";
       for (std::size_t k = i; k < j && k < i + 8; ++k) {
         p.message += ' ';
         p.message += std::to_string(edges[k].facet);

@@ -38,8 +38,10 @@ TEST(Mosfet, IsAValidPlc) {
   EXPECT_EQ(report.count(PlcProblemKind::OpenEdge), 0u);
   EXPECT_EQ(report.count(PlcProblemKind::IntersectingFacets), 0u);
   EXPECT_GT(report.num_triangles_tested, 0u);
-  // Edges where the wells, the oxide and the silicon surface meet carry 3 or 4 facets.
-  EXPECT_GT(report.count(PlcProblemKind::NonManifoldEdge), 0u);
+  // Edges where the wells, the oxide and the silicon surface meet carry 3 or 4 facets: triple
+  // lines of a multi-region input, counted, not warned about.
+  EXPECT_GT(report.triple_lines, 0u);
+  EXPECT_EQ(report.count(PlcProblemKind::NonManifoldEdge), 0u) << report.summary();
 }
 
 TEST(Mosfet, MarkersAndRegions) {

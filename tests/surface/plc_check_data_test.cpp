@@ -88,7 +88,9 @@ TEST(PlcCheckData, ThingiDefectClassesGiveTheirProblem) {
     // (its tool and ours count edges of degenerate triangles differently).
     if (!degenerate) {
       EXPECT_EQ(r.count(K::OpenEdge), st.bnd) << r.summary();
-      EXPECT_EQ(r.count(K::NonManifoldEdge), st.nm) << r.summary();
+      // Its non-manifold edges are every edge in more than two triangles: ours plus the triple
+      // lines.
+      EXPECT_EQ(r.count(K::NonManifoldEdge) + r.triple_lines, st.nm) << r.summary();
     }
     if (cls == "clean") {
       EXPECT_TRUE(r.problems.empty()) << r.summary();
@@ -109,7 +111,7 @@ TEST(PlcCheckData, ThingiDefectClassesGiveTheirProblem) {
       // Thingi10K's "non-manifold" covers edges in more than two triangles, vertices joining
       // separate fans, and inconsistent orientation; some files also degenerate or intersect.
       const std::size_t specific =
-          r.count(K::NonManifoldEdge) + r.count(K::NonManifoldVertex) +
+          r.count(K::NonManifoldEdge) + r.triple_lines + r.count(K::NonManifoldVertex) +
           r.count(K::InconsistentOrientation) + r.count(K::DegenerateFacet) +
           r.count(K::IntersectingFacets);
       EXPECT_GT(specific, 0u) << r.summary();
@@ -142,21 +144,23 @@ TEST(PlcCheckData, TetgenAndCgalInputs) {
     PlcCheckReport r = check_plc(delmesh::io::read_plc(entry.path().string()));
     EXPECT_FALSE(r.has_errors()) << r.summary();
     EXPECT_EQ(r.count(K::NonManifoldEdge), 0u);
+    EXPECT_EQ(r.triple_lines, 0u);
   }
   // TetGen's example: two boxes inside a box, touching its walls (facet holes), 8 edges in three
   // facets.
   PlcCheckReport ex = check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/tetgen/example.poly").string()));
-  EXPECT_EQ(ex.count(K::NonManifoldEdge), 8u) << ex.summary();
+  EXPECT_EQ(ex.count(K::NonManifoldEdge), 0u) << ex.summary();
+  EXPECT_EQ(ex.triple_lines, 8u) << ex.summary();
   // CGAL's cubes.off: two cubes sharing an edge (4 facets on it).
   PlcCheckReport cubes = check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/cgal/cubes.off").string()));
   EXPECT_FALSE(cubes.has_errors()) << cubes.summary();
-  ASSERT_EQ(cubes.count(K::NonManifoldEdge), 1u);
-  EXPECT_EQ(cubes.problems[0].value, 4.0);
+  EXPECT_EQ(cubes.count(K::NonManifoldEdge), 0u) << cubes.summary();
+  EXPECT_EQ(cubes.triple_lines, 1u);
   // CGAL's elephant.mesh (two subdomains): one triangle of the interface lacks a neighbour —
   // counted independently of delmesh: edge (759, 981) (1-based) is in one triangle only.
   PlcCheckReport el = check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/cgal/elephant.mesh").string()));
   ASSERT_EQ(el.count(K::OpenEdge), 1u) << el.summary();
-  EXPECT_EQ(el.count(K::NonManifoldEdge), 2u);
+  EXPECT_EQ(el.count(K::NonManifoldEdge) + el.triple_lines, 2u);
   for (const auto& p : el.problems)
     if (p.kind == K::OpenEdge) {
       EXPECT_EQ((std::array<std::uint32_t, 2>{758, 980}), p.vertices);
@@ -178,7 +182,8 @@ TEST(PlcCheckData, MultiRegionSurfaces) {
   PlcCheckReport r = check_plc(all);
   EXPECT_GT(r.count(K::DuplicateVertex), 0u);
   EXPECT_FALSE(r.has_errors()) << r.summary();
-  EXPECT_EQ(r.count(K::NonManifoldEdge), 13u) << r.summary();
+  EXPECT_EQ(r.count(K::NonManifoldEdge), 0u) << r.summary();
+  EXPECT_EQ(r.triple_lines, 13u) << r.summary();
   delmesh::MergedPlc merged = delmesh::merge_duplicate_vertices(all);
   PlcCheckReport rm = check_plc(merged.plc);
   EXPECT_EQ(rm.count(K::DuplicateVertex), 0u);

@@ -203,8 +203,41 @@ TEST(PlcCheck, TwoRegionsSharingAFaceAreValid) {
   plc.add_facet({8, 10, 11, 9}, 15);
   PlcCheckReport r = check_plc(plc);
   EXPECT_FALSE(r.has_errors()) << dump(r);
-  EXPECT_EQ(r.count(K::NonManifoldEdge), 4u) << dump(r);
-  for (const auto& p : r.problems) EXPECT_EQ(p.value, 3.0);
+  // The four edges of the shared face are triple lines (three facets, three wedges: the two
+  // cubes and the outside), counted and not warned about.
+  EXPECT_EQ(r.count(K::NonManifoldEdge), 0u) << dump(r);
+  EXPECT_EQ(r.triple_lines, 4u) << dump(r);
+}
+
+TEST(PlcCheck, OnlyFacetsFoldedAtAnEdgeMakeItNonManifold) {
+  // A unit cube and one more triangle on its edge 0-1 (shared by z = 0 and y = 0), open
+  // elsewhere. Inside the cube, or in the plane z = 0 outside it, the triangle leaves the edge
+  // in its own direction (a triple line); in the plane z = 0 inside the cube it lies on the
+  // facet z = 0 (the wedge between them is empty): a non-manifold edge.
+  PlcCheckOptions options;
+  options.require_closed = false;
+  options.check_intersections = false;
+  struct Case {
+    double x, y, z;
+    std::size_t non_manifold, triple;
+  };
+  for (const Case c : {Case{0.5, 0.5, 0.5, 0, 1}, Case{0.5, -0.5, 0, 0, 1},
+                       Case{0.5, 0.5, 0, 1, 0}, Case{0.5, 0, -0.5, 0, 1},
+                       Case{0.5, 0, 0.5, 1, 0}}) {
+    SCOPED_TRACE(testing::Message() << c.x << " " << c.y << " " << c.z);
+    Plc plc = cube_quads();
+    plc.add_point(c.x, c.y, c.z);
+    plc.add_triangle(0, 1, 8, 7);
+    PlcCheckReport r = check_plc(plc, options);
+    EXPECT_EQ(r.count(K::NonManifoldEdge), c.non_manifold) << dump(r);
+    EXPECT_EQ(r.triple_lines, c.triple) << dump(r);
+    // Either way, the triangle's direction along the edge does not matter.
+    Plc flipped = cube_quads();
+    flipped.add_point(c.x, c.y, c.z);
+    flipped.add_triangle(1, 0, 8, 7);
+    PlcCheckReport rf = check_plc(flipped, options);
+    EXPECT_EQ(rf.count(K::NonManifoldEdge), c.non_manifold) << dump(rf);
+  }
 }
 
 TEST(PlcCheck, InterpenetratingTetrahedra) {

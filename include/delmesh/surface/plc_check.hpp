@@ -15,7 +15,7 @@
 /// | NonPlanarFacet     | error    | a vertex farther from the facet's plane than planarity_tolerance x facet diameter |
 /// | InvalidFacet       | error    | the facet cannot be triangulated in its plane: its loops cross each other, or its holes remove all of it |
 /// | OpenEdge           | error    | a polygon edge used by exactly one facet (a hole in the boundary) |
-/// | NonManifoldEdge    | warning  | an edge used by more than two facets: legal (interfaces of several regions, internal facets), reported for information |
+/// | NonManifoldEdge    | warning  | an edge used by more than two facets of which two leave it on the same side (coplanar, folded onto each other there), so they cannot bound regions consistently; an edge in more than two facets that each leave it in their own direction is a triple line (the interfaces of several regions, internal facets, solids sharing an edge): counted in PlcCheckReport::triple_lines, not a problem |
 /// | InconsistentOrientation | warning | two single-polygon facets sharing an edge (used by just these two) both run along it in the same direction: one of them is flipped (harmless for meshing, fatal for inside/outside by orientation) |
 /// | NonManifoldVertex  | warning  | the facets around a vertex form several fans joined only at it (two solids touching at a point) |
 /// | IntersectingFacets | error    | two facets that meet other than along shared edges and vertices |
@@ -100,6 +100,10 @@ struct PlcCheckReport {
   std::array<std::size_t, kNumPlcProblemKinds> counts{};  ///< all problems found, per kind
   std::size_t num_triangles_tested = 0;  ///< triangles the intersection test used
   std::size_t num_pairs_tested = 0;      ///< triangle pairs tested exactly
+  /// Edges used by more than two facets that bound regions consistently (each facet leaves
+  /// the edge in its own direction): where three or more regions, or internal facets, meet.
+  /// The normal case of a multi-region input, so counted rather than reported.
+  std::size_t triple_lines = 0;
 
   std::size_t count(PlcProblemKind k) const { return counts[static_cast<std::size_t>(k)]; }
   bool has_errors() const;
