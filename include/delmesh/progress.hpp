@@ -13,12 +13,15 @@ namespace delmesh {
 ///
 /// | stage   | done                 | total             | left                   | value       |
 /// |---------|----------------------|-------------------|------------------------|-------------|
-/// | surface | Steiner points/faces | 0                 | round                  | 0           |
+/// | surface | Steiner points       | 0                 | Delaunay round         | 0           |
+/// | fill    | tets (at its end)    | 0                 | 0                      | 0           |
 /// | refine  | points inserted      | 0                 | bad tets queued        | 0           |
 /// | improve | passes done          | pass limit        | tets below the target  | worst angle |
 /// | other   | 0                    | 0                 | 0                      | 0           |
 ///
-/// A report with all numbers 0 marks the start of a stage.
+/// A report with all numbers 0 marks the start of a stage. How often: surface on every local
+/// pass, Delaunay round and 4096 facet triangulations; refine every 1000 insertions and at
+/// its end; improve once per pass; fill only at its start and end.
 struct Progress {
   const char* stage = "";
   std::size_t done = 0;

@@ -5,6 +5,7 @@
 #include "delmesh/pipeline/generate.hpp"
 
 #include <chrono>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -107,7 +108,12 @@ Mesh generate(const Plc& plc, const GenerateOptions& options) {
   mo.keep_full_triangulation = refining;
   if (report.active()) {
     mo.progress = [&report](const char* stage, std::size_t done, std::size_t total) {
-      report(Progress{stage, done, total});
+      // The surface's second number is its round (Progress::left, progress.hpp).
+      if (std::strcmp(stage, "surface") == 0) {
+        report(Progress{stage, done, 0, total});
+      } else {
+        report(Progress{stage, done, total});
+      }
     };
   }
   out.result_ = mesh(plc, mo);

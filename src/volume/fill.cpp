@@ -398,6 +398,7 @@ void classify_and_fill(ConformingSurface& s, const Plc& plc, const InputMaps& ma
     insert_fill(dt, c, res.mesh, faces, keep_full ? &full : nullptr);
   }
   finish(res.mesh, faces, s, c, maps, res);
+  if (options.progress) options.progress("fill", res.mesh.num_live_tets(), 0);
   // The whole tetrahedralization keeps the numbering of the mesh when finish() dropped no
   // vertex (none outside the regions, no duplicate point left out of the tetrahedralization):
   // compacted like the mesh, its domain tets come in the mesh's order.

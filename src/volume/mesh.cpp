@@ -3,6 +3,7 @@
 #include "delmesh/volume/mesh.hpp"
 
 #include <chrono>
+#include <cstring>
 #include <numeric>
 #include <string>
 
@@ -65,10 +66,22 @@ MeshResult mesh(const Plc& plc, const MeshOptions& options) {
   ConformingOptions copt;
   copt.feature_angle_degrees = options.feature_angle_degrees;
   copt.max_steiner_points = options.max_steiner_points;
-  if (options.progress)
-    copt.progress = [&](const char*, std::size_t done, std::size_t total) {
-      options.progress("surface", done, total);
+  if (options.progress) {
+    // The conforming surface reports its local passes ("conform": iteration, Steiner points so
+    // far), its Delaunay rounds ("conform": round, 0) and batches of facet triangulations; the
+    // stage reports (Steiner points so far, round) on every one of them.
+    copt.progress = [&options, steiner = std::size_t{0}, round = std::size_t{0}](
+                        const char* step, std::size_t done, std::size_t total) mutable {
+      if (std::strcmp(step, "conform") == 0) {
+        if (total > 0) {
+          steiner = total;
+        } else {
+          round = done;
+        }
+      }
+      options.progress("surface", steiner, round);
     };
+  }
   ConformingSurface surface;
   try {
     surface = conforming_surface(clean, copt);

@@ -70,7 +70,9 @@ struct MeshOptions {
   /// vertex (no point outside the regions, no duplicate); otherwise the field stays empty.
   bool keep_full_triangulation = false;
   /// Called at the start of each stage and now and then inside long ones: (stage, done,
-  /// total); total 0 when unknown.
+  /// total); total 0 when unknown. "surface" reports (Steiner points so far, Delaunay round)
+  /// on every round, local pass and batch of facet triangulations; "fill" reports (tets, 0)
+  /// once more when the tets are made (the fill itself reports nothing in between).
   std::function<void(const char*, std::size_t, std::size_t)> progress;
 };
 

@@ -66,5 +66,14 @@ struct ConvertCommand {
 };
 int run_convert(const ConvertCommand& command);
 
+struct InfoCommand {
+  std::string input;  ///< any mesh file io::read_mesh reads
+  bool json = false;
+};
+int run_info(const InfoCommand& command);
+
+/// `delmesh --version`: version, compiler, build type, native or portable, sanitizers.
+std::string version_text();
+
 
 }  // namespace delmesh::cli

@@ -96,6 +96,7 @@ int run_demo(const DemoCommand& command) {
     }
     run.after.push_back({"write", write_watch.seconds()});
   }
+  log.finish();
 
   // Surface triangles per facet marker: the contacts and interfaces as the mesh has them.
   std::map<int, std::size_t> per_marker;

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "delmesh: tetrahedral mesh generation (Delaunay, exact predicates).\n"
       "Run 'delmesh <command> --help' for a command's options."};
-  app.set_version_flag("--version", std::string("delmesh ") + DELMESH_VERSION);
+  app.set_version_flag("--version", version_text());
   // At most one command; "none" is reported after parsing, so that an unknown word is reported
   // as such ("not expected: frob") rather than as a missing command.
   app.require_subcommand(0, 1);
@@ -196,10 +196,16 @@ int main(int argc, char** argv) {
   convert_cmd->add_option("OUT", convert.output, "output file; its extension picks the format")
       ->required();
 
+  InfoCommand info;
+  CLI::App* info_cmd = app.add_subcommand(
+      "info", "counts, regions, markers, bounding box and quality of a mesh file");
+  info_cmd->add_option("MESH", info.input, "mesh file")->required();
+  info_cmd->add_flag("--json", info.json, "print one JSON object instead of text");
+
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) {
-      throw CLI::RequiredError("A command (mesh, demo, delaunay, quality or convert)");
+      throw CLI::RequiredError("A command (mesh, demo, delaunay, quality, convert or info)");
     }
     if (*mesh_cmd) {
       if (q_opt->count() > 0) apply_q(mesh, mesh_q);
@@ -223,6 +229,7 @@ int main(int argc, char** argv) {
     }
     if (*quality_cmd) return run_quality(quality);
     if (*convert_cmd) return run_convert(convert);
+    if (*info_cmd) return run_info(info);
   } catch (const Failure& f) {
     return fail(f.exit_code, f.message);
   } catch (const delmesh::io::ReadError& e) {
@@ -235,7 +242,8 @@ int main(int argc, char** argv) {
     switch (e.kind()) {
       case delmesh::ErrorKind::Read: return fail(kExitReadError, e.what());
       case delmesh::ErrorKind::Write: return fail(kExitWriteError, e.what());
-      case delmesh::ErrorKind::Cancelled: return fail(kExitInternal, "interrupted");
+      case delmesh::ErrorKind::Cancelled:
+        return fail(kExitInterrupted, "interrupted; no output written");
       case delmesh::ErrorKind::Internal: return fail(kExitInternal, std::string("internal error: ") + e.what());
       default: return fail(kExitBadInput, e.what());
     }

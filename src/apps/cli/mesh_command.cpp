@@ -100,6 +100,7 @@ int run_mesh(const MeshCommand& command) {
     }
     run.after.push_back({"write", write_watch.seconds()});
   }
+  log.finish();
 
   if (command.json) {
     JsonObject json;
@@ -117,6 +118,10 @@ int run_mesh(const MeshCommand& command) {
   } else {
     TextTable table;
     add_mesh_rows(table, run);
+    // The mesh is written only where asked (docs/cli.md): say so, and how.
+    if (command.outputs.empty()) {
+      table.row("output", "none written (-o OUT.vtu writes the mesh; also .msh, .mesh, .node)");
+    }
     std::printf("delmesh mesh %s (fill %s)\n%s", source.c_str(), command.fill.c_str(),
                 table.str().c_str());
   }

@@ -1,7 +1,13 @@
 #include "apps/cli/mesh_report.hpp"
 
+#include <unistd.h>
+
 #include <array>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -37,16 +43,120 @@ std::string describe_ranges(const std::vector<InputRange>& ranges, std::size_t n
 
 }  // namespace
 
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+void on_sigint(int) {
+  if (g_interrupted.load()) {
+    // The second Ctrl-C: the running stage has not reported since the first; stop at once.
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+    return;
+  }
+  g_interrupted.store(true);
+}
+
+/// SIGINT handled by on_sigint while it lives; the previous disposition is restored after.
+class SigintGuard {
+ public:
+  SigintGuard() { previous_ = std::signal(SIGINT, on_sigint); }
+  ~SigintGuard() {
+    if (previous_ != SIG_ERR) std::signal(SIGINT, previous_);
+  }
+  SigintGuard(const SigintGuard&) = delete;
+  SigintGuard& operator=(const SigintGuard&) = delete;
+
+ private:
+  void (*previous_)(int) = SIG_ERR;
+};
+
+/// The numbers of one report, as the live line shows them ("" for a stage start).
+std::string progress_detail(const Progress& p) {
+  const std::string stage = p.stage;
+  char buf[160];
+  if (stage == "refine") {
+    if (p.done == 0 && p.left == 0) return "";
+    std::snprintf(buf, sizeof buf, "%zu points inserted, %zu bad tets queued", p.done, p.left);
+  } else if (stage == "improve") {
+    if (p.done == 0) return "";
+    std::snprintf(buf, sizeof buf, "pass %zu, %zu tets below the target left, worst %.2f deg",
+                  p.done, p.left, p.value);
+  } else if (stage == "surface") {
+    if (p.done == 0 && p.left == 0) return "";
+    std::snprintf(buf, sizeof buf, "round %zu, %zu Steiner points", p.left, p.done);
+  } else if (stage == "fill") {
+    if (p.done == 0) return "";
+    std::snprintf(buf, sizeof buf, "%zu tets", p.done);
+  } else {
+    return "";
+  }
+  return buf;
+}
+
+}  // namespace
+
+bool interrupted() { return g_interrupted.load(); }
+
+StageLog::StageLog(bool quiet) : quiet_(quiet) {
+  if (quiet_) return;
+  const char* term = std::getenv("TERM");
+  live_ = ::isatty(STDERR_FILENO) == 1 && !(term && std::strcmp(term, "dumb") == 0);
+  if (const char* s = std::getenv("DELMESH_PROGRESS_INTERVAL")) {
+    char* end = nullptr;
+    const double v = std::strtod(s, &end);
+    if (end != s && v >= 0) interval_ = v;
+  }
+}
+
+void StageLog::draw(bool final) {
+  const double now = watch_.seconds();
+  std::string line = "delmesh: ";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%-10s %s", last_.c_str(), format_seconds(stage_start_).c_str());
+  line += buf;
+  if (!detail_.empty()) line.append("  ").append(detail_);
+  std::snprintf(buf, sizeof buf, "  (%.1f s)", now - stage_start_);
+  line += buf;
+  // Carriage return, the line, clear to the end of the line: a shorter line leaves no rest.
+  std::fprintf(stderr, "\r%s\033[K%s", line.c_str(), final ? "\n" : "");
+  std::fflush(stderr);
+  last_draw_ = now;
+  open_ = !final;
+}
+
 void StageLog::stage(const char* name) {
   if (quiet_ || last_ == name) return;
+  if (live_) {
+    if (open_) draw(true);
+    last_ = name;
+    detail_.clear();
+    stage_start_ = watch_.seconds();
+    draw(false);
+    return;
+  }
   last_ = name;
   std::fprintf(stderr, "delmesh: %-10s %s\n", name, format_seconds(watch_.seconds()).c_str());
   std::fflush(stderr);
 }
 
+void StageLog::progress(const Progress& p) {
+  if (quiet_) return;
+  stage(p.stage);
+  if (!live_) return;
+  if (std::string d = progress_detail(p); !d.empty()) detail_ = std::move(d);
+  if (watch_.seconds() - last_draw_ >= interval_) draw(false);
+}
+
+void StageLog::finish() {
+  if (open_) draw(true);
+}
+
 ProgressCallback StageLog::callback() {
   return [this](const Progress& p) {
-    stage(p.stage);
+    if (g_interrupted.load()) return false;
+    progress(p);
     return true;
   };
 }
@@ -55,8 +165,13 @@ Mesh run_generate(const Plc& plc, GenerateOptions options, const std::string& so
                   const std::vector<InputRange>& ranges, StageLog& log) {
   if (!options.progress) options.progress = log.callback();
   try {
-    return generate(plc, options);
+    const SigintGuard guard;
+    Mesh mesh = generate(plc, options);
+    // A SIGINT after the last report: nothing of this run is written either.
+    if (g_interrupted.load()) throw CancelledError();
+    return mesh;
   } catch (const CancelledError&) {
+    log.finish();
     throw;
   } catch (const Error& e) {
     std::string message = source + ": " + e.what();
@@ -107,6 +222,9 @@ void add_mesh_rows(TextTable& table, const MeshRun& run, const RegionNamer& name
                     count_of(mesh.input().num_extra_points(), "extra points"));
   table.row("merged", count_of(st.merged_duplicates, "duplicate points, ") +
                           count_of(st.removed_facets, "repeated facets"));
+  if (const std::size_t n = rep.input_report.triple_lines) {
+    table.row("triple lines", count_of(n, "edges in three or more facets"));
+  }
   if (st.extra_points) {
     table.row("extra points", std::to_string(st.extra_points_used) + " of " +
                                   std::to_string(st.extra_points) + " inside the domain");

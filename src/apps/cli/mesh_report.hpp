@@ -13,20 +13,48 @@
 
 namespace delmesh::cli {
 
-/// One line per stage on standard error, `delmesh: <stage>`, each printed once when the stage
-/// starts, with the seconds since the first one; nothing when quiet.
+/// Progress on standard error, nothing when quiet. On a pipe or file: one plain line per
+/// stage, `delmesh: <stage> <seconds since the first stage>`, printed when the stage starts.
+/// On a terminal (isatty(stderr), TERM not "dumb"): the current stage's line is drawn live
+/// from its Progress reports (points inserted and bad tets left, passes, rounds and Steiner
+/// points, tets) with the stage's elapsed time, rewritten in place (`\r`, clear to the end of
+/// the line) at most every 0.2 s (DELMESH_PROGRESS_INTERVAL seconds, when set), and finished
+/// with its final numbers and a newline when the next stage starts or finish() is called.
 class StageLog {
  public:
-  explicit StageLog(bool quiet) : quiet_(quiet) {}
+  explicit StageLog(bool quiet);
+  ~StageLog() { finish(); }
+  StageLog(const StageLog&) = delete;
+  StageLog& operator=(const StageLog&) = delete;
+
   void stage(const char* name);
-  /// A progress callback printing through this log (which must outlive it).
+  /// A report from inside generate(): starts its stage, or redraws the live line.
+  void progress(const Progress& p);
+  /// Ends the open live line (before the report is printed, or on an error).
+  void finish();
+  /// A progress callback printing through this log (which must outlive it). It returns false
+  /// once SIGINT has arrived (interrupted()), which cancels generate().
   ProgressCallback callback();
+  bool live() const { return live_; }
 
  private:
+  void draw(bool final);
+
   bool quiet_;
+  bool live_ = false;
+  double interval_ = 0.2;
   Stopwatch watch_;
   std::string last_;
+  std::string detail_;        ///< the current stage's numbers, as text
+  double stage_start_ = 0;    ///< watch_ seconds when the current stage started
+  double last_draw_ = -1e300;  ///< watch_ seconds of the last redraw
+  bool open_ = false;         ///< a live line is on the screen without its newline
 };
+
+/// SIGINT while generate() runs: the first one sets a flag that makes StageLog's callback
+/// return false (generate() throws CancelledError and nothing is written); a second one ends
+/// the process at once. Installed by run_generate() for the duration of generate().
+bool interrupted();
 
 /// Everything one meshing run produced.
 struct MeshRun {
@@ -46,7 +74,7 @@ struct InputRange {
 /// message starts with `source`: exit code 2 for an invalid or empty input, a failed surface or
 /// an option out of range, 5 for anything else; for invalid input the message lists the
 /// PlcCheckReport summary and which file each facet range came from (`ranges`, when more than
-/// one). Cancellation propagates.
+/// one). Cancellation propagates; a SIGINT during generate() cancels it (interrupted()).
 Mesh run_generate(const Plc& plc, GenerateOptions options, const std::string& source,
                   const std::vector<InputRange>& ranges, StageLog& log);
 

@@ -29,6 +29,7 @@ enum ExitCode : int {
   kExitWriteError = 3,   ///< an output file could not be written
   kExitCheckFailed = 4,  ///< --check found an invalid mesh
   kExitInternal = 5,     ///< anything else (out of memory, a bug)
+  kExitInterrupted = 130,  ///< SIGINT (Ctrl-C): stopped, nothing written (128 + SIGINT)
 };
 
 class Stopwatch {
