@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -213,6 +214,38 @@ TEST(Generate, ReportsEveryStageInOrderAndCancels) {
       EXPECT_EQ(e.kind(), ErrorKind::Cancelled) << stop_at;
     }
   }
+}
+
+TEST(Generate, ProgressCarriesEachStagesNumbers) {
+  // The last report of each stage, as a progress display shows it when the stage ends.
+  std::map<std::string, Progress> last;
+  GenerateOptions o;
+  o.radius_edge = 1.414;
+  o.progress = [&last](const Progress& p) {
+    last[p.stage] = p;
+    return true;
+  };
+  const Mesh m = generate(nested_boxes(), o);
+  const GenerateReport& rep = m.report();
+  // surface: (Steiner points, round), at least one Delaunay round.
+  EXPECT_GE(last["surface"].left, 1u);
+  EXPECT_EQ(last["surface"].total, 0u);
+  // fill: its tets, at its end: the tets of the mesh without refinement.
+  EXPECT_GT(last["fill"].done, 0u);
+  EXPECT_EQ(last["fill"].done, generate(nested_boxes()).num_tets());
+  // refine: points inserted at its end, nothing left queued.
+  EXPECT_GT(last["refine"].done, 0u);
+  EXPECT_EQ(last["refine"].left, 0u);
+  // improve: passes done of the limit, tets below the target left, the worst angle (the
+  // compound operations after the passes report nothing more).
+  ASSERT_TRUE(rep.improved);
+  ASSERT_GT(rep.improve.bad_before, 0u);
+  EXPECT_GE(last["improve"].done, 1u);
+  EXPECT_LE(last["improve"].done, static_cast<std::size_t>(rep.improve.passes));
+  EXPECT_EQ(last["improve"].total, 20u);
+  EXPECT_LE(last["improve"].left, rep.improve.bad_before);
+  EXPECT_GT(last["improve"].value, 0.0);
+  for (const auto& [stage, p] : last) EXPECT_GE(p.seconds, 0.0) << stage;
 }
 
 TEST(Generate, ErrorsAreDelmeshErrorsWithTheirKind) {
