@@ -48,14 +48,14 @@ endif()
 set_target_properties(delmesh_usage PROPERTIES EXPORT_NAME usage)
 
 # Layers, in dependency order (DESIGN.md §2). A layer links only layers listed before it.
-set(DELMESH_LAYERS geom mesh delaunay front surface volume refine improve io pipeline apps)
+set(DELMESH_LAYERS geom mesh delaunay front surface volume refine improve io pipeline mesh2d apps)
 foreach(layer IN LISTS DELMESH_LAYERS)
   add_subdirectory(src/${layer})
 endforeach()
 
 # delmesh::delmesh: the whole library (every layer), for programs that use it.
 add_library(delmesh_library INTERFACE)
-target_link_libraries(delmesh_library INTERFACE delmesh_pipeline)
+target_link_libraries(delmesh_library INTERFACE delmesh_pipeline delmesh_mesh2d)
 set_target_properties(delmesh_library PROPERTIES EXPORT_NAME delmesh)
 add_library(delmesh::delmesh ALIAS delmesh_library)
 
