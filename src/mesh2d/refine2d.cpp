@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 #include <deque>
 #include <queue>
 #include <vector>
@@ -57,14 +61,23 @@ class Refiner {
       if (tr_.alive(t)) test_triangle(t);
     }
     split_encroached();
+    const bool debug = std::getenv("DELMESH_MESH2D_DEBUG") != nullptr;
     while (!bad_.empty() && steiner_ < budget_) {
       const BadTriangle b = bad_.top();
       bad_.pop();
       if (!still(b)) continue;
       split_triangle(b);
+      if (debug) {
+        const std::string problem = tr_.validate();
+        if (!problem.empty()) throw std::logic_error("refine2d: " + problem);
+      }
       if (!enc_.empty()) {
-        if (still(b)) bad_.push(b);
+        // The point was withdrawn for the subsegments it encroaches: split them, then retry
+        // the triangle if it survived. Without a split (too short to split) it is given up,
+        // so every pass of this loop inserts a vertex or drops a triangle.
+        const std::size_t before = steiner_;
         split_encroached();
+        if (steiner_ > before && still(b)) bad_.push(b);
       }
     }
     report_.steiner_points += steiner_;
@@ -163,7 +176,8 @@ class Refiner {
     const double len = std::hypot(pv[0] - pu[0], pv[1] - pu[1]);
     if (len < 2 * s_.min_length) return;
     if (steiner_ >= budget_) return;
-    const bool ju = s_.joint[u] != 0, jv = s_.joint[v] != 0;
+    const bool ju = u < s_.joint.size() && s_.joint[u] != 0;
+    const bool jv = v < s_.joint.size() && s_.joint[v] != 0;
     double split = 0.5;
     if (ju != jv) {
       // Concentric shells: the new vertex at a power-of-two distance from the joint.
@@ -173,18 +187,57 @@ class Refiner {
       split = p2 / len;
       if (jv) split = 1 - split;
     }
-    const double x = pu[0] + split * (pv[0] - pu[0]);
-    const double y = pu[1] + split * (pv[1] - pu[1]);
-    if ((x == pu[0] && y == pu[1]) || (x == pv[0] && y == pv[1])) return;
+    // The split point is rounded, so it may lie off the segment's line: it must still see both
+    // apexes on the correct side, or the new triangles would be inverted. Try the midpoint
+    // before giving up (the caller then drops what asked for the split).
+    double x = 0, y = 0;
+    bool placed = false;
+    for (int attempt = 0; attempt < 2 && !placed; ++attempt) {
+      if (attempt == 1) {
+        if (split == 0.5) break;
+        split = 0.5;
+      }
+      x = pu[0] + split * (pv[0] - pu[0]);
+      y = pu[1] + split * (pv[1] - pu[1]);
+      placed = fits_on_edge(h, x, y);
+    }
+    if (!placed) return;
     const int sg = tr_.seg[h];
     const Index m = tr_.add_vertex(x, y, VertexKind::Segment, static_cast<Index>(sg));
     if (!s_.vertex_size.empty()) {
       s_.vertex_size.push_back((1 - split) * size_at(u) + split * size_at(v));
     }
     tr_.insert_on_edge(h, m);
+    if (std::getenv("DELMESH_MESH2D_DEBUG")) {
+      const std::string problem = tr_.validate();
+      if (!problem.empty()) {
+        char buf[400];
+        std::snprintf(buf, sizeof buf, " u=(%.17g,%.17g) v=(%.17g,%.17g) m=(%.17g,%.17g) split=%g",
+                      pu[0], pu[1], pv[0], pv[1], x, y, split);
+        throw std::logic_error("refine2d: segment split: " + problem + buf);
+      }
+    }
     ++steiner_;
     ++report_.steiner_on_segments;
     after_insertion(m, true);
+  }
+
+  /// Would (x, y) split half-edge h (u->w, apexes a and b) into four counterclockwise triangles?
+  bool fits_on_edge(Index h, double x, double y) const {
+    const double m[2] = {x, y};
+    for (const Index e : {h, tr_.adj[h]}) {
+      const Index apex = tr_.apex(e);
+      if (apex == kGhost) continue;
+      const double* pa = tr_.pt(apex);
+      const double* pu = tr_.pt(tr_.org(e));
+      const double* pw = tr_.pt(tr_.dst(e));
+      if ((pu[0] == x && pu[1] == y) || (pw[0] == x && pw[1] == y)) return false;
+      if (geom::orient2d(pa, pu, m) != Sign::Positive ||
+          geom::orient2d(pa, m, pw) != Sign::Positive) {
+        return false;
+      }
+    }
+    return true;
   }
 
   /// Queue what the new vertex m made bad: encroached subsegments around it (its own halves
@@ -282,6 +335,12 @@ class Refiner {
       tr_.insert_on_edge(on_edge, m);
     } else {
       tr_.insert_in_triangle(t2, m);
+    }
+    if (std::getenv("DELMESH_MESH2D_DEBUG")) {
+      const std::string problem = tr_.validate();
+      if (!problem.empty()) {
+        throw std::logic_error("refine2d: insertion " + std::string(on_edge != kNone ? "on edge" : "in triangle") + ": " + problem);
+      }
     }
     // Withdraw the point if it encroaches a subsegment (Ruppert's rule).
     bool encroaches_any = false;

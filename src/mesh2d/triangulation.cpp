@@ -645,4 +645,22 @@ void Triangulation::insert_segment(Index a0, Index b0, int segment_id,
   }
 }
 
+std::string Triangulation::validate() const {
+  for (Index t = 0; t < num_slots(); ++t) {
+    if (!alive(t)) continue;
+    for (Index i = 0; i < 3; ++i) {
+      const Index h = 3 * t + i;
+      const Index o = adj[h];
+      if (o == kNone || !alive(o / 3)) return "dangling adjacency at " + std::to_string(h);
+      if (adj[o] != h) return "asymmetric adjacency at " + std::to_string(h);
+      if (org(o) != dst(h) || dst(o) != org(h)) return "edge mismatch at " + std::to_string(h);
+      if ((seg[h] == kNoSegment) != (seg[o] == kNoSegment)) return "segment flag mismatch";
+    }
+    if (!ghost(t) && orient(pt(tv[3 * t]), pt(tv[3 * t + 1]), pt(tv[3 * t + 2])) != Sign::Positive) {
+      return "triangle " + std::to_string(t) + " not counterclockwise";
+    }
+  }
+  return "";
+}
+
 }  // namespace delmesh::mesh2d::detail

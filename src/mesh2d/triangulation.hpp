@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "delmesh/geom/predicates.hpp"
@@ -117,6 +118,10 @@ class Triangulation {
   void begin_transaction();
   void commit();
   void rollback();
+
+  /// Structural self-check for debugging: adjacency symmetric, vertices consistent across
+  /// edges, real triangles counterclockwise. Returns the first problem, or "".
+  std::string validate() const;
 
   /// Stack of half-edges to legalize (opposite the new vertex), reused.
   std::vector<Index> flip_stack;

@@ -66,5 +66,23 @@ struct ConvertCommand {
 };
 int run_convert(const ConvertCommand& command);
 
+struct TriangulateCommand {
+  std::string input;                 ///< .poly or .node (2D); empty with demo
+  std::vector<std::string> outputs;  ///< .node/.ele/.poly/.edge, .vtu, .msh, .svg
+  bool demo = false;                 ///< the MOS transistor's cross-section instead of input
+  bool quality = false;              ///< -q
+  double min_angle = 20.7;           ///< -q ANGLE, degrees
+  bool area = false;                 ///< -a given
+  double max_area = -1;              ///< -a AREA; -a alone: the regions' own bounds
+  bool conforming = false;           ///< -D
+  bool convex_hull = false;          ///< -c
+  std::size_t max_steiner = 0;       ///< -S
+  bool off_centers = true;           ///< --no-offcenters clears it
+  std::string quality_svg;           ///< angle histograms as SVG
+  bool json = false;
+  bool check = false;
+};
+int run_triangulate(const TriangulateCommand& command);
+
 
 }  // namespace delmesh::cli

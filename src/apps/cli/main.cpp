@@ -50,6 +50,27 @@ void apply_q(delmesh::cli::MeshCommand& mesh, const std::vector<std::string>& va
   mesh.radius_edge = ratio;
 }
 
+/// Triangle-style optional values (`-q`, `-q30`, `-q 30`; `-a`, `-a0.1`): the number when the
+/// word is one; otherwise the word is the input file (CLI11 hands an optional value the next
+/// word) and the switch stands alone.
+bool optional_number(const std::vector<std::string>& values, double& number, std::string& input,
+                     const char* name) {
+  const std::string v = values.empty() ? std::string() : values.front();
+  if (v.empty()) return false;
+  std::size_t used = 0;
+  try {
+    number = std::stod(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == v.size()) return true;
+  if (!input.empty()) {
+    throw CLI::ValidationError(name, std::string("expected a number, got '") + v + "'");
+  }
+  input = v;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -196,14 +217,64 @@ int main(int argc, char** argv) {
   convert_cmd->add_option("OUT", convert.output, "output file; its extension picks the format")
       ->required();
 
+  TriangulateCommand tri;
+  std::vector<std::string> tri_q, tri_a;
+  bool tri_no_offcenters = false;
+  CLI::App* tri_cmd = app.add_subcommand(
+      "triangulate",
+      "2D quality triangulation of a planar straight-line graph (Triangle's .poly/.node; "
+      "docs/mesh2d.md)");
+  tri_cmd->add_option("IN", tri.input, "IN.poly or IN.node (2D)");
+  tri_cmd->add_option("-o,--output", tri.outputs,
+                      "write the mesh (may be repeated): OUT.node (with .ele, .poly, .edge), "
+                      "OUT.vtu, OUT.msh (Gmsh 2.2, physical groups), OUT.svg (picture)");
+  CLI::Option* tri_q_opt =
+      tri_cmd->add_option("-q", tri_q, "quality: smallest angle ANGLE degrees (default 20.7; up to ~34)")
+          ->expected(0, 1)
+          ->type_name("[ANGLE]");
+  CLI::Option* tri_a_opt =
+      tri_cmd->add_option("-a", tri_a, "largest triangle area AREA; without AREA: the regions' own")
+          ->expected(0, 1)
+          ->type_name("[AREA]");
+  tri_cmd->add_flag("-D", tri.conforming, "conforming Delaunay: every triangle Delaunay");
+  tri_cmd->add_flag("-c", tri.convex_hull, "keep the triangles between the segments and the convex hull");
+  tri_cmd->add_option("-S", tri.max_steiner, "at most N Steiner points (default: no practical limit)");
+  tri_cmd->add_flag("--no-offcenters", tri_no_offcenters,
+                    "insert circumcentres instead of Ungor's off-centres");
+  tri_cmd->add_option("--quality-svg", tri.quality_svg, "write the angle histograms as an SVG");
+  tri_cmd->add_flag("--demo", tri.demo,
+                    "the built-in MOS transistor cross-section (substrate, wells, oxide, gate; "
+                    "contacts as segment markers) instead of IN, refined to 30 degrees");
+  tri_cmd->add_flag("--json", tri.json, "print one JSON object instead of text");
+  tri_cmd->add_flag("--check", tri.check,
+                    "run the validity checker (orientation, constrained Delaunay, segments covered, "
+                    "areas)");
+
   try {
     app.parse(argc, argv);
     if (app.get_subcommands().empty()) {
-      throw CLI::RequiredError("A command (mesh, demo, delaunay, quality or convert)");
+      throw CLI::RequiredError("A command (mesh, demo, delaunay, triangulate, quality or convert)");
     }
     if (*mesh_cmd) {
       if (q_opt->count() > 0) apply_q(mesh, mesh_q);
       if (mesh.inputs.empty()) throw CLI::RequiredError("IN");
+    }
+    if (*tri_cmd) {
+      if (tri.demo) tri.min_angle = 30;
+      double value = 0;
+      if (tri_q_opt->count() > 0) {
+        tri.quality = true;
+        if (optional_number(tri_q, value, tri.input, "-q")) tri.min_angle = value;
+      }
+      if (tri_a_opt->count() > 0) {
+        tri.area = true;
+        if (optional_number(tri_a, value, tri.input, "-a")) {
+          if (!(value > 0)) throw CLI::ValidationError("-a", "the area must be positive");
+          tri.max_area = value;
+        }
+      }
+      tri.off_centers = !tri_no_offcenters;
+      if (tri.input.empty() && !tri.demo) throw CLI::RequiredError("IN (or --demo)");
     }
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
@@ -223,6 +294,7 @@ int main(int argc, char** argv) {
     }
     if (*quality_cmd) return run_quality(quality);
     if (*convert_cmd) return run_convert(convert);
+    if (*tri_cmd) return run_triangulate(tri);
   } catch (const Failure& f) {
     return fail(f.exit_code, f.message);
   } catch (const delmesh::io::ReadError& e) {
