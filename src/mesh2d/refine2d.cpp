@@ -61,13 +61,12 @@ class Refiner {
       if (tr_.alive(t)) test_triangle(t);
     }
     split_encroached();
-    const bool debug = std::getenv("DELMESH_MESH2D_DEBUG") != nullptr;
     while (!bad_.empty() && steiner_ < budget_) {
       const BadTriangle b = bad_.top();
       bad_.pop();
       if (!still(b)) continue;
       split_triangle(b);
-      if (debug) {
+      if (debug_) {
         const std::string problem = tr_.validate();
         if (!problem.empty()) throw std::logic_error("refine2d: " + problem);
       }
@@ -188,18 +187,37 @@ class Refiner {
       if (jv) split = 1 - split;
     }
     // The split point is rounded, so it may lie off the segment's line: it must still see both
-    // apexes on the correct side, or the new triangles would be inverted. Try the midpoint
-    // before giving up (the caller then drops what asked for the split).
+    // apexes on the correct side, or the new triangles would be inverted. Where an apex lies
+    // within rounding of the line, other parameters round differently; after those the split
+    // is refused (the caller then drops what asked for it, reported as a precision limit).
     double x = 0, y = 0;
     bool placed = false;
-    for (int attempt = 0; attempt < 2 && !placed; ++attempt) {
-      if (attempt == 1) {
-        if (split == 0.5) break;
-        split = 0.5;
+    const double tries[] = {split, 0.5, 0.45, 0.55, 0.4, 0.6, 0.35, 0.65, 0.3, 0.7};
+    // Points are placed on the input segment's own line, from its exact endpoints, so that
+    // rounding errors do not accumulate along chains of subsegments.
+    const int sg0 = tr_.seg[h];
+    const double* pa = pu;
+    const double* pb = pv;
+    double tu = 0, tv = 1;
+    if (sg0 >= 0 && 2 * std::size_t(sg0) + 1 < s_.segment_ends.size() &&
+        s_.segment_ends[2 * sg0] != kNone) {
+      pa = tr_.pt(s_.segment_ends[2 * sg0]);
+      pb = tr_.pt(s_.segment_ends[2 * sg0 + 1]);
+      const double dx = pb[0] - pa[0], dy = pb[1] - pa[1];
+      const double l2 = dx * dx + dy * dy;
+      tu = ((pu[0] - pa[0]) * dx + (pu[1] - pa[1]) * dy) / l2;
+      tv = ((pv[0] - pa[0]) * dx + (pv[1] - pa[1]) * dy) / l2;
+    }
+    for (const double t : tries) {
+      const double tt = tu + t * (tv - tu);
+      x = pa[0] + tt * (pb[0] - pa[0]);
+      y = pa[1] + tt * (pb[1] - pa[1]);
+      if (tt <= 0 || tt >= 1) continue;
+      if (fits_on_edge(h, x, y)) {
+        placed = true;
+        split = t;
+        break;
       }
-      x = pu[0] + split * (pv[0] - pu[0]);
-      y = pu[1] + split * (pv[1] - pu[1]);
-      placed = fits_on_edge(h, x, y);
     }
     if (!placed) return;
     const int sg = tr_.seg[h];
@@ -208,7 +226,7 @@ class Refiner {
       s_.vertex_size.push_back((1 - split) * size_at(u) + split * size_at(v));
     }
     tr_.insert_on_edge(h, m);
-    if (std::getenv("DELMESH_MESH2D_DEBUG")) {
+    if (debug_) {
       const std::string problem = tr_.validate();
       if (!problem.empty()) {
         char buf[400];
@@ -336,7 +354,7 @@ class Refiner {
     } else {
       tr_.insert_in_triangle(t2, m);
     }
-    if (std::getenv("DELMESH_MESH2D_DEBUG")) {
+    if (debug_) {
       const std::string problem = tr_.validate();
       if (!problem.empty()) {
         throw std::logic_error("refine2d: insertion " + std::string(on_edge != kNone ? "on edge" : "in triangle") + ": " + problem);
@@ -373,6 +391,8 @@ class Refiner {
   const Options2D& opt_;
   Report2D& report_;
   bool quality_ = false;
+  /// DELMESH_MESH2D_DEBUG set: check the structure after every operation (slow).
+  bool debug_ = std::getenv("DELMESH_MESH2D_DEBUG") != nullptr;
   double sin2_ = 0, lens_ = 0, off_ = 0;
   std::size_t budget_ = 0, steiner_ = 0;
   std::priority_queue<BadTriangle> bad_;

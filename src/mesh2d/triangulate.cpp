@@ -261,10 +261,7 @@ Mesh2D triangulate(const Pslg& pslg, const Options2D& options) {
   }
   // The convex hull's edges become segments (marker 1) when there are no segments or -c.
   const bool hull = ns == 0 || options.convex_hull;
-  const int hull_id = static_cast<int>(ns);
-  seg_marker.push_back(1);
-  seg_ends.push_back(kNone);
-  seg_ends.push_back(kNone);
+  // Each hull edge is a segment of its own, so that refinement splits it along its own line.
   for (Index t = 0; t < tr.num_slots(); ++t) {
     if (!tr.alive(t)) continue;
     if (tr.ghost(t)) {
@@ -273,6 +270,10 @@ Mesh2D triangulate(const Pslg& pslg, const Options2D& options) {
       for (Index i = 0; i < 3; ++i) {
         const Index h = 3 * t + i;
         if (tr.apex(h) == kGhost && tr.seg[h] == kNoSegment) {
+          const int hull_id = static_cast<int>(seg_marker.size());
+          seg_marker.push_back(1);
+          seg_ends.push_back(tr.org(h));
+          seg_ends.push_back(tr.dst(h));
           tr.seg[h] = hull_id;
           tr.seg[tr.adj[h]] = hull_id;
         }

@@ -132,6 +132,7 @@ bool Triangulation::in_circle(Index h) const {
   if (q == kGhost) return false;
   const Index a = tv[3 * t], b = tv[3 * t + 1], c = tv[3 * t + 2];
   if (a == kGhost || b == kGhost || c == kGhost) {
+    if (hull_frozen_) return false;
     // Ghost (x, y, G): inside iff q is left of x->y, or on the open segment xy.
     Index x, y;
     if (a == kGhost) {
@@ -443,6 +444,7 @@ void Triangulation::build_delaunay(const std::vector<Index>& order, std::vector<
     }
     last_ = vtri[v];
   }
+  hull_frozen_ = true;
 }
 
 namespace {

@@ -141,6 +141,10 @@ class Triangulation {
     int tag;
   };
   bool txn_ = false;
+  /// After build_delaunay: the hull is fixed (its edges are, or bound, the domain), so ghost
+  /// edges never flip. A split point rounded a hair outside a hull edge would otherwise make
+  /// the hull flip into slivers outside the constrained boundary.
+  bool hull_frozen_ = false;
   std::vector<Snapshot> log_;
   std::vector<Index> log_alloc_;
   std::vector<std::pair<Index, Index>> log_vtri_;

@@ -1,0 +1,7 @@
+if(NOT TARGET delmesh_mesh2d)
+  return()
+endif()
+file(GLOB mesh2d_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB mesh2d_long_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_longtest.cpp)
+delmesh_add_test(mesh2d_tests SOURCES ${mesh2d_tests} LIBS delmesh::mesh2d)
+delmesh_add_test(mesh2d_long_tests SOURCES ${mesh2d_long_tests} LIBS delmesh::mesh2d LABELS long)
