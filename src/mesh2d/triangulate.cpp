@@ -208,24 +208,35 @@ Mesh2D extract(const Triangulation& tr, const Pslg& pslg, const std::vector<int>
   return out;
 }
 
+/// Smallest and largest angle over the mesh: the smallest angle of a triangle is opposite its
+/// shortest edge (sin = 2A / (b c)), the largest opposite its longest (law of cosines); the
+/// extremes of sin^2 and cos are kept and converted once.
 void measure(Mesh2D& mesh) {
-  double mn = 180, mx = 0;
+  double min_sin2 = 1, min_cos = 1;
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     const double* p[3];
     for (int i = 0; i < 3; ++i) p[i] = &mesh.points[2 * mesh.triangles[3 * t + i]];
+    double l[3];
     for (int i = 0; i < 3; ++i) {
-      const double* a = p[i];
-      const double* b = p[(i + 1) % 3];
-      const double* c = p[(i + 2) % 3];
-      const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - a[0], vy = c[1] - a[1];
-      const double ang = std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI;
-      mn = std::min(mn, ang);
-      mx = std::max(mx, ang);
+      const double dx = p[(i + 1) % 3][0] - p[(i + 2) % 3][0];
+      const double dy = p[(i + 1) % 3][1] - p[(i + 2) % 3][1];
+      l[i] = dx * dx + dy * dy;
     }
+    const double area2 = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
+                         (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    const int s = l[0] <= l[1] && l[0] <= l[2] ? 0 : (l[1] <= l[2] ? 1 : 2);
+    const int g = l[0] >= l[1] && l[0] >= l[2] ? 0 : (l[1] >= l[2] ? 1 : 2);
+    // sin^2(min) = area2^2 / (b^2 c^2) with b, c the edges around the smallest angle.
+    const double bc_s = l[(s + 1) % 3] * l[(s + 2) % 3];
+    min_sin2 = std::min(min_sin2, area2 * area2 / bc_s);
+    const double bc_g = std::sqrt(l[(g + 1) % 3] * l[(g + 2) % 3]);
+    min_cos = std::min(min_cos, (l[(g + 1) % 3] + l[(g + 2) % 3] - l[g]) / (2 * bc_g));
   }
   mesh.report.triangles = mesh.num_triangles();
-  mesh.report.min_angle_degrees = mesh.num_triangles() ? mn : 0;
-  mesh.report.max_angle_degrees = mx;
+  mesh.report.min_angle_degrees =
+      mesh.num_triangles() ? std::asin(std::sqrt(std::min(1.0, min_sin2))) * 180 / M_PI : 0;
+  mesh.report.max_angle_degrees =
+      mesh.num_triangles() ? std::acos(std::max(-1.0, std::min(1.0, min_cos))) * 180 / M_PI : 0;
 }
 
 }  // namespace
@@ -239,6 +250,9 @@ Mesh2D triangulate(const Pslg& pslg, const Options2D& options) {
   report.input_segments = pslg.num_segments();
   Triangulation tr;
   tr.xy.reserve(2 * n + 16);
+  tr.vtri.reserve(n + 16);
+  tr.vkind.reserve(n + 16);
+  tr.vseg.reserve(n + 16);
   for (std::size_t i = 0; i < n; ++i) {
     tr.add_vertex(pslg.points[2 * i], pslg.points[2 * i + 1], VertexKind::Input);
   }
@@ -309,7 +323,8 @@ Mesh2D triangulate(const Pslg& pslg, const Options2D& options) {
   }
   report.seconds_cdt = seconds_since(t0);
 
-  const std::vector<double> angles = input_angles(tr, seg_ends, ns);
+  const std::vector<double> angles =
+      ns > 0 ? input_angles(tr, seg_ends, ns) : std::vector<double>();
   for (const double a : angles) report.smallest_input_angle_degrees =
       std::min(report.smallest_input_angle_degrees, a);
 

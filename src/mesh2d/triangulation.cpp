@@ -44,9 +44,11 @@ Index Triangulation::alloc_slot() {
     return t;
   }
   const Index t = static_cast<Index>(tag.size());
-  tv.resize(tv.size() + 3);
-  adj.resize(adj.size() + 3);
-  seg.resize(seg.size() + 3);
+  for (int i = 0; i < 3; ++i) {
+    tv.push_back(kNone);
+    adj.push_back(kNone);
+    seg.push_back(kNoSegment);
+  }
   tag.push_back(kDead);
   return t;
 }
@@ -146,6 +148,9 @@ bool Triangulation::in_circle(Index h) const {
     if (s == Sign::Positive) return true;
     return s == Sign::Zero && strictly_between(pt(x), pt(y), pt(q));
   }
+  // The inline filter decides almost every call; ties go to the symbolic perturbation.
+  const Sign s = geom::incircle(pt(a), pt(b), pt(c), pt(q));
+  if (s != Sign::Zero) return s == Sign::Positive;
   return geom::incircle_sos(pt(a), pt(b), pt(c), pt(q), a, b, c, q) == Sign::Positive;
 }
 
@@ -401,6 +406,12 @@ Index Triangulation::find_edge(Index a, Index b) const {
 
 void Triangulation::build_delaunay(const std::vector<Index>& order, std::vector<Index>& dup) {
   dup.assign(num_vertices(), kNone);
+  // 2n triangles (ghosts included) for n points; refinement grows from there.
+  const std::size_t slots = 2 * num_vertices() + 8;
+  tv.reserve(3 * slots);
+  adj.reserve(3 * slots);
+  seg.reserve(3 * slots);
+  tag.reserve(slots);
   // Seed: the first two distinct points and the first point not collinear with them.
   std::size_t n = order.size();
   if (n < 3) throw Input2DError("triangulate: fewer than three points");
