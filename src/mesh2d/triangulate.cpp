@@ -122,10 +122,12 @@ void check_input(const Pslg& pslg, const Options2D& options) {
     }
   }
   if (options.quality && !(options.min_angle_degrees >= 0 && options.min_angle_degrees < 60)) {
-    throw Input2DError("triangulate: the minimum angle must be in [0, 60) degrees");
+    throw Input2DError("triangulate: the minimum angle must be in [0, 60) degrees",
+                       ErrorKind::InvalidArgument);
   }
   if (!options.vertex_sizes.empty() && options.vertex_sizes.size() != n) {
-    throw Input2DError("triangulate: vertex_sizes must have one entry per vertex");
+    throw Input2DError("triangulate: vertex_sizes must have one entry per vertex",
+                       ErrorKind::InvalidArgument);
   }
 }
 

@@ -186,9 +186,8 @@ void Triangulation::flip(Index h) {
   seg[3 * t2] = s_bp;
   link(3 * t2 + 2, n_qb);
   seg[3 * t2 + 2] = s_qb;
-  set_vtri(p, t);
+  // p and q are in both triangles still; a left t2 and b left t.
   set_vtri(a, t);
-  set_vtri(q, t);
   set_vtri(b, t2);
 }
 
@@ -414,16 +413,16 @@ void Triangulation::build_delaunay(const std::vector<Index>& order, std::vector<
   tag.reserve(slots);
   // Seed: the first two distinct points and the first point not collinear with them.
   std::size_t n = order.size();
-  if (n < 3) throw Input2DError("triangulate: fewer than three points");
+  if (n < 3) throw Input2DError("triangulate: fewer than three points", ErrorKind::Degenerate);
   const Index a = order[0];
   std::size_t ib = 1;
   while (ib < n && pt(order[ib])[0] == pt(a)[0] && pt(order[ib])[1] == pt(a)[1]) ++ib;
-  if (ib == n) throw Input2DError("triangulate: all points coincide");
+  if (ib == n) throw Input2DError("triangulate: all points coincide", ErrorKind::Degenerate);
   const Index b = order[ib];
   std::size_t ic = ib + 1;
   Sign s = Sign::Zero;
   while (ic < n && (s = orient(pt(a), pt(b), pt(order[ic]))) == Sign::Zero) ++ic;
-  if (ic == n) throw Input2DError("triangulate: all points are collinear");
+  if (ic == n) throw Input2DError("triangulate: all points are collinear", ErrorKind::Degenerate);
   Index c = order[ic];
   Index p0 = a, p1 = b, p2 = c;
   if (s == Sign::Negative) std::swap(p1, p2);
@@ -544,7 +543,7 @@ void Triangulation::insert_segment(Index a0, Index b0, int segment_id,
         a = collinear;
         continue;
       }
-      if (start == kNone) throw Input2DError("triangulate: segment walk failed");
+      if (start == kNone) throw Input2DError("triangulate: segment walk failed", ErrorKind::Internal);
       // Walk across the triangles the segment crosses.
       left.clear();
       right.clear();
@@ -648,9 +647,9 @@ void Triangulation::insert_segment(Index a0, Index b0, int segment_id,
           made[edge_key(x, y)] = hh;
         }
       }
-      if (!made.empty()) throw Input2DError("triangulate: segment cavity not closed");
+      if (!made.empty()) throw Input2DError("triangulate: segment cavity not closed", ErrorKind::Internal);
       const Index ea = find_edge(a, end);
-      if (ea == kNone) throw Input2DError("triangulate: segment insertion failed");
+      if (ea == kNone) throw Input2DError("triangulate: segment insertion failed", ErrorKind::Internal);
       seg[ea] = segment_id;
       seg[adj[ea]] = segment_id;
       a = end;

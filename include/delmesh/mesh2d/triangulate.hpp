@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "delmesh/error.hpp"
 #include "delmesh/mesh2d/pslg.hpp"
 
 namespace delmesh::mesh2d {
@@ -87,11 +88,13 @@ struct Mesh2D {
   std::size_t num_segments() const { return segments.size() / 2; }
 };
 
-/// Thrown for an input that cannot be triangulated (fewer than three points, all collinear,
-/// a segment naming a missing vertex, bad options).
-class Input2DError : public std::runtime_error {
+/// Thrown for an input that cannot be triangulated (fewer than three points, all collinear:
+/// ErrorKind::Degenerate; a segment naming a missing vertex, a coordinate out of range:
+/// InvalidInput; bad options: InvalidArgument).
+class Input2DError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Input2DError(const std::string& what, ErrorKind kind = ErrorKind::InvalidInput)
+      : Error(kind, what) {}
 };
 
 /// The whole job: CDT of the PSLG, holes and regions, optional conforming/quality refinement.
