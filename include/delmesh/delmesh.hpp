@@ -10,6 +10,9 @@
 ///     delmesh::Mesh mesh = delmesh::generate(plc, options);
 ///     mesh.write("part.vtu");
 ///
+/// 2D: delmesh::mesh2d::triangulate(delmesh::mesh2d::read_pslg("a.poly"), options)
+/// (docs/mesh2d.md).
+///
 /// CMake: find_package(delmesh) and target_link_libraries(app PRIVATE delmesh::delmesh).
 
 #include "delmesh/delaunay/delaunay.hpp"  // delaunay(points): Delaunay tetrahedralization
@@ -22,6 +25,10 @@
 #include "delmesh/io/read_sizes.hpp"      // read_sizes: TetGen .mtr
 #include "delmesh/mesh/check.hpp"         // check(TetMesh): the validity checker
 #include "delmesh/mesh/quality.hpp"       // quality_report
+#include "delmesh/mesh2d/check.hpp"       // mesh2d::check_mesh2d
+#include "delmesh/mesh2d/io.hpp"          // mesh2d::read_pslg, write_mesh2d (.poly/.node, 2D)
+#include "delmesh/mesh2d/quality.hpp"     // mesh2d::quality2d
+#include "delmesh/mesh2d/triangulate.hpp" // mesh2d::triangulate: 2D quality triangulation
 #include "delmesh/pipeline/generate.hpp"  // generate(), GenerateOptions, Mesh
 #include "delmesh/progress.hpp"           // Progress, ProgressCallback
 #include "delmesh/surface/plc.hpp"        // Plc: the boundary description
