@@ -1,8 +1,9 @@
 /// PLY surface reader (format: Greg Turk, "The PLY Polygon File Format", 1994). The header
 /// declares elements with typed properties; this reader takes x, y, z of `vertex` (any numeric
-/// type) and the `vertex_indices` (or `vertex_index`) list of `face` (any integer count and item
-/// types), and skips every other element and property, lists included. Bodies: ascii,
-/// binary_little_endian, binary_big_endian.
+/// type), the `vertex_indices` (or `vertex_index`) list of `face` (any integer count and item
+/// types) and the same list of `tristrips` (the Stanford scanner files: triangle strips, -1
+/// restarting a strip), and skips every other element and property, lists included. Bodies:
+/// ascii, binary_little_endian, binary_big_endian.
 
 #include <algorithm>
 #include <bit>
@@ -98,9 +99,15 @@ Roles roles_of(const Element& e, const std::string& path) {
       if (p.name == "y") r.y = static_cast<int>(i);
       if (p.name == "z") r.z = static_cast<int>(i);
     }
-    if (e.name == "face" && p.list && (p.name == "vertex_indices" || p.name == "vertex_index"))
+    if ((e.name == "face" || e.name == "tristrips") && p.list &&
+        (p.name == "vertex_indices" || p.name == "vertex_index"))
       r.indices = static_cast<int>(i);
   }
+  if (e.name == "tristrips" && r.indices < 0)
+    throw ReadError(path, e.header_line,
+                    "element `tristrips` lacks the list property vertex_indices");
+  if (e.name == "tristrips" && !is_integer(e.props[r.indices].type))
+    throw ReadError(path, e.header_line, "tristrips vertex_indices must have an integer item type");
   if (e.name == "vertex" && (r.x < 0 || r.y < 0 || r.z < 0))
     throw ReadError(path, e.header_line, "element `vertex` lacks one of the properties x, y, z");
   if (e.name == "face" && r.indices < 0)
@@ -188,12 +195,60 @@ Plc read_ply_surface(const std::string& path) {
     }
     plc.add_facet(loop, 0);
   };
+  // A strip s0 s1 s2 s3 ... gives the triangles (s0 s1 s2), (s2 s1 s3), (s2 s3 s4), ...: every
+  // second one swaps its first two vertices, so all have the orientation of the first. -1 ends a
+  // strip and starts the next. Triangles with a repeated vertex (strips join their pieces that
+  // way) are dropped.
+  std::vector<std::uint32_t> strip;
+  auto add_strip = [&](const std::vector<double>& idx, std::uint64_t s, std::size_t ln) {
+    strip.clear();
+    auto flush = [&] {
+      for (std::size_t k = 2; k < strip.size(); ++k) {
+        std::uint32_t a = strip[k - 2], b = strip[k - 1];
+        const std::uint32_t c = strip[k];
+        if (k % 2 == 1) std::swap(a, b);
+        if (a == b || b == c || a == c) continue;
+        plc.add_triangle(a, b, c, 0);
+      }
+      strip.clear();
+    };
+    for (double v : idx) {
+      if (v == -1) {
+        flush();
+        continue;
+      }
+      if (!(v >= 0) || v >= static_cast<double>(nv))
+        throw ReadError(path, ln, "tristrips " + std::to_string(s + 1) + ": vertex index " +
+                                      std::to_string(static_cast<long long>(v)) +
+                                      " is out of range (" + std::to_string(nv) +
+                                      " vertices; -1 restarts a strip)");
+      strip.push_back(static_cast<std::uint32_t>(v));
+    }
+    flush();
+  };
+  // The surface elements found, for the message when there are none.
+  auto require_faces = [&] {
+    if (plc.num_facets() > 0) return;
+    bool has_face = false, has_strips = false;
+    for (const Element& e : elements) {
+      has_face = has_face || e.name == "face";
+      has_strips = has_strips || e.name == "tristrips";
+    }
+    std::string what = has_face || has_strips
+                           ? std::string("its `") + (has_face ? "face" : "tristrips") +
+                                 "` element holds no triangle"
+                           : "the header declares neither a `face` nor a `tristrips` element";
+    throw ReadError(path, 0,
+                    "no surface to mesh: " + what + " (" + std::to_string(nv) +
+                        " vertices only; a point set is meshed with `delmesh delaunay`)");
+  };
   std::vector<double> idx;
 
   if (body == Body::Ascii) {
     plc_detail::TokenLines in(path, data, false, cursor.offset(), cursor.line() + 1);
     for (const Element& e : elements) {
       const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+      const bool is_strips = e.name == "tristrips";
       Roles r = roles_of(e, path);
       for (std::uint64_t i = 0; i < e.count; ++i) {
         in.require_next(e.name + " " + std::to_string(i + 1) + " of " + std::to_string(e.count));
@@ -210,6 +265,14 @@ Plc read_ply_surface(const std::string& path) {
               for (std::uint64_t j = 0; j < n; ++j) idx.push_back(static_cast<double>(in.count(t + j, "a vertex index")));
               add_face(idx, i, in.line());
             }
+            if (is_strips && static_cast<int>(k) == r.indices) {
+              idx.clear();
+              for (std::uint64_t j = 0; j < n; ++j) {
+                const long long v = in.integer(t + j, "a vertex index or -1");
+                idx.push_back(static_cast<double>(v));
+              }
+              add_strip(idx, i, in.line());
+            }
             t += n;
             continue;
           }
@@ -221,6 +284,7 @@ Plc read_ply_surface(const std::string& path) {
         if (is_vertex) plc.add_point(xyz[0], xyz[1], xyz[2]);
       }
     }
+    require_faces();
     return plc;
   }
 
@@ -233,6 +297,7 @@ Plc read_ply_surface(const std::string& path) {
   };
   for (const Element& e : elements) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    const bool is_strips = e.name == "tristrips";
     Roles r = roles_of(e, path);
     for (std::uint64_t i = 0; i < e.count; ++i) {
       double xyz[3] = {0, 0, 0};
@@ -250,6 +315,12 @@ Plc read_ply_surface(const std::string& path) {
             for (std::size_t j = 0; j < count; ++j)
               idx.push_back(load(data.data() + pos + j * size_of(p.type), p.type, big));
             add_face(idx, i, 0);
+          }
+          if (is_strips && static_cast<int>(k) == r.indices) {
+            idx.clear();
+            for (std::size_t j = 0; j < count; ++j)
+              idx.push_back(load(data.data() + pos + j * size_of(p.type), p.type, big));
+            add_strip(idx, i, 0);
           }
           pos += count * size_of(p.type);
           continue;
@@ -270,6 +341,7 @@ Plc read_ply_surface(const std::string& path) {
       if (is_vertex) plc.add_point(xyz[0], xyz[1], xyz[2]);
     }
   }
+  require_faces();
   return plc;
 }
 
