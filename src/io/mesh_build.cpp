@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace delmesh::io::detail {
@@ -45,6 +46,28 @@ void finish_read_mesh(TetMesh& mesh) {
       mesh.tet_adjacent[faces[i + 1].handle] = faces[i].handle;
     }
     i = j;
+  }
+}
+
+void match_boundary_faces(const TetMesh& mesh, BoundaryFaces& faces) {
+  using Key = std::array<VertexId, 3>;
+  std::vector<std::pair<Key, FaceId>> tet_faces;
+  tet_faces.reserve(4 * mesh.num_tet_slots());
+  for (TetId t = 0; t < mesh.num_tet_slots(); ++t) {
+    for (int f = 0; f < 4; ++f) {
+      Key k;
+      for (int i = 0; i < 3; ++i) k[i] = mesh.vertex(t, kFaceVertex[f][i]);
+      std::sort(k.begin(), k.end());
+      tet_faces.emplace_back(k, 4 * t + static_cast<FaceId>(f));
+    }
+  }
+  std::sort(tet_faces.begin(), tet_faces.end());
+  faces.face.assign(faces.size(), kNone);
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    Key k{faces.tri[3 * i], faces.tri[3 * i + 1], faces.tri[3 * i + 2]};
+    std::sort(k.begin(), k.end());
+    auto it = std::lower_bound(tet_faces.begin(), tet_faces.end(), std::make_pair(k, FaceId(0)));
+    if (it != tet_faces.end() && it->first == k) faces.face[i] = it->second;
   }
 }
 

@@ -59,17 +59,18 @@ std::vector<std::string> write_mesh(const TetMesh& mesh, const std::string& path
   return {path};
 }
 
-TetMesh read_mesh(const std::string& path) {
+TetMesh read_mesh(const std::string& path, BoundaryFaces* faces) {
   std::optional<MeshFormat> format = mesh_format_for(path);
   if (!format) throw ReadError(path, 0, std::string("unknown mesh format; ") + kMeshExtensions);
   switch (*format) {
     case MeshFormat::TetGen:
-      return read_tetgen(strip_face(path));
+      return read_tetgen(strip_face(path), faces);
     case MeshFormat::Vtu:
-      return read_vtu(path);
+      return read_vtu(path, faces);
     case MeshFormat::Gmsh:
+      return read_msh(path, faces);
     case MeshFormat::Medit:
-      throw ReadError(path, 0, "reading this mesh format is not supported; expected .node, .ele or .vtu");
+      return read_medit_mesh(path, faces);
   }
   return {};
 }

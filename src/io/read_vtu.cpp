@@ -209,7 +209,7 @@ std::vector<double> read_array(const Context& ctx, const Tag& tag, std::uint64_t
 
 }  // namespace
 
-TetMesh read_vtu(const std::string& path) {
+TetMesh read_vtu(const std::string& path, BoundaryFaces* faces) {
   const std::string text = detail::load_file(path);
   VtuParser parser(path, text);
   Context ctx{parser};
@@ -255,9 +255,9 @@ TetMesh read_vtu(const std::string& path) {
   }
 
   // DataArrays by name (Points' array may have any name: it is the one inside <Points>).
-  Tag points_tag, conn_tag, offsets_tag, types_tag, region_tag;
+  Tag points_tag, conn_tag, offsets_tag, types_tag, region_tag, marker_tag;
   bool have_points = false, have_conn = false, have_offsets = false, have_types = false,
-       have_region = false;
+       have_region = false, have_marker = false;
   Tag points_section;
   if (parser.find_tag("Points", piece.end, points_section)) {
     have_points = parser.find_tag("DataArray", points_section.end, points_tag);
@@ -269,6 +269,7 @@ TetMesh read_vtu(const std::string& path) {
     if (*name == "offsets") offsets_tag = tag, have_offsets = true;
     if (*name == "types") types_tag = tag, have_types = true;
     if (*name == "region") region_tag = tag, have_region = true;
+    if (*name == "marker") marker_tag = tag, have_marker = true;
   }
   if (!have_points || !have_conn || !have_offsets || !have_types) {
     parser.fail(piece.begin, "expected Points and Cells (connectivity, offsets, types) arrays");
@@ -288,14 +289,16 @@ TetMesh read_vtu(const std::string& path) {
   std::vector<double> types = read_array(ctx, types_tag, nc);
   std::vector<double> offsets = read_array(ctx, offsets_tag, nc);
   // Tetrahedra are kept; triangles (write_vtu's boundary block) are skipped.
-  std::vector<std::uint64_t> tet_cells;
+  std::vector<std::uint64_t> tet_cells, tri_cells;
   tet_cells.reserve(nc);
   double previous = 0;
   for (std::uint64_t c = 0; c < nc; ++c) {
     const double size = offsets[c] - previous;
     if (types[c] == 10 && size == 4) {
       tet_cells.push_back(c);
-    } else if (!(types[c] == 5 && size == 3)) {
+    } else if (types[c] == 5 && size == 3) {
+      tri_cells.push_back(c);
+    } else {
       parser.fail(types_tag.begin, "cell " + std::to_string(c) +
                                        " is not a tetrahedron (only VTK_TETRA cells, type 10, "
                                        "and VTK_TRIANGLE cells, type 5, which are skipped, are "
@@ -316,13 +319,37 @@ TetMesh read_vtu(const std::string& path) {
       mesh.tet_vertices.push_back(static_cast<VertexId>(conn[i]));
     }
   }
+  auto int_value = [&](double v, const Tag& t, const char* what, std::uint64_t c) {
+    if (!(std::abs(v) < 2147483648.0) || v != std::floor(v)) {
+      parser.fail(t.begin, std::string(what) + " of cell " + std::to_string(c) +
+                               " is not an integer: " + std::to_string(v));
+    }
+    return static_cast<std::int32_t>(v);
+  };
   if (have_region) {
     std::vector<double> region = read_array(ctx, region_tag, nc);
     mesh.tet_region.reserve(tet_cells.size());
-    for (std::uint64_t c : tet_cells)
-      mesh.tet_region.push_back(static_cast<std::int32_t>(region[c]));
+    for (std::uint64_t c : tet_cells) mesh.tet_region.push_back(int_value(region[c], region_tag, "region", c));
   }
   detail::finish_read_mesh(mesh);
+  if (faces) {
+    *faces = BoundaryFaces{};
+    std::vector<double> marker;
+    if (have_marker) marker = read_array(ctx, marker_tag, nc);
+    for (std::uint64_t c : tri_cells) {
+      const std::size_t first = static_cast<std::size_t>(offsets[c]) - 3;
+      for (std::size_t i = first; i < first + 3; ++i) {
+        if (!(conn[i] >= 0 && conn[i] < double(nv))) {
+          parser.fail(conn_tag.begin, "cell " + std::to_string(c) + " has point index " +
+                                          std::to_string(conn[i]) + " outside 0.." +
+                                          std::to_string(nv) + "-1");
+        }
+        faces->tri.push_back(static_cast<VertexId>(conn[i]));
+      }
+      faces->marker.push_back(have_marker ? int_value(marker[c], marker_tag, "marker", c) : kHullMarker);
+    }
+    detail::match_boundary_faces(mesh, *faces);
+  }
   return mesh;
 }
 

@@ -473,7 +473,12 @@ TEST(MeshWriters, DispatchAndErrors) {
   write_mesh(m, dir.file("c.mesh"));
   EXPECT_EQ(parse_msh(dir.file("c.msh")).tris.size(), 36u);
   EXPECT_EQ(parse_medit(dir.file("c.mesh")).tets.size(), 20u);
-  EXPECT_THROW(read_mesh(dir.file("c.msh")), ReadError);
+  // Both read back: the same tets (region 1 from the single volume group).
+  for (const char* f : {"c.msh", "c.mesh"}) {
+    const TetMesh back = read_mesh(dir.file(f));
+    EXPECT_EQ(back.tet_vertices, m.tet_vertices) << f;
+    EXPECT_EQ(back.tet_region, std::vector<std::int32_t>(m.num_tet_slots(), 1)) << f;
+  }
   // A missing directory: WriteError and nothing left behind.
   EXPECT_THROW(write_msh(m, dir.file("no/such/c.msh")), WriteError);
   EXPECT_THROW(write_medit(m, dir.file("no/such/c.mesh")), WriteError);

@@ -25,8 +25,8 @@ struct BoundaryFaces;  // mesh_writers.hpp
 enum class MeshFormat {
   TetGen,  ///< BASE.node + BASE.ele (+ BASE.face when the path ends in .face), 1-based
   Vtu,     ///< VTK XML UnstructuredGrid
-  Gmsh,    ///< Gmsh MSH 4.1 ASCII (write only; mesh_writers.hpp)
-  Medit,   ///< Medit .mesh ASCII (write only; mesh_writers.hpp)
+  Gmsh,    ///< Gmsh MSH 4.1 ASCII (written; 4.1 and 2.2 ASCII read)
+  Medit,   ///< Medit .mesh ASCII
 };
 
 /// The format for a path's extension (case-insensitive): .node, .ele or .face → TetGen, .vtu →
@@ -61,19 +61,40 @@ void write_tetgen(const TetMesh& mesh, const std::string& base);
 /// read_vtu skips the triangles.
 void write_vtu(const TetMesh& mesh, const std::string& path, const BoundaryFaces* faces = nullptr);
 
-/// Read a mesh written in one of the formats above (for `delmesh quality` and round trips): the
-/// vertices and real tets, with regions when the file has them; no adjacency and no ghosts
-/// (`tet_adjacent` is filled with kNone). Gmsh and Medit files are not read (ReadError).
-/// Throws ReadError.
-TetMesh read_mesh(const std::string& path);
+/// Read a mesh written in one of the formats above (for `delmesh quality`, `delmesh convert` and
+/// round trips): the vertices and real tets, with regions when the file has them; face
+/// adjacency matched from the tets' vertices, faces on the boundary keep kNone, no ghosts.
+/// With `faces`, the boundary triangles the file carries are returned there with their
+/// markers (`face[i]`: the tet face they are, or kNone): TetGen's BASE.face when it exists
+/// beside the .node/.ele, the triangle cells of a .vtu with its "marker" array, the triangles of
+/// a .msh (marker from their physical group) or a .mesh (marker = ref); empty when the file has
+/// none. Throws ReadError.
+TetMesh read_mesh(const std::string& path, BoundaryFaces* faces = nullptr);
 
-/// TetGen `.node` + `.ele` given either file name or the base. Indices may start at 0 or 1 (the
-/// .node file's first index decides, as in TetGen); the first .ele attribute becomes the region.
-TetMesh read_tetgen(const std::string& path);
+/// TetGen `.node` + `.ele` (+ `.face` when it exists and `faces` is given) given any of the file
+/// names or the base. Indices may start at 0 or 1 (the .node file's first index decides, as in
+/// TetGen); the first .ele attribute becomes the region.
+TetMesh read_tetgen(const std::string& path, BoundaryFaces* faces = nullptr);
 
 /// A .vtu holding tetrahedra, as write_vtu writes it: raw appended or ascii DataArrays
 /// (base64 and compressed data are not supported). Triangle cells (a boundary block written by
-/// write_vtu) are skipped; any other cell type is an error.
-TetMesh read_vtu(const std::string& path);
+/// write_vtu) are returned in `faces` when given (marker from the "marker" cell array, else
+/// kHullMarker) and otherwise skipped; any other cell type is an error.
+TetMesh read_vtu(const std::string& path, BoundaryFaces* faces = nullptr);
+
+/// Gmsh MSH ASCII, version 4.1 (as write_msh writes it; Gmsh reference manual, "MSH file
+/// format") or 2.2 (the legacy format many tools still write). Tetrahedra (element type 4; the
+/// corners of type 11) are read with the region of their volume's physical group: the number N
+/// of a group named `region_N` (write_msh's names), else the physical tag, else (no group) the
+/// entity tag. Triangles (types 2 and 9) go to `faces` the same way (`boundary_N`). Points and
+/// lines are skipped; other volume elements (hexahedra, prisms, ...) and binary files are
+/// refused. Sections other than MeshFormat, PhysicalNames, Entities, Nodes and Elements are
+/// skipped.
+TetMesh read_msh(const std::string& path, BoundaryFaces* faces = nullptr);
+
+/// Medit .mesh ASCII as a tetrahedral mesh: `Vertices`, `Tetrahedra` (ref → region),
+/// `Triangles` (ref → marker, into `faces`); the other sections are skipped as read_medit
+/// (read_plc.hpp) skips them. A file without `Tetrahedra` is a surface, and an error here.
+TetMesh read_medit_mesh(const std::string& path, BoundaryFaces* faces = nullptr);
 
 }  // namespace delmesh::io
