@@ -37,6 +37,8 @@ struct MeshCommand {
   double improve_time = -1;               ///< improvement budget, seconds; negative: none
   std::string size_file;                  ///< TetGen .mtr: target edge length per input point
   double sliver_angle = 0;                ///< RefineOptions::sliver_dihedral_degrees
+  /// Refuse non-planar polygons of surface formats rather than split them into triangles.
+  bool strict_planar = false;
 };
 int run_mesh(const MeshCommand& command);
 
@@ -54,15 +56,15 @@ struct DemoCommand {
 int run_demo(const DemoCommand& command);
 
 struct QualityCommand {
-  std::string input;  ///< .node/.ele or .vtu
+  std::string input;  ///< .node/.ele/.face, .vtu, .msh or .mesh
   bool json = false;
   std::string svg;  ///< also draw the histograms into this SVG file; empty: none
 };
 int run_quality(const QualityCommand& command);
 
 struct ConvertCommand {
-  std::string input;   ///< .node/.ele or .vtu
-  std::string output;  ///< .node/.ele or .vtu
+  std::string input;   ///< .node/.ele/.face, .vtu, .msh or .mesh
+  std::string output;  ///< .node/.ele/.face, .vtu, .msh or .mesh
 };
 int run_convert(const ConvertCommand& command);
 

@@ -2,7 +2,9 @@
 /// `delmesh: error: ...` line and an exit code (docs/cli.md).
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <new>
 #include <string>
@@ -21,28 +23,42 @@ int fail(int code, const std::string& message) {
   return code;
 }
 
-/// `-q [RATIO]`: the ratio, or 2.0 without one. CLI11 gives an optional value the next word,
-/// so `-q IN` reads the input file as the value: with no other input, that word is taken as
-/// the input and the default ratio applies.
-void apply_q(delmesh::cli::MeshCommand& mesh, const std::vector<std::string>& values) {
-  double ratio = 2.0;
-  const std::string v = values.empty() ? std::string() : values.front();
-  if (!v.empty()) {
-    std::size_t used = 0;
-    try {
-      ratio = std::stod(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != v.size()) {
-      if (!mesh.inputs.empty()) {
-        throw CLI::ValidationError("-q", "expected a radius-edge ratio, got '" + v +
-                                             "' (write -q1.414, or put -q after the input files)");
+/// Whether `word` is a whole number in floating-point syntax (a radius-edge ratio).
+bool is_number(const std::string& word) {
+  if (word.empty()) return false;
+  char* end = nullptr;
+  const double value = std::strtod(word.c_str(), &end);
+  return end == word.c_str() + word.size() && std::isfinite(value);
+}
+
+/// The command line with `mesh`'s `-q [RATIO]` made unambiguous for CLI11: a `-q` followed by a
+/// word that parses as a number takes that word as its ratio; any other `-q` (followed by an
+/// input file, another option or nothing) gets TetGen's default 2.0. So `-q 1.414 IN`,
+/// `-q1.414 IN`, `IN -q 1.414`, `IN -q` and `-q IN` all mean what they say. Words after `--`
+/// are left alone. Returned in the reversed order CLI11's parse(vector) expects.
+std::vector<std::string> mesh_q_normalized(int argc, char** argv) {
+  std::vector<std::string> words(argv + 1, argv + argc), out;
+  bool in_mesh = false, after_dashes = false;
+  for (std::size_t i = 0; i < words.size(); ++i) {
+    const std::string& w = words[i];
+    if (!in_mesh && w == "mesh") in_mesh = true;
+    if (in_mesh && w == "--") after_dashes = true;
+    if (in_mesh && !after_dashes && w == "-q") {
+      out.push_back(w);
+      if (i + 1 < words.size() && is_number(words[i + 1])) {
+        out.push_back(words[++i]);
+      } else {
+        out.push_back("2");
       }
-      mesh.inputs.push_back(v);
-      ratio = 2.0;
+      continue;
     }
+    out.push_back(w);
   }
+  return {out.rbegin(), out.rend()};
+}
+
+/// `-q RATIO` (always with a value once mesh_q_normalized has run) against `--radius-edge`.
+void apply_q(delmesh::cli::MeshCommand& mesh, double ratio) {
   if (mesh.radius_edge > 0 && mesh.radius_edge != ratio) {
     throw CLI::ValidationError("-q", "-q and --radius-edge give different ratios; give one");
   }
@@ -84,7 +100,7 @@ int main(int argc, char** argv) {
       "mesh",
       "boundary-conforming Delaunay tetrahedral mesh of a boundary description (.poly .smesh .off "
       ".stl .ply .obj .mesh); several files are meshed together");
-  // IN is required, checked after parsing: `-q IN` gives IN to -q (see apply_q).
+  // IN is required, checked after parsing, so that a missing input is reported after -q's value.
   mesh_cmd->add_option("IN", mesh.inputs, "boundary description file(s)");
   mesh_cmd->add_option(
       "-o,--output", mesh.outputs,
@@ -116,13 +132,12 @@ int main(int argc, char** argv) {
                    "Delaunay refinement until every tet's radius-edge ratio is at most R (TetGen "
                    "-q; R >= 1.1; default: no refinement)")
       ->check(CLI::NonNegativeNumber);
-  std::vector<std::string> mesh_q;
+  double mesh_q = 0;
   CLI::Option* q_opt =
       mesh_cmd
           ->add_option("-q", mesh_q,
-                       "TetGen's -q: the same as --radius-edge RATIO (default 2.0 when no RATIO "
-                       "is given: -q, -q1.414, -q 1.414)")
-          ->expected(0, 1)
+                       "TetGen's -q: the same as --radius-edge RATIO (default 2.0 when no number "
+                       "follows: -q, -q1.414, -q 1.414, before or after the inputs)")
           ->type_name("[RATIO]");
   mesh_cmd->add_option("--max-volume", mesh.max_volume,
                        "Delaunay refinement until no tet is larger than V (TetGen -a)");
@@ -139,15 +154,22 @@ int main(int argc, char** argv) {
                      "follows refinement");
   mesh_cmd->add_flag("--delaunay", mesh.delaunay,
                      "keep the Delaunay property: refine, but do not improve");
-  mesh_cmd->add_option("--size", mesh.size_file,
-                       "target edge lengths, one per input point (TetGen .mtr: '<count> 1', "
-                       "then one size per line; 0 = none there); refines until every tet's "
-                       "longest edge is at most the mean target of its vertices");
+  mesh_cmd
+      ->add_option("--size", mesh.size_file,
+                   "target edge length H everywhere (a positive number), or target edge lengths "
+                   "one per input point (TetGen .mtr: '<count> 1', then one size per line; 0 = "
+                   "none there); refines until every tet's longest edge is at most the mean "
+                   "target of its vertices")
+      ->type_name("H|FILE");
   mesh_cmd
       ->add_option("--sliver-angle", mesh.sliver_angle,
                    "sliver-aware refinement: also split tets whose smallest dihedral angle is "
                    "below DEG where their circumcentre goes in as it is (default 0: off)")
       ->check(CLI::Range(0.0, 70.5));
+  mesh_cmd->add_flag("--strict-planar", mesh.strict_planar,
+                     "refuse polygons of .off/.obj/.ply/.stl/.mesh files whose vertices are not "
+                     "exactly coplanar (default: split them into triangles of their vertices, "
+                     "with a warning)");
   mesh_cmd->add_flag("--no-check-input", mesh_no_check_input,
                      "skip the facet intersection test of the input check (faster; an input "
                      "whose facets cross then fails later, in the surface stage)");
@@ -181,7 +203,7 @@ int main(int argc, char** argv) {
 
   QualityCommand quality;
   CLI::App* quality_cmd =
-      app.add_subcommand("quality", "quality report of a tetrahedral mesh (.node/.ele or .vtu)");
+      app.add_subcommand("quality", "quality report of a tetrahedral mesh (.node/.ele/.face, .vtu, .msh, .mesh)");
   quality_cmd->add_option("MESH", quality.input, "mesh file")->required();
   quality_cmd->add_flag("--json", quality.json, "print the report as one JSON object");
   quality_cmd->add_option("--svg", quality.svg,
@@ -190,14 +212,16 @@ int main(int argc, char** argv) {
   ConvertCommand convert;
   CLI::App* convert_cmd = app.add_subcommand(
       "convert",
-      "rewrite a tetrahedral mesh in another format (.node/.ele, .vtu; output also .face, "
-      ".msh, .mesh)");
+      "rewrite a tetrahedral mesh in another format (.node/.ele/.face, .vtu, .msh, .mesh), "
+      "keeping regions and boundary markers");
   convert_cmd->add_option("IN", convert.input, "mesh file")->required();
   convert_cmd->add_option("OUT", convert.output, "output file; its extension picks the format")
       ->required();
 
   try {
-    app.parse(argc, argv);
+    // As parse(argc, argv) would, so usage messages name the program as it was called.
+    if (argc > 0) app.name(argv[0]);
+    app.parse(mesh_q_normalized(argc, argv));
     if (app.get_subcommands().empty()) {
       throw CLI::RequiredError("A command (mesh, demo, delaunay, quality or convert)");
     }

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "apps/cli/mesh_report.hpp"
 #include "delmesh/io/read_plc.hpp"
 #include "delmesh/io/read_sizes.hpp"
+#include "delmesh/surface/split_nonplanar.hpp"
 
 namespace delmesh::cli {
 
@@ -44,8 +47,21 @@ int run_mesh(const MeshCommand& command) {
   Plc plc;
   std::vector<InputRange> ranges;
   int max_marker = 0;
+  std::size_t nonplanar_split = 0;
   for (std::size_t i = 0; i < command.inputs.size(); ++i) {
     Plc part = io::read_plc(command.inputs[i]);
+    const io::PlcFormat format = io::plc_format_for(command.inputs[i]);
+    if (!command.strict_planar && format != io::PlcFormat::Poly &&
+        format != io::PlcFormat::Smesh) {
+      const std::size_t split = split_nonplanar_polygons(part).polygons_split;
+      if (split > 0) {
+        std::fprintf(stderr,
+                     "delmesh: warning: %s: %zu non-planar polygon%s split into triangles "
+                     "(--strict-planar refuses them instead)\n",
+                     command.inputs[i].c_str(), split, split == 1 ? "" : "s");
+      }
+      nonplanar_split += split;
+    }
     ranges.push_back({command.inputs[i], plc.num_facets()});
     if (i == 0) {
       plc = std::move(part);
@@ -83,11 +99,18 @@ int run_mesh(const MeshCommand& command) {
   options.check = command.check;
   const std::string source = join(command.inputs, " + ");
   if (!command.size_file.empty()) {
-    options.sizes = io::read_sizes(command.size_file);
-    if (options.sizes.size() != plc.num_points()) {
-      throw Failure{kExitBadInput, source + ": --size gives " +
-                                       std::to_string(options.sizes.size()) + " sizes for " +
-                                       std::to_string(plc.num_points()) + " input points"};
+    // A positive number is one target everywhere; anything else names a .mtr file.
+    char* end = nullptr;
+    const double h = std::strtod(command.size_file.c_str(), &end);
+    if (end == command.size_file.c_str() + command.size_file.size() && std::isfinite(h) && h > 0) {
+      options.size = h;
+    } else {
+      options.sizes = io::read_sizes(command.size_file);
+      if (options.sizes.size() != plc.num_points()) {
+        throw Failure{kExitBadInput, source + ": --size gives " +
+                                         std::to_string(options.sizes.size()) + " sizes for " +
+                                         std::to_string(plc.num_points()) + " input points"};
+      }
     }
   }
   run.mesh = run_generate(plc, std::move(options), source, ranges, log);
@@ -111,11 +134,16 @@ int run_mesh(const MeshCommand& command) {
         .add("radius_edge", command.radius_edge)
         .add("max_volume", command.max_volume)
         .add_bool("improve", command.improve && !command.delaunay)
-        .add("min_dihedral", command.min_dihedral);
+        .add("min_dihedral", command.min_dihedral)
+        .add("nonplanar_polygons_split", static_cast<std::uint64_t>(nonplanar_split));
     add_mesh_json(json, run);
     std::printf("%s\n", json.str().c_str());
   } else {
     TextTable table;
+    if (nonplanar_split > 0) {
+      table.row("non-planar", std::to_string(nonplanar_split) +
+                                  " non-planar polygons split into triangles");
+    }
     add_mesh_rows(table, run);
     std::printf("delmesh mesh %s (fill %s)\n%s", source.c_str(), command.fill.c_str(),
                 table.str().c_str());
