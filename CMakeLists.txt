@@ -16,6 +16,7 @@ option(DELMESH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(DELMESH_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(DELMESH_WERROR "Treat warnings as errors" ON)
 option(DELMESH_PYTHON "Build the Python module (needs pybind11 and the Python headers)" ON)
+option(DELMESH_FUZZ "Build the libFuzzer harnesses of the readers in bench/fuzz (clang)" OFF)
 
 # Compiler flags shared by every delmesh target.
 add_library(delmesh_flags INTERFACE)
@@ -33,6 +34,12 @@ if(DELMESH_SANITIZE)
   target_compile_options(delmesh_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(delmesh_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(DELMESH_FUZZ)
+  target_compile_options(delmesh_flags INTERFACE -fsanitize=fuzzer-no-link,address
+                         -fno-omit-frame-pointer)
+  target_link_options(delmesh_flags INTERFACE -fsanitize=address)
 endif()
 
 include(GNUInstallDirs)
@@ -102,6 +109,10 @@ if(DELMESH_PYTHON AND NOT DELMESH_SANITIZE)
   else()
     message(STATUS "delmesh: Python module not built (needs Python 3 headers and pybind11)")
   endif()
+endif()
+
+if(DELMESH_FUZZ)
+  add_subdirectory(bench/fuzz)
 endif()
 
 if(DELMESH_BUILD_TESTS)
