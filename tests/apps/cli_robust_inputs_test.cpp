@@ -217,7 +217,16 @@ TEST(CliInputs, NonPlanarQuadsAreSplitUnlessStrict) {
     EXPECT_NE(text.out.find("2 non-planar polygons split into triangles"), std::string::npos)
         << text.out;
   }
-  // --strict-planar: today's behaviour, the beyond-tolerance box refused naming its facets.
+  // Within the input check's tolerance the quads are accepted either way, but refinement puts
+  // points into them in a plane their corners are not in: with --strict-planar the region
+  // volume no longer matches the input's (the check fails), split it matches.
+  const std::string near = kData + "/nearly_planar_box.off";
+  EXPECT_EQ(run(dir, {"mesh", near, "--max-volume", "0.01", "--check", "--quiet"}).code, 0);
+  const Outcome off_plane =
+      run(dir, {"mesh", near, "--max-volume", "0.01", "--check", "--quiet", "--strict-planar"});
+  EXPECT_EQ(off_plane.code, 4) << off_plane.err;
+  EXPECT_NE(off_plane.err.find("region volume"), std::string::npos) << off_plane.err;
+  // --strict-planar: beyond the tolerance, the box is refused naming its facets.
   const Outcome strict = run(dir, {"mesh", kData + "/nonplanar_box.off", "--strict-planar", "--quiet"});
   EXPECT_EQ(strict.code, 2) << strict.err;
   EXPECT_NE(strict.err.find("non-planar"), std::string::npos) << strict.err;
