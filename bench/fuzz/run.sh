@@ -13,9 +13,12 @@ if [ ${#readers[@]} -eq 0 ]; then
   readers=(off obj stl ply ply_points poly smesh medit_plc node_points xyz mtr ele vtu msh medit_mesh)
 fi
 build=$root/build-fuzz
-CXX=${CXX:-clang++} cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDELMESH_FUZZ=ON \
-  -DDELMESH_BUILD_TESTS=OFF -DDELMESH_BUILD_BENCH=OFF -DDELMESH_WERROR=OFF -DDELMESH_NATIVE=OFF >/dev/null
-cmake --build "$build" -j2 --target $(printf 'fuzz_%s ' "${readers[@]}") >/dev/null
+# FUZZ_NO_BUILD=1 runs the harnesses already built (e.g. a second run.sh in parallel).
+if [ -z "${FUZZ_NO_BUILD:-}" ]; then
+  CXX=${CXX:-clang++} cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDELMESH_FUZZ=ON \
+    -DDELMESH_BUILD_TESTS=OFF -DDELMESH_BUILD_BENCH=OFF -DDELMESH_WERROR=OFF -DDELMESH_NATIVE=OFF >/dev/null
+  cmake --build "$build" -j2 --target $(printf 'fuzz_%s ' "${readers[@]}") >/dev/null
+fi
 
 # Seeds for the mesh formats, which the data folders do not hold: a small mesh written by delmesh
 # in every format it writes (when build/delmesh exists).

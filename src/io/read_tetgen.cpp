@@ -32,8 +32,8 @@ void read_face_file(const std::string& path, std::uint64_t first, std::size_t nv
     throw ReadError(path, cursor.line(), "expected a header 'count [0|1]'");
   if (count > text.size())
     throw ReadError(path, cursor.line(), "face count " + std::to_string(count) + " exceeds what the file can hold");
-  faces.tri.reserve(3 * count);
-  faces.marker.reserve(count);
+  faces.tri.reserve(3 * detail::reserve_count(count, text.size(), 8));
+  faces.marker.reserve(detail::reserve_count(count, text.size(), 8));
   for (std::uint64_t i = 0; i < count; ++i) {
     if (!cursor.next_data(line))
       throw ReadError(path, cursor.line(), "expected " + std::to_string(count) +

@@ -258,3 +258,49 @@ TEST(CliInputs, EveryWrittenFormatReadsBackWithRegionsAndMarkers) {
     }
   }
 }
+
+TEST(CliInputs, ReadsMeshioWrittenMshAndMesh) {
+  TempDir dir;
+  REQUIRE_REFINE(dir);
+  if (std::system("/usr/bin/python3 -c 'import meshio' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3-meshio not installed";
+  const std::string poly = dir.write("boxes.poly", two_boxes_poly());
+  ASSERT_EQ(run(dir, {"mesh", poly, "-q1.414", "-o", "m.vtu", "--quiet"}).code, 0);
+  const Content reference = content_of(dir.file("m.vtu"));
+  // meshio's own writers: Gmsh 2.2 with both cell blocks, 4.1 with the tets only (its 4.1
+  // writer wants entity tags per node for several cell types), Medit with both.
+  const std::string script = dir.write(
+      "foreign.py",
+      "import meshio, sys\n"
+      "d = sys.argv[1]\n"
+      "m = meshio.read(d + '/m.vtu')\n"
+      "reg, mark = m.cell_data['region'][0], m.cell_data['marker'][1]\n"
+      "g = {'gmsh:physical': [reg, mark], 'gmsh:geometrical': [reg, mark]}\n"
+      "meshio.write(d + '/f22.msh', meshio.Mesh(m.points, m.cells, cell_data=g),\n"
+      "             file_format='gmsh22', binary=False)\n"
+      "g = {'gmsh:physical': [reg], 'gmsh:geometrical': [reg]}\n"
+      "meshio.write(d + '/f41.msh', meshio.Mesh(m.points, [m.cells[0]], cell_data=g),\n"
+      "             file_format='gmsh', binary=False)\n"
+      "meshio.write(d + '/f.mesh', meshio.Mesh(m.points, m.cells,\n"
+      "             cell_data={'medit:ref': [reg, mark]}))\n");
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + delmesh::testing::shell_quote(script) + " " +
+                         delmesh::testing::shell_quote(dir.path().string()))
+                            .c_str()),
+            0);
+  EXPECT_EQ(content_of(dir.file("f22.msh")), reference);
+  EXPECT_EQ(content_of(dir.file("f.mesh")), reference);
+  // meshio's 4.1 writer puts every tet into one entity without $Entities: the regions are
+  // not in the file, the tets are.
+  auto vertex_sets = [](const Content& c) {
+    std::vector<std::array<delmesh::VertexId, 4>> v;
+    for (const auto& t : c.tets) v.push_back(t.first);
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  const Content f41 = content_of(dir.file("f41.msh"));
+  EXPECT_EQ(vertex_sets(f41), vertex_sets(reference));
+  EXPECT_TRUE(f41.faces.empty());
+  for (const char* f : {"f22.msh", "f41.msh", "f.mesh"}) {
+    EXPECT_EQ(run(dir, {"quality", f}).code, 0) << f;
+  }
+}
