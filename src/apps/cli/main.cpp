@@ -38,10 +38,15 @@ bool is_number(const std::string& word) {
 /// are left alone. Returned in the reversed order CLI11's parse(vector) expects.
 std::vector<std::string> mesh_q_normalized(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc), out;
-  bool in_mesh = false, after_dashes = false;
+  bool in_mesh = false, seen_command = false, after_dashes = false;
   for (std::size_t i = 0; i < words.size(); ++i) {
     const std::string& w = words[i];
-    if (!in_mesh && w == "mesh") in_mesh = true;
+    // The command is the first word that is not an option (the program's own options take no
+    // values).
+    if (!in_mesh && !seen_command && !w.empty() && w[0] != '-') {
+      seen_command = true;
+      in_mesh = w == "mesh";
+    }
     if (in_mesh && w == "--") after_dashes = true;
     if (in_mesh && !after_dashes && w == "-q") {
       out.push_back(w);
