@@ -44,15 +44,21 @@ for r in "${readers[@]}"; do
   artifacts=$build/artifacts/$r
   mkdir -p "$corpus" "$artifacts"
   for ext in $(extensions_of "$r"); do
-    for dir in "$root/../shared/data" "$root/tests/data" "$seeds"; do
+    for dir in "$root/../shared/data" "$root/tests/data" "$root/bench/fuzz/seeds" "$seeds"; do
       [ -d "$dir" ] || continue
       # Seeds above 64 kB slow every mutation down; the small files cover the syntax.
       find "$dir" -type f -name "*.$ext" -size -64k -exec cp -n {} "$corpus/" \; 2>/dev/null || true
     done
   done
+  dict=
+  case $r in
+    msh) dict=msh ;; medit_mesh|medit_plc) dict=mesh ;; ply|ply_points) dict=ply ;; vtu) dict=vtu ;;
+    off) dict=off ;; obj) dict=obj ;; stl) dict=stl ;; *) dict=tetgen ;;
+  esac
   echo "== $r: ${seconds}s, $(ls "$corpus" | wc -l) seeds"
-  "$build/bench/fuzz/fuzz_$r" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" 2>"$build/fuzz_$r.log" || true
+  "$build/bench/fuzz/fuzz_$r" "$corpus" -dict="$root/bench/fuzz/dict/$dict.dict" \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    -artifact_prefix="$artifacts/" 2>"$build/fuzz_$r.log" || true
   grep -E "stat::number_of_executed_units|ERROR|SUMMARY" "$build/fuzz_$r.log" | head -5 || true
   ls "$artifacts"
 done

@@ -5,7 +5,8 @@
 ///   4.1  $Entities   #points #curves #surfaces #volumes, then per entity its tag, its box (a
 ///                    point: x y z), its physical tags and (curves and up) its bounding entities
 ///        $Nodes      #blocks #nodes min max, then per block `dim entity parametric n`, n node
-///                    tags, n coordinate triples (plus u v w when parametric)
+///                    tags, n coordinate triples (each followed by `dim` parametric
+///                    coordinates when parametric)
 ///        $Elements   #blocks #elements min max, then per block `dim entity type n` and n lines
 ///                    `tag node...`
 ///   2.2  $Nodes      n, then `tag x y z`
@@ -189,14 +190,16 @@ class MshReader {
     in_.count("the largest node tag");
     mesh_.coords.reserve(3 * in_.reserve_hint(total));
     for (std::uint64_t b = 0; b < blocks; ++b) {
-      in_.count("the block's entity dimension");
+      const std::uint64_t dim = in_.count("the block's entity dimension");
+      if (dim > 3) in_.fail("expected an entity dimension 0..3, got " + std::to_string(dim));
       in_.integer("the block's entity tag");
       const std::uint64_t parametric = in_.count("the parametric flag");
       const std::uint64_t n = in_.count("the block's node count");
       for (std::uint64_t i = 0; i < n; ++i) add_node(in_.integer("a node tag"));
       for (std::uint64_t i = 0; i < n; ++i) {
         for (int k = 0; k < 3; ++k) mesh_.coords.push_back(in_.coordinate());
-        if (parametric) in_.skip_reals(3);
+        // Parametric nodes add one coordinate per dimension of their entity (u; u v; u v w).
+        if (parametric) in_.skip_reals(dim);
       }
     }
     if (node_index_.size() != total)

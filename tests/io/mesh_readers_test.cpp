@@ -84,6 +84,27 @@ TEST(ReadMsh, Version41EntitiesAndNamedRegions) {
   EXPECT_EQ(faces.marker[0], 1);  // surface entity 1 without a group: its entity tag
 }
 
+TEST(ReadMsh, ParametricNodesAndSecondOrderElements) {
+  // Nodes on a surface entity with parametric coordinates (u v), a 10-node tet and a 6-node
+  // triangle: the corners are kept.
+  TempDir dir;
+  const std::string path = dir.write(
+      "p.msh",
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+      "$Nodes\n2 5 1 5\n3 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n0 1 0\n2 1 1 2\n4\n5\n"
+      "0 0 1 0.5 0.5\n1 1 1 0.25 0.75\n$EndNodes\n"
+      "$Elements\n2 2 1 2\n2 1 9 1\n1 1 2 3 1 2 3\n3 1 11 1\n2 1 2 3 4 1 2 3 4 5 1\n"
+      "$EndElements\n");
+  BoundaryFaces faces;
+  TetMesh m = delmesh::io::read_mesh(path, &faces);
+  ASSERT_EQ(m.num_vertices(), 5u);
+  EXPECT_EQ(m.point(4)[2], 1.0);
+  ASSERT_EQ(m.num_tet_slots(), 1u);
+  EXPECT_EQ(m.vertex(0, 3), 3u);
+  ASSERT_EQ(faces.size(), 1u);
+  EXPECT_EQ(faces.tri[2], 2u);
+}
+
 TEST(ReadMsh, MalformedFilesNameTheLine) {
   TempDir dir;
   const std::string head = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
