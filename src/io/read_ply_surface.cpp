@@ -259,7 +259,8 @@ Plc read_ply_surface(const std::string& path) {
           if (t >= in.size()) in.fail("expected a value for property " + p.name + " of " + e.name);
           if (p.list) {
             std::uint64_t n = in.count(t++, "a list count");
-            if (t + n > in.size()) in.fail("expected " + std::to_string(n) + " list items for " + p.name);
+            // n - as written - may be anything up to 2^64 - 1: compare without overflow.
+            if (n > in.size() - t) in.fail("expected " + std::to_string(n) + " list items for " + p.name);
             if (is_face && static_cast<int>(k) == r.indices) {
               idx.clear();
               for (std::uint64_t j = 0; j < n; ++j) idx.push_back(static_cast<double>(in.count(t + j, "a vertex index")));
