@@ -54,6 +54,13 @@ std::vector<double> read_qhull(const std::string& path, detail::LineCursor& curs
                           detail::quote(line));
     }
   }
+  // A point takes at least 6 bytes ("0 0 0\n"); a larger count cannot be right, and 3 * count
+  // must not wrap.
+  if (count > cursor.text_size()) {
+    throw ReadError(path, cursor.line(),
+                    "qhull format: " + std::to_string(count) +
+                        " points announced, more than the file can hold");
+  }
   std::vector<double> xyz;
   xyz.reserve(3 * detail::reserve_count(count, cursor.text_size(), 6));
   // qhull reads coordinates as a stream of numbers, with any line breaks.

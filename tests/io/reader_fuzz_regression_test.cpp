@@ -26,6 +26,10 @@ TEST(ReaderFuzzRegressions, EachInputIsACleanReadError) {
       {"mesh", [](const std::string& p) { (void)delmesh::io::read_mesh(p); }},
       {"sizes", [](const std::string& p) { (void)delmesh::io::read_sizes(p); }},
   };
+  // Where the fault was the message rather than a crash, the message that is right.
+  const std::map<std::string, std::string> expected = {
+      {"points-qhull-count-wraps.xyz", ":2: qhull format: 6148914691236517206 points announced"},
+  };
   const fs::path dir = fs::path(DELMESH_TEST_DATA) / "fuzz";
   if (!fs::exists(dir)) GTEST_SKIP() << "no regression inputs in " << dir;
   std::size_t files = 0;
@@ -45,6 +49,8 @@ TEST(ReaderFuzzRegressions, EachInputIsACleanReadError) {
       EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
       EXPECT_TRUE(std::regex_search(what.substr(path.size()), std::regex("^:[0-9]+: ")))
           << what;
+      if (auto e = expected.find(name); e != expected.end())
+        EXPECT_NE(what.find(e->second), std::string::npos) << what;
     } catch (const std::exception& e) {
       ADD_FAILURE() << name << ": " << typeid(e).name() << ": " << e.what();
     }
