@@ -49,8 +49,9 @@ TEST(ReaderFuzzRegressions, EachInputIsACleanReadError) {
       EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
       EXPECT_TRUE(std::regex_search(what.substr(path.size()), std::regex("^:[0-9]+: ")))
           << what;
-      if (auto e = expected.find(name); e != expected.end())
-        EXPECT_NE(what.find(e->second), std::string::npos) << what;
+      if (auto want = expected.find(name); want != expected.end()) {
+        EXPECT_NE(what.find(want->second), std::string::npos) << what;
+      }
     } catch (const std::exception& e) {
       ADD_FAILURE() << name << ": " << typeid(e).name() << ": " << e.what();
     }
