@@ -70,7 +70,11 @@ Plc read_off(const std::string& path) {
     std::uint64_t n = 0;
     if (!detail::parse_uint(in[0], n)) in.count(0, "the number of vertices of " + face_name(f));
     if (n < 3) in.fail(face_name(f) + " has " + std::to_string(n) + " vertices, expected at least 3");
-    if (in.size() < n + 1) in.require_tokens(n + 1, std::to_string(n) + " vertex indices after the count");
+    // n is as written (up to 2^64 - 1): compare without computing n + 1.
+    if (n > in.size() - 1) {
+      in.fail("expected " + std::to_string(n) + " vertex indices after the count, got " +
+              std::to_string(in.size() - 1));
+    }
     loop.clear();
     for (std::uint64_t k = 0; k < n; ++k)
       loop.push_back(plc_detail::vertex_index(in, 1 + k, 0, nv));
