@@ -37,9 +37,9 @@ if(DELMESH_SANITIZE)
 endif()
 
 if(DELMESH_FUZZ)
-  target_compile_options(delmesh_flags INTERFACE -fsanitize=fuzzer-no-link,address
-                         -fno-omit-frame-pointer)
-  target_link_options(delmesh_flags INTERFACE -fsanitize=address)
+  target_compile_options(delmesh_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(delmesh_flags INTERFACE -fsanitize=address,undefined)
 endif()
 
 include(GNUInstallDirs)

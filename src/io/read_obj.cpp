@@ -38,7 +38,8 @@ Plc read_obj(const std::string& path) {
                   detail::quote(in[t]));
         if (v < 0) {
           const auto n = static_cast<long long>(plc.num_points());
-          if (-v > n)
+          // v < -n rather than -v > n: -v overflows for the most negative long long.
+          if (v < -n)
             in.fail("relative vertex index " + std::to_string(v) + " goes before the first vertex (" +
                     std::to_string(n) + " read so far)");
           v = n + v + 1;
