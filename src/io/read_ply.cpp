@@ -146,7 +146,9 @@ class BinaryReader {
 /// A list count must be a non-negative integer.
 std::uint64_t list_count(double v, const std::string& path, std::size_t line,
                          const std::string& what) {
-  if (!(v >= 0) || v != static_cast<double>(static_cast<std::uint64_t>(v))) {
+  // The range test comes first: converting a double at or above 2^64 is undefined.
+  if (!(v >= 0 && v < 18446744073709551616.0) ||
+      v != static_cast<double>(static_cast<std::uint64_t>(v))) {
     throw ReadError(path, line, "invalid list length in " + what);
   }
   return static_cast<std::uint64_t>(v);
