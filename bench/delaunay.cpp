@@ -9,6 +9,8 @@
 /// resident size before the call (which holds the input points). Times are the best of `reps`
 /// runs, as wall clock and as process CPU time (the CPU time is steadier on a shared machine).
 
+#include "delmesh/delaunay/delaunay.hpp"
+
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,8 +24,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include "delmesh/delaunay/delaunay.hpp"
 
 #if __has_include(<CGAL/Delaunay_triangulation_3.h>) && defined(DELMESH_BENCH_CGAL)
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -63,8 +63,7 @@ double cpu_now() {
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 double wall_now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 /// Resident set size now, bytes.
 double rss_now() {
@@ -83,11 +82,11 @@ double peak_rss() {
 
 struct Measure {
   double wall = 1e300, cpu = 1e300;
-  double tets = 0;          ///< finite (real) tets
-  double accounted = 0;     ///< bytes by capacity accounting (delmesh only)
-  double rss_delta = 0;     ///< peak RSS minus RSS before the first run, bytes
-  double sort_cpu = 0;      ///< delmesh only
-  double exact_calls = 0;   ///< delmesh only
+  double tets = 0;         ///< finite (real) tets
+  double accounted = 0;    ///< bytes by capacity accounting (delmesh only)
+  double rss_delta = 0;    ///< peak RSS minus RSS before the first run, bytes
+  double sort_cpu = 0;     ///< delmesh only
+  double exact_calls = 0;  ///< delmesh only
   int ok = 0;
 };
 
@@ -199,9 +198,9 @@ int main(int argc, char** argv) {
 #if HAVE_CGAL
       if (cgal) cm = in_child([&] { return run_cgal(make_points(dist, n), reps); });
 #endif
-      std::printf("%-9s %9zu | %6.3f/%6.3f %9.2f %9.2f %8.1f %8.1f |", d == 0 ? "uniform" : "clustered",
-                  n, dm.wall, dm.cpu, double(n) / dm.cpu * 1e-6, dm.tets / dm.cpu * 1e-6,
-                  dm.accounted / dm.tets, dm.rss_delta / dm.tets);
+      std::printf("%-9s %9zu | %6.3f/%6.3f %9.2f %9.2f %8.1f %8.1f |",
+                  d == 0 ? "uniform" : "clustered", n, dm.wall, dm.cpu, double(n) / dm.cpu * 1e-6,
+                  dm.tets / dm.cpu * 1e-6, dm.accounted / dm.tets, dm.rss_delta / dm.tets);
       if (cm.ok) {
         std::printf(" %6.3f/%6.3f %9.2f %8.1f | %5.2fx\n", cm.wall, cm.cpu,
                     double(n) / cm.cpu * 1e-6, cm.rss_delta / cm.tets, cm.cpu / dm.cpu);
@@ -211,7 +210,8 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  std::printf("ratio = CGAL cpu time / delmesh cpu time (> 1: delmesh faster). B/tet: capacities\n"
-              "of mesh + kernel buffers at the peak per real tet; RSS/tet: peak RSS growth per tet.\n");
+  std::printf(
+      "ratio = CGAL cpu time / delmesh cpu time (> 1: delmesh faster). B/tet: capacities\n"
+      "of mesh + kernel buffers at the peak per real tet; RSS/tet: peak RSS growth per tet.\n");
   return 0;
 }

@@ -78,22 +78,25 @@ int main(int argc, char** argv) {
 
     auto t0 = std::chrono::steady_clock::now();
     DelaunayResult r = delaunay(xyz);
-    const double kernel_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double kernel_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto kernel_tets = sorted_tets(r.mesh);
 
     t0 = std::chrono::steady_clock::now();
     const FrontStats s = refill_interior(r.mesh, r.duplicate_of, fopt);
-    const double front_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double front_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const bool same = sorted_tets(r.mesh) == kernel_tets;
     const double nt = double(kernel_tets.size());
-    std::printf("%10zu %10zu %12.3f %12.0f %12.3f %12.0f %7.2f %6s %9.1f\n", n,
-                kernel_tets.size(), kernel_s, nt / kernel_s, front_s, double(s.tets) / front_s,
+    std::printf("%10zu %10zu %12.3f %12.0f %12.3f %12.0f %7.2f %6s %9.1f\n", n, kernel_tets.size(),
+                kernel_s, nt / kernel_s, front_s, double(s.tets) / front_s,
                 (double(s.tets) / front_s) / (nt / kernel_s), same ? "yes" : "NO",
                 double(s.nodes_visited) / double(s.tets));
-    std::printf("           front: octree %.3f s, fill %.3f s, %.2f points tested and %.2f "
-                "insphere per tet; peak RSS %.0f MB\n",
-                s.octree_seconds, s.fill_seconds, double(s.points_tested) / double(s.tets),
-                double(s.insphere_calls) / double(s.tets), peak_rss_mb());
+    std::printf(
+        "           front: octree %.3f s, fill %.3f s, %.2f points tested and %.2f "
+        "insphere per tet; peak RSS %.0f MB\n",
+        s.octree_seconds, s.fill_seconds, double(s.points_tested) / double(s.tets),
+        double(s.insphere_calls) / double(s.tets), peak_rss_mb());
     if (verify) {
       const CheckResult c = check(r.mesh, CheckLevel::Delaunay);
       std::printf("           check: %s\n", c.ok() ? "ok" : c.message().c_str());

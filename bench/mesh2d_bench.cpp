@@ -8,10 +8,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -78,8 +78,7 @@ CgalResult cgal_mesh(const delmesh::mesh2d::Pslg& p, double b) {
       const K::Point_2 a = f->vertex(i)->point(), c = f->vertex((i + 1) % 3)->point(),
                        d = f->vertex((i + 2) % 3)->point();
       const double ux = c.x() - a.x(), uy = c.y() - a.y(), vx = d.x() - a.x(), vy = d.y() - a.y();
-      const double ang =
-          std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI;
+      const double ang = std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy) * 180 / M_PI;
       r.min_angle = std::min(r.min_angle, ang);
     }
   }
@@ -151,8 +150,8 @@ int main(int argc, char** argv) {
       }
       const double ours_min = delmesh::mesh2d::quality2d(m).min_angle;
       std::printf("%-24s %6.2f | %9zu %7.2f %8.4f |",
-                  std::filesystem::path(file).filename().string().c_str(), angle,
-                  m.num_triangles(), ours_min, best);
+                  std::filesystem::path(file).filename().string().c_str(), angle, m.num_triangles(),
+                  ours_min, best);
 #ifdef DELMESH_BENCH_CGAL
       CgalResult c;
       double cbest = 1e300;

@@ -18,7 +18,9 @@ delmesh::Plc torus(int n, int m) {
       const double u = 2 * kPi * i / n, v = 2 * kPi * j / m;
       plc.add_point((3 + std::cos(v)) * std::cos(u), (3 + std::cos(v)) * std::sin(u), std::sin(v));
     }
-  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(((i + n) % n) * m + (j + m) % m); };
+  auto id = [&](int i, int j) {
+    return static_cast<std::uint32_t>(((i + n) % n) * m + (j + m) % m);
+  };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
       plc.add_triangle(id(i, j), id(i + 1, j), id(i + 1, j + 1));
@@ -41,7 +43,8 @@ int main(int argc, char** argv) {
     delmesh::PlcCheckReport r = delmesh::check_plc(plc);
     const double s = seconds_since(t0);
     std::printf("%12zu %12zu %10.3f %12.3g%s\n", plc.num_facets(), r.num_pairs_tested, s,
-                static_cast<double>(plc.num_facets()) / s, r.problems.empty() ? "" : "  (problems!)");
+                static_cast<double>(plc.num_facets()) / s,
+                r.problems.empty() ? "" : "  (problems!)");
   }
   for (int a = 1; a < argc; ++a) {
     try {
@@ -51,7 +54,8 @@ int main(int argc, char** argv) {
       t0 = std::chrono::steady_clock::now();
       delmesh::PlcCheckReport r = delmesh::check_plc(plc);
       std::printf("%s: %zu points, %zu facets, read %.3f s, check %.3f s\n%s", argv[a],
-                  plc.num_points(), plc.num_facets(), read_s, seconds_since(t0), r.summary().c_str());
+                  plc.num_points(), plc.num_facets(), read_s, seconds_since(t0),
+                  r.summary().c_str());
     } catch (const std::exception& e) {
       std::printf("%s\n", e.what());
     }

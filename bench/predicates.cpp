@@ -8,16 +8,16 @@
 /// from memory like a kernel's would; results are summed into a volatile to defeat dead-code
 /// elimination. Each figure is the best of the repetitions.
 
+#include "delmesh/geom/predicates.hpp"
+
 #include <array>
-#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <vector>
-
-#include "delmesh/geom/predicates.hpp"
 
 namespace {
 
@@ -164,7 +164,8 @@ int main(int argc, char** argv) {
       },
       [&](const Point* p) { return pos(orient3d_inline(DM_P(0), DM_P(1), DM_P(2), DM_P(3))); });
   const auto o3d = best_of(
-      deg3, reps, [](const Point* p) { return to_int(g::orient3d(DM_P(0), DM_P(1), DM_P(2), DM_P(3))); },
+      deg3, reps,
+      [](const Point* p) { return to_int(g::orient3d(DM_P(0), DM_P(1), DM_P(2), DM_P(3))); },
       [](const Point* p) {
         return to_int(g::orient3d_sos(DM_P(0), DM_P(1), DM_P(2), DM_P(3), 0, 1, 2, 3));
       });
@@ -176,7 +177,8 @@ int main(int argc, char** argv) {
         return to_int(g::detail::incircle_exact(DM_P(0), DM_P(1), DM_P(2), DM_P(3)));
       });
   const auto icd = best_of(
-      degc, reps, [](const Point* p) { return to_int(g::incircle(DM_P(0), DM_P(1), DM_P(2), DM_P(3))); },
+      degc, reps,
+      [](const Point* p) { return to_int(g::incircle(DM_P(0), DM_P(1), DM_P(2), DM_P(3))); },
       [](const Point* p) {
         return to_int(g::incircle_sos(DM_P(0), DM_P(1), DM_P(2), DM_P(3), 0, 1, 2, 3));
       });
@@ -185,7 +187,9 @@ int main(int argc, char** argv) {
       [&](const Point* p) {
         return pos(g::insphere_value(DM_P(0), DM_P(1), DM_P(2), DM_P(3), DM_P(4)));
       },
-      [](const Point* p) { return to_int(g::insphere(DM_P(0), DM_P(1), DM_P(2), DM_P(3), DM_P(4))); },
+      [](const Point* p) {
+        return to_int(g::insphere(DM_P(0), DM_P(1), DM_P(2), DM_P(3), DM_P(4)));
+      },
       [](const Point* p) {
         return to_int(g::detail::insphere_exact(DM_P(0), DM_P(1), DM_P(2), DM_P(3), DM_P(4)));
       },
@@ -194,18 +198,22 @@ int main(int argc, char** argv) {
       });
   const auto isd = best_of(
       degs, reps,
-      [](const Point* p) { return to_int(g::insphere(DM_P(0), DM_P(1), DM_P(2), DM_P(3), DM_P(4))); },
+      [](const Point* p) {
+        return to_int(g::insphere(DM_P(0), DM_P(1), DM_P(2), DM_P(3), DM_P(4)));
+      },
       [](const Point* p) {
         return to_int(g::insphere_sos(DM_P(0), DM_P(1), DM_P(2), DM_P(3), DM_P(4), 0, 1, 2, 3, 4));
       });
 #undef DM_P
 
-  std::printf("bench_predicates: %zu random points, %zu degenerate, best of %d, ns/call "
-              "(thread CPU time)\n", n, nd, reps);
-  std::printf("%-9s %7s %8s %6s %8s %6s %11s %11s %9s\n", "predicate", "plain", "filtered",
-              "ratio", "inline", "ratio", "exact(rnd)", "degenerate", "sos(deg)");
-  auto row = [](const char* name, double plain, double filt, double exact, double inl,
-                double deg, double sos) {
+  std::printf(
+      "bench_predicates: %zu random points, %zu degenerate, best of %d, ns/call "
+      "(thread CPU time)\n",
+      n, nd, reps);
+  std::printf("%-9s %7s %8s %6s %8s %6s %11s %11s %9s\n", "predicate", "plain", "filtered", "ratio",
+              "inline", "ratio", "exact(rnd)", "degenerate", "sos(deg)");
+  auto row = [](const char* name, double plain, double filt, double exact, double inl, double deg,
+                double sos) {
     std::printf("%-9s %7.2f %8.2f %6.2f ", name, plain, filt, filt / plain);
     if (inl > 0)
       std::printf("%8.2f %6.2f ", inl, filt / inl);
@@ -217,9 +225,10 @@ int main(int argc, char** argv) {
   row("orient3d", o3[0], o3[1], o3[2], o3[3], o3d[0], o3d[1]);
   row("incircle", ic[0], ic[1], ic[2], 0, icd[0], icd[1]);
   row("insphere", is[0], is[1], is[2], is[3], isd[0], isd[1]);
-  std::printf("plain: the library's *_value (one call each); inline: the same formula inlined "
-              "here;\nexact(rnd): the exact stage alone on random input (inexact differences); "
-              "degenerate: the\npredicate on exactly degenerate lattice input (filter fails, "
-              "exact stage on exact differences).\n");
+  std::printf(
+      "plain: the library's *_value (one call each); inline: the same formula inlined "
+      "here;\nexact(rnd): the exact stage alone on random input (inexact differences); "
+      "degenerate: the\npredicate on exactly degenerate lattice input (filter fails, "
+      "exact stage on exact differences).\n");
   return 0;
 }

@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 
 #include "delmesh/geom/constructions.hpp"
@@ -36,8 +36,8 @@ delmesh::TetMesh jittered_kuhn_grid(int n, std::uint64_t seed) {
           VertexId v[4];
           v[0] = VertexId(i) * s[0] + VertexId(j) * s[1] + VertexId(k) * s[2];
           for (int q = 0; q < 3; ++q) v[q + 1] = v[q] + s[o[q]];
-          if (geom::tet_signed_volume(m.point(v[0]), m.point(v[1]), m.point(v[2]),
-                                      m.point(v[3])) < 0)
+          if (geom::tet_signed_volume(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) <
+              0)
             std::swap(v[2], v[3]);
           m.new_tet(v[0], v[1], v[2], v[3]);
         }
@@ -69,9 +69,10 @@ int main(int argc, char** argv) {
     best_cpu = std::min(best_cpu, double(std::clock() - c0) / CLOCKS_PER_SEC);
     best = std::min(best, seconds_since(t0));
   }
-  std::printf("quality_report: best of %d: wall %.3f s, cpu %.3f s  (%.1f M tets/s, %.0f ns/tet "
-              "cpu)\n",
-              reps, best, best_cpu, tets / best_cpu * 1e-6, best_cpu / tets * 1e9);
+  std::printf(
+      "quality_report: best of %d: wall %.3f s, cpu %.3f s  (%.1f M tets/s, %.0f ns/tet "
+      "cpu)\n",
+      reps, best, best_cpu, tets / best_cpu * 1e-6, best_cpu / tets * 1e9);
 
   // The individual constructions, for comparison.
   double sink = 0;

@@ -28,8 +28,8 @@
 #include <cstring>
 
 #include "delaunay/filters.hpp"
-#include "delaunay/huge_pages.hpp"
 #include "delaunay/hilbert_sort.hpp"
+#include "delaunay/huge_pages.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "mesh/stopwatch.hpp"
 
@@ -484,8 +484,8 @@ class Kernel {
         int s = detail::orient3d_filter(d[fv[0]], d[fv[1]], d[fv[2]], bounds_.orient3d);
         if (s == 0) {
           ++stats_.exact_orient_calls;
-          s = to_int(geom::detail::orient3d_exact(point(v[fv[0]]), point(v[fv[1]]),
-                                                  point(v[fv[2]]), p));
+          s = to_int(
+              geom::detail::orient3d_exact(point(v[fv[0]]), point(v[fv[1]]), point(v[fv[2]]), p));
         }
         if (s > 0) {
           next = f;

@@ -1,4 +1,3 @@
-#include "delmesh/error.hpp"
 #include "delmesh/front/advance_front.hpp"
 
 #include <algorithm>
@@ -8,9 +7,10 @@
 #include <limits>
 #include <string>
 
-#include "front/point_octree.hpp"
+#include "delmesh/error.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "front/face_table.hpp"
+#include "front/point_octree.hpp"
 #include "mesh/stopwatch.hpp"
 
 namespace delmesh {
@@ -96,8 +96,8 @@ class FaceQueue {
         return;
       case FrontOptions::Order::Sweep: {
         const double x = (key - lo_) * inv_h_;
-        std::size_t b = x > 0 ? static_cast<std::size_t>(std::min(x, double(buckets_.size() - 1)))
-                              : 0;
+        std::size_t b =
+            x > 0 ? static_cast<std::size_t>(std::min(x, double(buckets_.size() - 1))) : 0;
         b = std::max(b, current_);
         buckets_[b].push_back(f);
         ++size_;
@@ -149,8 +149,7 @@ class FaceQueue {
 
 class Filler {
  public:
-  Filler(TetMesh& mesh, const FrontOptions& options, FrontStats& stats,
-         std::vector<TetId>* created)
+  Filler(TetMesh& mesh, const FrontOptions& options, FrontStats& stats, std::vector<TetId>* created)
       : m_(mesh), opt_(options), st_(stats), created_(created), queue_(options.order) {}
 
   void run(std::span<const FaceId> front, std::span<const VertexId> points);
@@ -172,9 +171,9 @@ void Filler::check_front(std::span<const FaceId> front) {
   for (const FaceId F : front) {
     const TetId t = F >> 2;
     if (F == kNone || t >= m_.num_tet_slots() || m_.is_deleted(t))
-      throw FrontError(FrontError::Reason::NotOpen, {kNone, kNone, kNone},
-                       "advance_front: face handle " + std::to_string(F) +
-                           " is not a face of a live tet");
+      throw FrontError(
+          FrontError::Reason::NotOpen, {kNone, kNone, kNone},
+          "advance_front: face handle " + std::to_string(F) + " is not a face of a live tet");
     if (m_.tet_adjacent[F] != kNone)
       throw FrontError(FrontError::Reason::NotOpen, face_of(m_, F),
                        "advance_front: front face " + face_text(face_of(m_, F)) +
@@ -186,8 +185,7 @@ void Filler::check_front(std::span<const FaceId> front) {
   edges.reserve(3 * front.size());
   for (std::uint32_t i = 0; i < front.size(); ++i) {
     const auto f = face_of(m_, front[i]);
-    for (int k = 0; k < 3; ++k)
-      edges.emplace_back(std::uint64_t(f[k]) << 32 | f[(k + 1) % 3], i);
+    for (int k = 0; k < 3; ++k) edges.emplace_back(std::uint64_t(f[k]) << 32 | f[(k + 1) % 3], i);
   }
   std::sort(edges.begin(), edges.end());
   auto count = [&](std::uint64_t key) {
@@ -228,8 +226,9 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
   cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
   for (const VertexId v : cand)
     if (v >= m_.num_vertices())
-      throw Error(ErrorKind::InvalidArgument, "advance_front: candidate vertex " + std::to_string(v) +
-                              " is not a vertex of the mesh");
+      throw Error(
+          ErrorKind::InvalidArgument,
+          "advance_front: candidate vertex " + std::to_string(v) + " is not a vertex of the mesh");
   st_.points = cand.size();
 
   auto t0 = std::chrono::steady_clock::now();
@@ -286,9 +285,9 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
       m_.link(F >> 2, static_cast<int>(F & 3), G >> 2, static_cast<int>(G & 3));
       ++st_.merges;
     } else {
-      throw FrontError(FrontError::Reason::Overlap, f,
-                       "advance_front: front face " + face_text(f) +
-                           " appears twice with the same orientation");
+      throw FrontError(
+          FrontError::Reason::Overlap, f,
+          "advance_front: front face " + face_text(f) + " appears twice with the same orientation");
     }
   }
 
@@ -301,7 +300,8 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
     if (p == kNone)
       throw FrontError(FrontError::Reason::NoInnerPoint, f,
                        "advance_front: no candidate point lies strictly on the inner side of "
-                       "front face " + face_text(f));
+                       "front face " +
+                           face_text(f));
     {
       double u[3], v[3], w[3], n[3];
       sub(m_.point(f[1]), m_.point(f[0]), u);
@@ -313,7 +313,8 @@ void Filler::run(std::span<const FaceId> front, std::span<const VertexId> points
     if (built6 > volume_limit6 || double(st_.tets) + 1 > max_tets)
       throw FrontError(FrontError::Reason::Overlap, f,
                        "advance_front: the front overlaps itself: the tetrahedra built at front "
-                       "face " + face_text(f) + " exceed the volume the front encloses");
+                       "face " +
+                           face_text(f) + " exceed the volume the front encloses");
     const TetId t = m_.new_tet(f[0], f[1], f[2], p);
     ++st_.tets;
     if (created_) created_->push_back(t);
@@ -408,8 +409,7 @@ VertexId Filler::find_fourth(VertexId ia, VertexId ib, VertexId ic) {
       if (geom::orient3d(a, b, c, p) != Sign::Positive) continue;
       if (best != kNone) {
         ++st_.insphere_calls;
-        if (geom::insphere_sos(a, b, c, pbest, p, ia, ib, ic, best, id) != Sign::Positive)
-          continue;
+        if (geom::insphere_sos(a, b, c, pbest, p, ia, ib, ic, best, id) != Sign::Positive) continue;
       }
       best = id;
       pbest = p;  // the octree copy: same values, local in memory

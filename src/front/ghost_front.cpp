@@ -22,7 +22,8 @@ std::vector<FaceId> ghost_front(TetMesh& mesh, std::span<const VertexId> triangl
     const VertexId a = triangles[i], b = triangles[i + 1], c = triangles[i + 2];
     for (const VertexId v : {a, b, c})
       if (v >= mesh.num_vertices())
-        throw Error(ErrorKind::InvalidArgument, "ghost_front: vertex " + std::to_string(v) + " out of range");
+        throw Error(ErrorKind::InvalidArgument,
+                    "ghost_front: vertex " + std::to_string(v) + " out of range");
     const TetId g = mesh.new_tet(a, c, b, kGhost);
     front.push_back(4 * g + 3);
     for (int f = 0; f < 3; ++f) {

@@ -1,4 +1,3 @@
-#include "delmesh/error.hpp"
 #include "front/point_octree.hpp"
 
 #include <algorithm>
@@ -6,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "delmesh/error.hpp"
 
 namespace delmesh {
 namespace {
@@ -27,15 +28,18 @@ float round_up(double x) {
 
 void PointOctree::build(std::span<const double> coords, std::span<const VertexId> ids,
                         std::size_t bucket_size) {
-  if (bucket_size == 0) throw Error(ErrorKind::InvalidArgument, "PointOctree: bucket_size must be >= 1");
-  if (ids.size() >= std::size_t(kNone)) throw Error(ErrorKind::InvalidArgument, "PointOctree: too many points");
+  if (bucket_size == 0)
+    throw Error(ErrorKind::InvalidArgument, "PointOctree: bucket_size must be >= 1");
+  if (ids.size() >= std::size_t(kNone))
+    throw Error(ErrorKind::InvalidArgument, "PointOctree: too many points");
   nodes_.clear();
   boxes_.clear();
   ids_.assign(ids.begin(), ids.end());
   xyz_.resize(3 * ids.size());
   for (std::size_t i = 0; i < ids.size(); ++i) {
     const std::size_t v = ids[i];
-    if (3 * v + 2 >= coords.size()) throw Error(ErrorKind::InvalidArgument, "PointOctree: vertex id out of range");
+    if (3 * v + 2 >= coords.size())
+      throw Error(ErrorKind::InvalidArgument, "PointOctree: vertex id out of range");
     for (int k = 0; k < 3; ++k) xyz_[3 * i + k] = coords[3 * v + k];
   }
   scratch_xyz_.resize(xyz_.size());
@@ -100,7 +104,8 @@ void PointOctree::split(std::uint32_t node, int depth, std::size_t bucket_size) 
     scratch_ids_[j] = ids_[i];
   }
   std::copy(scratch_xyz_.begin() + 3 * std::ptrdiff_t(begin),
-            scratch_xyz_.begin() + 3 * std::ptrdiff_t(end), xyz_.begin() + 3 * std::ptrdiff_t(begin));
+            scratch_xyz_.begin() + 3 * std::ptrdiff_t(end),
+            xyz_.begin() + 3 * std::ptrdiff_t(begin));
   std::copy(scratch_ids_.begin() + begin, scratch_ids_.begin() + end, ids_.begin() + begin);
 
   const auto first = static_cast<std::uint32_t>(nodes_.size());
@@ -126,8 +131,7 @@ std::size_t PointOctree::num_leaves() const {
 
 std::size_t PointOctree::memory_bytes() const {
   return nodes_.capacity() * sizeof(Node) + boxes_.capacity() * sizeof(Box) +
-         xyz_.capacity() * sizeof(double) +
-         ids_.capacity() * sizeof(VertexId);
+         xyz_.capacity() * sizeof(double) + ids_.capacity() * sizeof(VertexId);
 }
 
 }  // namespace delmesh

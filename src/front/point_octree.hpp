@@ -33,15 +33,15 @@ class PointOctree {
     float hi[3];
   };
   struct Node {
-    float mid[3];               ///< split point: centre of the tight box
-    std::uint32_t begin = 0;    ///< points [begin, end) in leaf order
+    float mid[3];             ///< split point: centre of the tight box
+    std::uint32_t begin = 0;  ///< points [begin, end) in leaf order
     std::uint32_t end = 0;
     std::uint32_t first_child = kNone;  ///< kNone for a leaf
-    std::uint8_t mask = 0;      ///< bit o set iff octant o has a child
+    std::uint8_t mask = 0;              ///< bit o set iff octant o has a child
     bool is_leaf() const { return first_child == kNone; }
     std::uint32_t child(int octant) const {
-      return first_child + static_cast<std::uint32_t>(
-                               __builtin_popcount(unsigned(mask) & ((1u << octant) - 1u)));
+      return first_child +
+             static_cast<std::uint32_t>(__builtin_popcount(unsigned(mask) & ((1u << octant) - 1u)));
     }
   };
 

@@ -12,7 +12,9 @@
 namespace delmesh {
 namespace {
 
-bool marked(const TetMesh& m, TetId t) { return (m.tet_flags[t] & kTetMarked) != 0; }
+bool marked(const TetMesh& m, TetId t) {
+  return (m.tet_flags[t] & kTetMarked) != 0;
+}
 
 /// True iff every tet around the edge (x,y) of tet t is marked, walking across the faces
 /// that contain the edge.
@@ -136,7 +138,8 @@ RegridResult regrid(TetMesh& m, std::span<const TetId> cavity, std::span<const d
       if (nz == 3) fail("point " + geom::point_text(p) + " coincides with a vertex");
       if (nz == 1) {
         const FaceId A = m.adjacent(t, zero[0]);
-        if (!marked(m, A >> 2)) fail("point " + geom::point_text(p) + " lies on the cavity's boundary");
+        if (!marked(m, A >> 2))
+          fail("point " + geom::point_text(p) + " lies on the cavity's boundary");
       }
       if (nz == 2) {
         VertexId e[2];

@@ -32,9 +32,9 @@ Frame2d frame_2d(const double* a, const double* b, const double* c) {
   double abx = b[0] - a[0], aby = b[1] - a[1];
   double bcx = c[0] - b[0], bcy = c[1] - b[1];
   double cax = a[0] - c[0], cay = a[1] - c[1];
-  const double s = detail::pow2_scale_for(std::max({std::fabs(abx), std::fabs(aby),
-                                                    std::fabs(bcx), std::fabs(bcy),
-                                                    std::fabs(cax), std::fabs(cay)}));
+  const double s =
+      detail::pow2_scale_for(std::max({std::fabs(abx), std::fabs(aby), std::fabs(bcx),
+                                       std::fabs(bcy), std::fabs(cax), std::fabs(cay)}));
   abx *= s, aby *= s, bcx *= s, bcy *= s, cax *= s, cay *= s;
   const double lab = abx * abx + aby * aby, lbc = bcx * bcx + bcy * bcy,
                lca = cax * cax + cay * cay;
@@ -133,7 +133,8 @@ Sphere tet_insphere(const double* a, const double* b, const double* c, const dou
   if (s == 0) return {{a[0], a[1], a[2]}, 0.0};
   // Barycentric weights are the face areas: centre = a + sum_i A_i (p_i - a) / sum A.
   Vec3 off;
-  for (int k = 0; k < 3; ++k) off[k] = (nl[1] * f.e[0][k] + nl[2] * f.e[1][k] + nl[3] * f.e[2][k]) / s;
+  for (int k = 0; k < 3; ++k)
+    off[k] = (nl[1] * f.e[0][k] + nl[2] * f.e[1][k] + nl[3] * f.e[2][k]) / s;
   return {add_scaled(a, off, f.inv_scale), detail::tet_inradius_of(f, nl)};
 }
 

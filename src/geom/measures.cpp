@@ -86,8 +86,8 @@ Vec3 triangle_area_vector(const double* a, const double* b, const double* c) {
 
 std::array<double, 3> triangle_angles(const double* a, const double* b, const double* c) {
   Vec3 ab = sub(b, a), bc = sub(c, b), ca = sub(a, c);
-  const double s =
-      detail::pow2_scale_for(std::max({detail::max_abs(ab), detail::max_abs(bc), detail::max_abs(ca)}));
+  const double s = detail::pow2_scale_for(
+      std::max({detail::max_abs(ab), detail::max_abs(bc), detail::max_abs(ca)}));
   ab = scale(ab, s), bc = scale(bc, s), ca = scale(ca, s);
   // Reversed edges recomputed, not negated (see detail::triangle_frame).
   return {vertex_angle(ab, detail::scaled_sub(c, a, s)),

@@ -16,12 +16,13 @@
 ///  - when that is not decisive, the determinant of the raw coordinates with a column of ones
 ///    (and of lifts) in expansion arithmetic, so no difference needs to be exact.
 
+#include "delmesh/geom/predicates.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
-#include "delmesh/geom/predicates.hpp"
 #include "geom/expansion.hpp"
 
 namespace delmesh::geom {
@@ -190,8 +191,7 @@ Wide<N> operator-(const Wide<N>& a, const Wide<N>& b) {
   Wide<N> r;
   std::uint64_t borrow = 0;
   for (int i = 0; i < N; ++i) {
-    const UInt128 t =
-        static_cast<UInt128>(a.w[i]) - b.w[i] - borrow;
+    const UInt128 t = static_cast<UInt128>(a.w[i]) - b.w[i] - borrow;
     r.w[i] = static_cast<std::uint64_t>(t);
     borrow = static_cast<std::uint64_t>(t >> 64) & 1;
   }
@@ -206,8 +206,7 @@ Wide<N> operator*(const Wide<N>& a, const Wide<N>& b) {
   for (int i = 0; i < N; ++i) {
     std::uint64_t carry = 0;
     for (int j = 0; i + j < N; ++j) {
-      const UInt128 t =
-          static_cast<UInt128>(a.w[i]) * b.w[j] + r.w[i + j] + carry;
+      const UInt128 t = static_cast<UInt128>(a.w[i]) * b.w[j] + r.w[i + j] + carry;
       r.w[i + j] = static_cast<std::uint64_t>(t);
       carry = static_cast<std::uint64_t>(t >> 64);
     }
@@ -354,8 +353,12 @@ Dw dw_add(Dw x, Dw y) {
   return z;
 }
 
-Dw dw_neg(Dw x) { return {-x.h, -x.l}; }
-Dw dw_sub(Dw x, Dw y) { return dw_add(x, dw_neg(y)); }
+Dw dw_neg(Dw x) {
+  return {-x.h, -x.l};
+}
+Dw dw_sub(Dw x, Dw y) {
+  return dw_add(x, dw_neg(y));
+}
 
 Dw dw_scale(Dw x, double y) {
   double ch, cl1, th, tl1;
@@ -423,8 +426,8 @@ Expansion<2 * Dim> lift_of(const double* p) {
       if (i != r) o[j++] = p[i];
     const Expansion<96> o3 = expansion::compress(orient3d_raw(o[0], o[1], o[2], o[3]));
     const Expansion<kTerm> t = o3 * lift_of<3>(p[r]);
-    acc[1 - cur].n = expansion::sum_raw(acc[cur].n, acc[cur].c, t.n, t.c, r % 2 == 0,
-                                        acc[1 - cur].c);
+    acc[1 - cur].n =
+        expansion::sum_raw(acc[cur].n, acc[cur].c, t.n, t.c, r % 2 == 0, acc[1 - cur].c);
     cur = 1 - cur;
   }
   return acc[cur].sign();
@@ -442,8 +445,8 @@ Sign incircle_raw(const double* a, const double* b, const double* c, const doubl
       if (i != r) o[j++] = p[i];
     const Expansion<12> o2 = expansion::compress(orient2d_raw(o[0], o[1], o[2]));
     const Expansion<kTerm> t = o2 * lift_of<2>(p[r]);
-    acc[1 - cur].n = expansion::sum_raw(acc[cur].n, acc[cur].c, t.n, t.c, r % 2 == 1,
-                                        acc[1 - cur].c);
+    acc[1 - cur].n =
+        expansion::sum_raw(acc[cur].n, acc[cur].c, t.n, t.c, r % 2 == 1, acc[1 - cur].c);
     cur = 1 - cur;
   }
   return acc[cur].sign();
@@ -544,7 +547,9 @@ Sign insphere_exact(const double* a, const double* b, const double* c, const dou
   // the eight-term sum adds 8u of at most 5u perm: below 128 u^2 perm in all. With the
   // exact value (second try below), 256 u^2 perm plus the estimate's error and the final
   // rounding is safe.
-  auto dot = [](const double* x, const double* y) { return (x[0] * y[0] + x[1] * y[1]) + x[2] * y[2]; };
+  auto dot = [](const double* x, const double* y) {
+    return (x[0] * y[0] + x[1] * y[1]) + x[2] * y[2];
+  };
   auto lift = [&](const double* x) { return dot(x, x); };
   const double dqrs = det3_value(q, r, s), dprs = det3_value(p, r, s);
   const double dpqs = det3_value(p, q, s), dpqr = det3_value(p, q, r);
@@ -552,10 +557,9 @@ Sign insphere_exact(const double* a, const double* b, const double* c, const dou
   const double ddprs = (det3_value(xp, r, s) + det3_value(p, xr, s)) + det3_value(p, r, xs);
   const double ddpqs = (det3_value(xp, q, s) + det3_value(p, xq, s)) + det3_value(p, q, xs);
   const double ddpqr = (det3_value(xp, q, r) + det3_value(p, xq, r)) + det3_value(p, q, xr);
-  const double first = ((2 * dot(p, xp) * dqrs + lift(p) * ddqrs) -
-                        (2 * dot(q, xq) * dprs + lift(q) * ddprs)) +
-                       ((2 * dot(r, xr) * dpqs + lift(r) * ddpqs) -
-                        (2 * dot(s, xs) * dpqr + lift(s) * ddpqr));
+  const double first =
+      ((2 * dot(p, xp) * dqrs + lift(p) * ddqrs) - (2 * dot(q, xq) * dprs + lift(q) * ddprs)) +
+      ((2 * dot(r, xr) * dpqs + lift(r) * ddpqs) - (2 * dot(s, xs) * dpqr + lift(s) * ddpqr));
   const double perm = (lift(p) * det3_permanent(q, r, s) + lift(q) * det3_permanent(p, r, s)) +
                       (lift(r) * det3_permanent(p, q, s) + lift(s) * det3_permanent(p, q, r));
   // Adaptive stage, first try: the value at the rounded differences in double-word arithmetic.

@@ -130,19 +130,17 @@ Sign insphere_sos(const double* a, const double* b, const double* c, const doubl
   return detail::insphere_sos_tie(a, b, c, d, e, ia, ib, ic, id, ie);
 }
 
-Sign detail::insphere_sos_exact(const double* a, const double* b, const double* c,
-                                const double* d, const double* e, std::uint64_t ia,
-                                std::uint64_t ib, std::uint64_t ic, std::uint64_t id,
-                                std::uint64_t ie) {
+Sign detail::insphere_sos_exact(const double* a, const double* b, const double* c, const double* d,
+                                const double* e, std::uint64_t ia, std::uint64_t ib,
+                                std::uint64_t ic, std::uint64_t id, std::uint64_t ie) {
   const Sign s = insphere_exact(a, b, c, d, e);
   if (s != Sign::Zero) return s;
   return insphere_sos_tie(a, b, c, d, e, ia, ib, ic, id, ie);
 }
 
-Sign detail::insphere_sos_tie(const double* a, const double* b, const double* c,
-                              const double* d, const double* e, std::uint64_t ia,
-                              std::uint64_t ib, std::uint64_t ic, std::uint64_t id,
-                              std::uint64_t ie) {
+Sign detail::insphere_sos_tie(const double* a, const double* b, const double* c, const double* d,
+                              const double* e, std::uint64_t ia, std::uint64_t ib, std::uint64_t ic,
+                              std::uint64_t id, std::uint64_t ie) {
   const double* p[5] = {a, b, c, d, e};
   std::uint64_t ids[5] = {ia, ib, ic, id, ie};
   const Sign parity = sort_by_index(p, ids) > 0 ? Sign::Positive : Sign::Negative;

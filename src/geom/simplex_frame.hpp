@@ -23,7 +23,7 @@ inline constexpr double kRadToDeg = 57.295779513082320876798;  // 180 / pi
 inline double pow2_scale_for(double m) {
   const auto bits = std::bit_cast<std::uint64_t>(m);
   auto biased = static_cast<std::int64_t>((bits >> 52) & 0x7ff);  // m = 2^(biased-1023) * 1.f
-  if (biased > 2045) biased = 2045;                                // keep s normal (s >= 2^-1022)
+  if (biased > 2045) biased = 2045;                               // keep s normal (s >= 2^-1022)
   return std::bit_cast<double>(static_cast<std::uint64_t>(2046 - biased) << 52);
 }
 
@@ -151,7 +151,8 @@ inline double tet_circumradius_of(const TetFrame& f) {
 }
 
 /// Outward face normals (for a positively oriented tet) with length twice the face area (in
-/// scaled units: times scale^2); face i is opposite vertex i. Faces 1-3 from vertex 0's edges, face 0 from vertex 1's.
+/// scaled units: times scale^2); face i is opposite vertex i. Faces 1-3 from vertex 0's edges, face
+/// 0 from vertex 1's.
 inline void tet_face_normals(const TetFrame& f, Vec3 n[4]) {
   n[0] = cross(f.e[3], f.e[4]);  // (p2-p1) x (p3-p1)
   n[1] = cross(f.e[2], f.e[1]);  // (p3-p0) x (p2-p0)

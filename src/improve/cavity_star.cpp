@@ -54,10 +54,9 @@ double unoriented_signed_cos2(const std::array<const double*, 4>& p, int apex,
                    ad = geom::sub(p[3], p[0]), bc = geom::sub(p[2], p[1]),
                    bd = geom::sub(p[3], p[1]);
   // n[k]: the area vector of the face opposite vertex k, turned away from vertex k.
-  geom::Vec3 n[4] = {apex == 0 ? fixed.n : geom::cross(bc, bd),
-                     apex == 1 ? fixed.n : geom::cross(ac, ad),
-                     apex == 2 ? fixed.n : geom::cross(ab, ad),
-                     apex == 3 ? fixed.n : geom::cross(ab, ac)};
+  geom::Vec3 n[4] = {
+      apex == 0 ? fixed.n : geom::cross(bc, bd), apex == 1 ? fixed.n : geom::cross(ac, ad),
+      apex == 2 ? fixed.n : geom::cross(ab, ad), apex == 3 ? fixed.n : geom::cross(ab, ac)};
   const geom::Vec3 to_opposite[4] = {geom::scale(ab, -1), ab, ac, ad};  // p_k minus its face
   double inv[4];
   for (int k = 0; k < 4; ++k) {
@@ -220,8 +219,7 @@ bool carve_cavity(const Context& ctx, CavityStar& c, const geom::Vec3& x, Vertex
   return false;
 }
 
-void cavity_vertices(const TetMesh& m, const std::vector<TetId>& tets,
-                     std::vector<VertexId>& out) {
+void cavity_vertices(const TetMesh& m, const std::vector<TetId>& tets, std::vector<VertexId>& out) {
   out.clear();
   for (const TetId t : tets)
     for (int k = 0; k < 4; ++k) out.push_back(m.vertex(t, k));
@@ -258,12 +256,10 @@ double star_angle_bound(const TetMesh& m, const CavityStar& c, TetAngles* known)
   static thread_local std::vector<EdgeAngle> edges;
   edges.clear();
   for (const TetId t : c.tets) {
-    const std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2),
-                                    m.vertex(t, 3)};
-    const std::array<double, 6> a =
-        known ? known->of(m, t)
-              : geom::tet_dihedral_angles(m.point(q[0]), m.point(q[1]), m.point(q[2]),
-                                          m.point(q[3]));
+    const std::array<VertexId, 4> q{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2), m.vertex(t, 3)};
+    const std::array<double, 6> a = known ? known->of(m, t)
+                                          : geom::tet_dihedral_angles(m.point(q[0]), m.point(q[1]),
+                                                                      m.point(q[2]), m.point(q[3]));
     for (int e = 0; e < 6; ++e)
       edges.push_back({edge_key(q[geom::kTetEdges[e][0]], q[geom::kTetEdges[e][1]]), a[e]});
   }
@@ -284,8 +280,9 @@ double star_angle_bound(const TetMesh& m, const CavityStar& c, TetAngles* known)
     const auto& fv = kFaceVertex[f];
     for (int j = 0; j < 3; ++j) {
       const std::uint64_t k = edge_key(c.star[i][fv[j]], c.star[i][fv[(j + 1) % 3]]);
-      const auto it = std::lower_bound(edges.begin(), edges.end(), k,
-                                       [](const EdgeAngle& x, std::uint64_t y) { return x.key < y; });
+      const auto it =
+          std::lower_bound(edges.begin(), edges.end(), k,
+                           [](const EdgeAngle& x, std::uint64_t y) { return x.key < y; });
       if (it != edges.end() && it->key == k) bound = std::min(bound, it->angle / 2);
     }
   }

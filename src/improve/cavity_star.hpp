@@ -95,8 +95,7 @@ bool carve_cavity(const Context& ctx, CavityStar& c, const geom::Vec3& x, Vertex
                   const std::vector<TetId>& kept, std::vector<TetId>& hidden);
 
 /// The distinct vertices of `tets`, sorted, in `out`.
-void cavity_vertices(const TetMesh& m, const std::vector<TetId>& tets,
-                     std::vector<VertexId>& out);
+void cavity_vertices(const TetMesh& m, const std::vector<TetId>& tets, std::vector<VertexId>& out);
 /// The mean length of the edges of `tets` (each tet's six, shared ones counted again).
 double mean_edge(const TetMesh& m, const std::vector<TetId>& tets);
 
@@ -143,9 +142,8 @@ double star_worst_cos2(const CavityStar& c, const geom::Vec3& x, double cut = 2,
 template <class Eval>
 void compass_search(double step, geom::Vec3& x, double& value, Eval eval) {
   static constexpr double kDirs[14][3] = {
-      {1, 0, 0},   {-1, 0, 0},  {0, 1, 0},   {0, -1, 0},  {0, 0, 1},    {0, 0, -1},
-      {1, 1, 1},   {1, 1, -1},  {1, -1, 1},  {1, -1, -1}, {-1, 1, 1},   {-1, 1, -1},
-      {-1, -1, 1}, {-1, -1, -1}};
+      {1, 0, 0},  {-1, 0, 0}, {0, 1, 0},   {0, -1, 0}, {0, 0, 1},   {0, 0, -1},  {1, 1, 1},
+      {1, 1, -1}, {1, -1, 1}, {1, -1, -1}, {-1, 1, 1}, {-1, 1, -1}, {-1, -1, 1}, {-1, -1, -1}};
   const double last = step * kCompassLastStep;
   while (step > last) {
     bool moved = false;

@@ -15,8 +15,8 @@
 /// max over i < j < k of min(best(i, j), best(j, k), q(i, j, k)), with best(i, i+1) = +inf
 /// and q(i, j, k) the worser of the two tets of triangle ijk; the answer is best(0, n-1).
 /// O(n^3) for n <= kMaxEdgeRing; q(i, j, k) is computed only when min(best(i, j), best(j, k))
-/// beats the best split of (i, k) found so far (otherwise it cannot change the choice). The 3-2 flip (n = 3) and the 4-4 flip (n = 4) are its
-/// smallest cases.
+/// beats the best split of (i, k) found so far (otherwise it cannot change the choice). The 3-2
+/// flip (n = 3) and the 4-4 flip (n = 4) are its smallest cases.
 #include <algorithm>
 #include <array>
 #include <cstdint>

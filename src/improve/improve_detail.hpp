@@ -72,9 +72,7 @@ struct Context {
     return result->face_marker[4 * std::size_t(t) + f] != kNoFaceMarker ||
            result->mesh.adjacent(t, f) == kNone;
   }
-  Freedom freedom_of(VertexId v) const {
-    return v < freedom.size() ? freedom[v] : Freedom::Fixed;
-  }
+  Freedom freedom_of(VertexId v) const { return v < freedom.size() ? freedom[v] : Freedom::Fixed; }
 
   /// The smallest dihedral angle of tet slot t (min_dihedral(mesh(), t)), from `angle` when
   /// it is known there. With `cache_angles` (set by the pass driver) each value computed is
@@ -167,8 +165,8 @@ bool insert_vertex(Context& ctx, TetId t, std::size_t extra_bad, double target,
 /// unless that angle is above the cavity's; without it the best star is applied whatever its
 /// angle (the first step of a compound operation). The new tets go to `changed`;
 /// *cavity_bad, when given, receives the count of replaced tets below `target`.
-bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& changed,
-                     double target, std::size_t* cavity_bad = nullptr, bool require_gain = true);
+bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& changed, double target,
+                     std::size_t* cavity_bad = nullptr, bool require_gain = true);
 /// Move the Segment vertex v to the point at fraction s (0 < s < 1) of the open interval
 /// between its neighbours along its subsegment line, whatever its star's worst angle, when
 /// every star tet stays positively oriented (exact); the star goes to `changed`. The first

@@ -117,9 +117,8 @@ bool Driver::improve_tet(TetId t) {
   const bool flips = options_.flips;
   if (flips || options_.edge_removal) {
     // Edges by their dihedral angle in t, smallest first.
-    const auto angles =
-        geom::tet_dihedral_angles(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
-                                  m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3)));
+    const auto angles = geom::tet_dihedral_angles(m.point(m.vertex(t, 0)), m.point(m.vertex(t, 1)),
+                                                  m.point(m.vertex(t, 2)), m.point(m.vertex(t, 3)));
     std::array<int, 6> order = {0, 1, 2, 3, 4, 5};
     std::sort(order.begin(), order.end(), [&](int x, int y) { return angles[x] < angles[y]; });
     const std::size_t min_n = flips ? 3 : 5;
@@ -127,12 +126,11 @@ bool Driver::improve_tet(TetId t) {
     for (const int e : order) {
       const int ia = geom::kTetEdges[e][0], ib = geom::kTetEdges[e][1];
       // Skipped while it is known to fail: the tet and both ends of the edge as they were.
-      const FailureMemo::EdgeKey key = {m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2), m.vertex(t, 3),
-                           static_cast<VertexId>(e)};
+      const FailureMemo::EdgeKey key = {m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2),
+                                        m.vertex(t, 3), static_cast<VertexId>(e)};
       if (memo_.edge_removal_fails(key, m.vertex(t, ia), m.vertex(t, ib))) continue;
       const std::size_t before = changed_.size();
-      if (remove_edge_of(ctx_, t, ia, ib, min_n, max_n, changed_,
-                         options_.min_dihedral_degrees)) {
+      if (remove_edge_of(ctx_, t, ia, ib, min_n, max_n, changed_, options_.min_dihedral_degrees)) {
         const std::size_t made = changed_.size() - before;  // 2(n-2) tets for a ring of n
         (made == 2 ? stats_.flips32 : made == 4 ? stats_.flips44 : stats_.edge_removals)++;
         return true;
@@ -145,8 +143,7 @@ bool Driver::improve_tet(TetId t) {
     const std::size_t max_faces = options_.multi_face_removal ? kMaxRemovedFaces : 1;
     for (int f = 0; f < 4; ++f) {
       const std::size_t before = changed_.size();
-      if (multi_face_of(ctx_, t, f, min_ring, max_faces, changed_,
-                        options_.min_dihedral_degrees)) {
+      if (multi_face_of(ctx_, t, f, min_ring, max_faces, changed_, options_.min_dihedral_degrees)) {
         const std::size_t made = changed_.size() - before;  // one tet per ring edge
         (made == 3 ? stats_.flips23 : stats_.multi_face_removals)++;
         return true;

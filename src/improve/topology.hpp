@@ -33,10 +33,10 @@ bool replace_tets(Context& ctx, std::span<const TetId> old_tets,
                   std::span<const std::array<VertexId, 4>> fresh, std::vector<TetId>& changed,
                   double target = 0, bool require_gain = true);
 
-/// The tets around the edge (v(t,ia), v(t,ib)) of tet t, as a ring (delmesh::edge_ring): tets[i] has the vertices
-/// a, b, ring[i], ring[i+1 mod n], and orient3d(a, b, ring[i], ring[i+1]) > 0 (the tet is
-/// (a, b, ring[i], ring[i+1]) up to an even permutation). False when the edge is not interior
-/// to one region: a face around it is a surface face or has no neighbour, a tet of another
+/// The tets around the edge (v(t,ia), v(t,ib)) of tet t, as a ring (delmesh::edge_ring): tets[i]
+/// has the vertices a, b, ring[i], ring[i+1 mod n], and orient3d(a, b, ring[i], ring[i+1]) > 0 (the
+/// tet is (a, b, ring[i], ring[i+1]) up to an even permutation). False when the edge is not
+/// interior to one region: a face around it is a surface face or has no neighbour, a tet of another
 /// region is met, or the ring has more than `max_n` tets.
 bool edge_ring(const Context& ctx, TetId t, int ia, int ib, std::size_t max_n,
                std::vector<TetId>& tets, std::vector<VertexId>& ring);

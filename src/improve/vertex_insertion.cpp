@@ -12,10 +12,10 @@
 // centroid of the cavity's vertices, the centroid of the bad tet, and a point above each of the
 // bad tet's surface faces; for each start the cavity is first carved (the tets behind any
 // boundary face the start does not see leave it, never the bad tet), so the search begins
-// inside the kernel of the star-shaped cavity that is left. Every star tet is tested with exact orientation, and
-// the star of a point that sees every boundary face of the cavity from inside fills the cavity
-// exactly, so the new tets are a valid triangulation with the old boundary (replace_tets
-// checks the face matching once more before anything changes).
+// inside the kernel of the star-shaped cavity that is left. Every star tet is tested with exact
+// orientation, and the star of a point that sees every boundary face of the cavity from inside
+// fills the cavity exactly, so the new tets are a valid triangulation with the old boundary
+// (replace_tets checks the face matching once more before anything changes).
 
 #include <algorithm>
 #include <array>

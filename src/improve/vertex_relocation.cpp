@@ -40,8 +40,8 @@ bool holds(const std::vector<TetId>& v, TetId t) {
 
 }  // namespace
 
-bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& changed,
-                     double target, std::size_t* cavity_bad, bool require_gain) {
+bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& changed, double target,
+                     std::size_t* cavity_bad, bool require_gain) {
   TetMesh& m = ctx.mesh();
   if (ctx.freedom_of(v) != Freedom::Free || m.is_deleted(t) || m.is_ghost(t)) return false;
   std::vector<TetId> star;
@@ -86,10 +86,9 @@ bool relocate_vertex(Context& ctx, VertexId v, TetId t, std::vector<TetId>& chan
       if (!(value > 0)) continue;
       // The search minimises, so it is handed the angle with its sign turned (exact).
       double neg = -value;
-      compass_search(kCompassFirstStep * edge, x, neg,
-                     [&](const geom::Vec3& y, double cut, int) {
-                       return -star_worst_from_hot(c, y, -cut);
-                     });
+      compass_search(kCompassFirstStep * edge, x, neg, [&](const geom::Vec3& y, double cut, int) {
+        return -star_worst_from_hot(c, y, -cut);
+      });
       if (-neg > best) {
         best = -neg;
         best_x = x;

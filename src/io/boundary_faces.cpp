@@ -15,7 +15,9 @@ namespace delmesh::io {
 
 namespace {
 
-bool is_real(const TetMesh& mesh, TetId t) { return !mesh.is_deleted(t) && !mesh.is_ghost(t); }
+bool is_real(const TetMesh& mesh, TetId t) {
+  return !mesh.is_deleted(t) && !mesh.is_ghost(t);
+}
 
 /// True when some real tet has a neighbour recorded: the adjacency is then trusted.
 bool has_adjacency(const TetMesh& mesh) {
@@ -65,18 +67,17 @@ std::vector<FaceId> partners_by_matching(const TetMesh& mesh) {
       keys.push_back(k);
     }
   }
-  std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
-    return a.v != b.v ? a.v < b.v : a.face < b.face;
-  });
+  std::sort(keys.begin(), keys.end(),
+            [](const Key& a, const Key& b) { return a.v != b.v ? a.v < b.v : a.face < b.face; });
   std::vector<FaceId> partner(4 * slots, kNone);
   for (std::size_t i = 0; i < keys.size();) {
     std::size_t j = i + 1;
     while (j < keys.size() && keys[j].v == keys[i].v) ++j;
     if (j - i > 2) {
-      throw Error(ErrorKind::InvalidArgument, "boundary faces: face (" + std::to_string(keys[i].v[0]) + ", " +
-                               std::to_string(keys[i].v[1]) + ", " +
-                               std::to_string(keys[i].v[2]) + ") is shared by " +
-                               std::to_string(j - i) + " tets");
+      throw Error(ErrorKind::InvalidArgument,
+                  "boundary faces: face (" + std::to_string(keys[i].v[0]) + ", " +
+                      std::to_string(keys[i].v[1]) + ", " + std::to_string(keys[i].v[2]) +
+                      ") is shared by " + std::to_string(j - i) + " tets");
     }
     if (j - i == 2) {
       partner[keys[i].face] = keys[i + 1].face;
@@ -93,12 +94,14 @@ BoundaryFaces boundary_faces(const TetMesh& mesh, std::span<const int> face_mark
   const std::size_t slots = mesh.num_tet_slots();
   const bool regions = !mesh.tet_region.empty();
   if (regions && mesh.tet_region.size() != slots) {
-    throw Error(ErrorKind::InvalidArgument, "tet_region has " + std::to_string(mesh.tet_region.size()) +
-                             " entries for " + std::to_string(slots) + " tet slots");
+    throw Error(ErrorKind::InvalidArgument,
+                "tet_region has " + std::to_string(mesh.tet_region.size()) + " entries for " +
+                    std::to_string(slots) + " tet slots");
   }
   if (!face_marker.empty() && face_marker.size() != 4 * slots) {
-    throw Error(ErrorKind::InvalidArgument, "face_marker has " + std::to_string(face_marker.size()) +
-                             " entries for " + std::to_string(4 * slots) + " faces");
+    throw Error(ErrorKind::InvalidArgument,
+                "face_marker has " + std::to_string(face_marker.size()) + " entries for " +
+                    std::to_string(4 * slots) + " faces");
   }
   const std::vector<FaceId> partner =
       has_adjacency(mesh) ? partners_from_adjacency(mesh) : partners_by_matching(mesh);

@@ -85,13 +85,24 @@ inline int skipped_record_size(const std::string& key, int dim, bool tets) {
   static const struct {
     const char* key;
     int size;
-  } kSections[] = {{"edges", 3},           {"tetrahedra", 5},        {"hexahedra", 9},
-                   {"prisms", 7},          {"pyramids", 6},          {"corners", 1},
-                   {"ridges", 1},          {"requiredvertices", 1},  {"requirededges", 1},
-                   {"requiredtriangles", 1}, {"requiredquadrilaterals", 1},
-                   {"normalatvertices", 2}, {"normalattrianglevertices", 3},
-                   {"normalatquadrilateralvertices", 3}, {"tangentatedges", 3},
-                   {"tangentatvertices", 2}, {"identifier", 0}, {"geometry", 0}};
+  } kSections[] = {{"edges", 3},
+                   {"tetrahedra", 5},
+                   {"hexahedra", 9},
+                   {"prisms", 7},
+                   {"pyramids", 6},
+                   {"corners", 1},
+                   {"ridges", 1},
+                   {"requiredvertices", 1},
+                   {"requirededges", 1},
+                   {"requiredtriangles", 1},
+                   {"requiredquadrilaterals", 1},
+                   {"normalatvertices", 2},
+                   {"normalattrianglevertices", 3},
+                   {"normalatquadrilateralvertices", 3},
+                   {"tangentatedges", 3},
+                   {"tangentatvertices", 2},
+                   {"identifier", 0},
+                   {"geometry", 0}};
   if (key == "normals" || key == "tangents") return dim;
   if (tets && key == "tetrahedra") return 0;
   if (tets && key == "quadrilaterals") return 5;

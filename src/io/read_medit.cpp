@@ -14,9 +14,9 @@
 
 namespace delmesh::io {
 
-using detail::TokenStream;
 using detail::lower;
 using detail::skipped_record_size;
+using detail::TokenStream;
 
 Plc read_medit(const std::string& path) {
   const std::string text = detail::load_file(path);

@@ -45,13 +45,15 @@ int dim_of_type(long long type) {
 
 class MshReader {
  public:
-  MshReader(const std::string& path, const std::string& text) : path_(path), in_(path, text, false) {}
+  MshReader(const std::string& path, const std::string& text)
+      : path_(path), in_(path, text, false) {}
 
   TetMesh read(BoundaryFaces* faces) {
     std::string_view token;
     bool have_format = false, have_nodes = false, have_elements = false;
     while (in_.next(token)) {
-      if (token.empty() || token[0] != '$') in_.fail("expected a section such as $Nodes, got " + detail::quote(token));
+      if (token.empty() || token[0] != '$')
+        in_.fail("expected a section such as $Nodes, got " + detail::quote(token));
       const std::string name(token.substr(1));
       if (name == "MeshFormat") {
         read_format();
@@ -100,7 +102,8 @@ class MshReader {
     } else {
       in_.fail("expected MSH version 4.1 or 2.2, got " + detail::quote(std::to_string(v)));
     }
-    if (file_type != 0) in_.fail("binary .msh files are not supported (write them with -format msh41 ascii)");
+    if (file_type != 0)
+      in_.fail("binary .msh files are not supported (write them with -format msh41 ascii)");
   }
 
   void expect_end(const std::string& name) {
@@ -173,7 +176,8 @@ class MshReader {
       if (named != named_.end()) return named->second;
     }
     const long long v = have_physical ? physical : entity;
-    if (v < INT32_MIN || v > INT32_MAX) in_.fail("tag " + std::to_string(v) + " does not fit an int");
+    if (v < INT32_MIN || v > INT32_MAX)
+      in_.fail("tag " + std::to_string(v) + " does not fit an int");
     return static_cast<int>(v);
   }
 
@@ -218,7 +222,8 @@ class MshReader {
 
   VertexId node(long long tag) {
     auto it = node_index_.find(tag);
-    if (it == node_index_.end()) in_.fail("element refers to node " + std::to_string(tag) + ", which is not in $Nodes");
+    if (it == node_index_.end())
+      in_.fail("element refers to node " + std::to_string(tag) + ", which is not in $Nodes");
     return it->second;
   }
 
@@ -254,7 +259,8 @@ class MshReader {
       const long long type = in_.integer("the block's element type");
       const std::uint64_t n = in_.count("the block's element count");
       if (dim > 3 || (nodes_of_type(type) != 0 && dim_of_type(type) != static_cast<int>(dim)))
-        in_.fail("element type " + std::to_string(type) + " in a block of dimension " + std::to_string(dim));
+        in_.fail("element type " + std::to_string(type) + " in a block of dimension " +
+                 std::to_string(dim));
       const int tag = dim >= 2 ? tag_of(static_cast<int>(dim), entity, 0, false) : 0;
       for (std::uint64_t i = 0; i < n; ++i) {
         in_.integer("an element tag");

@@ -40,8 +40,8 @@ Plc read_obj(const std::string& path) {
           const auto n = static_cast<long long>(plc.num_points());
           // v < -n rather than -v > n: -v overflows for the most negative long long.
           if (v < -n)
-            in.fail("relative vertex index " + std::to_string(v) + " goes before the first vertex (" +
-                    std::to_string(n) + " read so far)");
+            in.fail("relative vertex index " + std::to_string(v) +
+                    " goes before the first vertex (" + std::to_string(n) + " read so far)");
           v = n + v + 1;
         }
         raw.push_back(v);

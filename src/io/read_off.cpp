@@ -52,7 +52,8 @@ Plc read_off(const std::string& path) {
   // throws the reader's usual message.
   auto coordinate = [&](std::size_t k) {
     double x = 0;
-    if (detail::parse_double(in[k], x) && std::isfinite(x) && geom::coordinate_in_range(x)) return x;
+    if (detail::parse_double(in[k], x) && std::isfinite(x) && geom::coordinate_in_range(x))
+      return x;
     return in.coordinate(k);
   };
   for (std::uint64_t i = 0; i < nv; ++i) {
@@ -69,7 +70,8 @@ Plc read_off(const std::string& path) {
     if (!in.next()) in.require_next(face_name(f));
     std::uint64_t n = 0;
     if (!detail::parse_uint(in[0], n)) in.count(0, "the number of vertices of " + face_name(f));
-    if (n < 3) in.fail(face_name(f) + " has " + std::to_string(n) + " vertices, expected at least 3");
+    if (n < 3)
+      in.fail(face_name(f) + " has " + std::to_string(n) + " vertices, expected at least 3");
     // n is as written (up to 2^64 - 1): compare without computing n + 1.
     if (n > in.size() - 1) {
       in.fail("expected " + std::to_string(n) + " vertex indices after the count, got " +

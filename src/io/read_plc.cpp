@@ -1,9 +1,10 @@
 /// Boundary-description dispatch by file extension.
 
+#include "delmesh/io/read_plc.hpp"
+
 #include <string>
 #include <vector>
 
-#include "delmesh/io/read_plc.hpp"
 #include "delmesh/io/points.hpp"
 #include "io/text.hpp"
 
@@ -25,13 +26,20 @@ PlcFormat plc_format_for(const std::string& path) {
 
 Plc read_plc(const std::string& path) {
   switch (plc_format_for(path)) {
-    case PlcFormat::Poly: return read_poly(path);
-    case PlcFormat::Smesh: return read_smesh(path);
-    case PlcFormat::Off: return read_off(path);
-    case PlcFormat::Stl: return read_stl(path);
-    case PlcFormat::Ply: return read_ply_surface(path);
-    case PlcFormat::Obj: return read_obj(path);
-    case PlcFormat::Medit: return read_medit(path);
+    case PlcFormat::Poly:
+      return read_poly(path);
+    case PlcFormat::Smesh:
+      return read_smesh(path);
+    case PlcFormat::Off:
+      return read_off(path);
+    case PlcFormat::Stl:
+      return read_stl(path);
+    case PlcFormat::Ply:
+      return read_ply_surface(path);
+    case PlcFormat::Obj:
+      return read_obj(path);
+    case PlcFormat::Medit:
+      return read_medit(path);
   }
   throw ReadError(path, 0, "unknown boundary format");
 }

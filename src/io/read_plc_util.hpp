@@ -29,18 +29,20 @@ inline void check_coordinate_value(double value, const std::string& file, std::s
     char range[120];
     std::snprintf(range, sizeof range, "0 or %.3g <= |x| <= %.3g", geom::kMinNonzeroCoordinate,
                   geom::kMaxCoordinate);
-    throw ReadError(file, line,
-                    std::string("coordinate ") + text + " is outside the supported range (" +
-                        range + ")");
+    throw ReadError(
+        file, line,
+        std::string("coordinate ") + text + " is outside the supported range (" + range + ")");
   }
 }
 
 /// The data lines of a text file, split into tokens; `#` comments removed when asked.
 class TokenLines {
  public:
-  TokenLines(std::string file, std::string_view text, bool comments = true,
-             std::size_t offset = 0, std::size_t first_line = 1)
-      : file_(std::move(file)), cursor_(text, offset, first_line), comments_(comments),
+  TokenLines(std::string file, std::string_view text, bool comments = true, std::size_t offset = 0,
+             std::size_t first_line = 1)
+      : file_(std::move(file)),
+        cursor_(text, offset, first_line),
+        comments_(comments),
         bytes_(text.size()) {}
 
   /// `n` capped by what the file can hold (an entry takes at least 2 bytes), for reserve():
@@ -128,7 +130,8 @@ class TokenLines {
 inline std::uint64_t load_uint(const char* p, std::size_t size, bool big) {
   std::uint64_t v = 0;
   for (std::size_t i = 0; i < size; ++i) {
-    const auto byte = static_cast<std::uint64_t>(static_cast<unsigned char>(p[big ? i : size - 1 - i]));
+    const auto byte =
+        static_cast<std::uint64_t>(static_cast<unsigned char>(p[big ? i : size - 1 - i]));
     v = (v << 8) | byte;
   }
   return v;

@@ -24,11 +24,11 @@ bool parse_type(std::string_view name, Type& type) {
   static const struct {
     const char* name;
     Type type;
-  } kTypes[] = {{"char", Type::Int8},     {"int8", Type::Int8},       {"uchar", Type::UInt8},
-                {"uint8", Type::UInt8},   {"short", Type::Int16},     {"int16", Type::Int16},
-                {"ushort", Type::UInt16}, {"uint16", Type::UInt16},   {"int", Type::Int32},
-                {"int32", Type::Int32},   {"uint", Type::UInt32},     {"uint32", Type::UInt32},
-                {"float", Type::Float32}, {"float32", Type::Float32}, {"double", Type::Float64},
+  } kTypes[] = {{"char", Type::Int8},      {"int8", Type::Int8},       {"uchar", Type::UInt8},
+                {"uint8", Type::UInt8},    {"short", Type::Int16},     {"int16", Type::Int16},
+                {"ushort", Type::UInt16},  {"uint16", Type::UInt16},   {"int", Type::Int32},
+                {"int32", Type::Int32},    {"uint", Type::UInt32},     {"uint32", Type::UInt32},
+                {"float", Type::Float32},  {"float32", Type::Float32}, {"double", Type::Float64},
                 {"float64", Type::Float64}};
   for (const auto& e : kTypes)
     if (name == e.name) {
@@ -41,31 +41,45 @@ bool parse_type(std::string_view name, Type& type) {
 std::size_t size_of(Type t) {
   switch (t) {
     case Type::Int8:
-    case Type::UInt8: return 1;
+    case Type::UInt8:
+      return 1;
     case Type::Int16:
-    case Type::UInt16: return 2;
+    case Type::UInt16:
+      return 2;
     case Type::Int32:
     case Type::UInt32:
-    case Type::Float32: return 4;
-    case Type::Float64: return 8;
+    case Type::Float32:
+      return 4;
+    case Type::Float64:
+      return 8;
   }
   return 1;
 }
 
-bool is_integer(Type t) { return t != Type::Float32 && t != Type::Float64; }
+bool is_integer(Type t) {
+  return t != Type::Float32 && t != Type::Float64;
+}
 
 /// A binary value as a double (exact for every PLY type).
 double load(const char* p, Type t, bool big) {
   std::uint64_t u = plc_detail::load_uint(p, size_of(t), big);
   switch (t) {
-    case Type::Int8: return static_cast<std::int8_t>(u);
-    case Type::UInt8: return static_cast<double>(u);
-    case Type::Int16: return static_cast<std::int16_t>(u);
-    case Type::UInt16: return static_cast<double>(u);
-    case Type::Int32: return static_cast<std::int32_t>(u);
-    case Type::UInt32: return static_cast<double>(u);
-    case Type::Float32: return std::bit_cast<float>(static_cast<std::uint32_t>(u));
-    case Type::Float64: return std::bit_cast<double>(u);
+    case Type::Int8:
+      return static_cast<std::int8_t>(u);
+    case Type::UInt8:
+      return static_cast<double>(u);
+    case Type::Int16:
+      return static_cast<std::int16_t>(u);
+    case Type::UInt16:
+      return static_cast<double>(u);
+    case Type::Int32:
+      return static_cast<std::int32_t>(u);
+    case Type::UInt32:
+      return static_cast<double>(u);
+    case Type::Float32:
+      return std::bit_cast<float>(static_cast<std::uint32_t>(u));
+    case Type::Float64:
+      return std::bit_cast<double>(u);
   }
   return 0;
 }
@@ -130,7 +144,8 @@ Plc read_ply_surface(const std::string& path) {
   bool have_format = false;
   std::vector<Element> elements;
   for (;;) {
-    if (!cursor.next(line)) throw ReadError(path, cursor.line(), "unexpected end of file, expected `end_header`");
+    if (!cursor.next(line))
+      throw ReadError(path, cursor.line(), "unexpected end of file, expected `end_header`");
     detail::split(line, tok);
     if (tok.empty()) continue;
     const std::size_t ln = cursor.line();
@@ -138,12 +153,16 @@ Plc read_ply_surface(const std::string& path) {
     if (tok[0] == "comment" || tok[0] == "obj_info") continue;
     if (tok[0] == "format") {
       if (tok.size() < 2) throw ReadError(path, ln, "expected `format <type> 1.0`");
-      if (tok[1] == "ascii") body = Body::Ascii;
-      else if (tok[1] == "binary_little_endian") body = Body::Little;
-      else if (tok[1] == "binary_big_endian") body = Body::Big;
+      if (tok[1] == "ascii")
+        body = Body::Ascii;
+      else if (tok[1] == "binary_little_endian")
+        body = Body::Little;
+      else if (tok[1] == "binary_big_endian")
+        body = Body::Big;
       else
-        throw ReadError(path, ln, "expected ascii, binary_little_endian or binary_big_endian, got " +
-                                      detail::quote(tok[1]));
+        throw ReadError(path, ln,
+                        "expected ascii, binary_little_endian or binary_big_endian, got " +
+                            detail::quote(tok[1]));
       have_format = true;
     } else if (tok[0] == "element") {
       std::uint64_t n = 0;
@@ -161,8 +180,9 @@ Plc read_ply_surface(const std::string& path) {
         p.name = std::string(tok[4]);
       } else {
         if (tok.size() < 3 || !parse_type(tok[1], p.type))
-          throw ReadError(path, ln, "expected `property <type> <name>` (char uchar short ushort "
-                                    "int uint float double, or int8 ... float64)");
+          throw ReadError(path, ln,
+                          "expected `property <type> <name>` (char uchar short ushort "
+                          "int uint float double, or int8 ... float64)");
         p.name = std::string(tok[2]);
       }
       elements.back().props.push_back(p);
@@ -183,14 +203,16 @@ Plc read_ply_surface(const std::string& path) {
   std::vector<std::uint32_t> loop;
   auto add_face = [&](const std::vector<double>& idx, std::uint64_t f, std::size_t ln) {
     if (idx.size() < 3)
-      throw ReadError(path, ln, "face " + std::to_string(f + 1) + " has " +
-                                    std::to_string(idx.size()) + " vertices, expected at least 3");
+      throw ReadError(path, ln,
+                      "face " + std::to_string(f + 1) + " has " + std::to_string(idx.size()) +
+                          " vertices, expected at least 3");
     loop.clear();
     for (double v : idx) {
       if (!(v >= 0) || v >= static_cast<double>(nv))
-        throw ReadError(path, ln, "face " + std::to_string(f + 1) + ": vertex index " +
-                                      std::to_string(static_cast<long long>(v)) +
-                                      " is out of range (" + std::to_string(nv) + " vertices)");
+        throw ReadError(path, ln,
+                        "face " + std::to_string(f + 1) + ": vertex index " +
+                            std::to_string(static_cast<long long>(v)) + " is out of range (" +
+                            std::to_string(nv) + " vertices)");
       loop.push_back(static_cast<std::uint32_t>(v));
     }
     plc.add_facet(loop, 0);
@@ -218,10 +240,10 @@ Plc read_ply_surface(const std::string& path) {
         continue;
       }
       if (!(v >= 0) || v >= static_cast<double>(nv))
-        throw ReadError(path, ln, "tristrips " + std::to_string(s + 1) + ": vertex index " +
-                                      std::to_string(static_cast<long long>(v)) +
-                                      " is out of range (" + std::to_string(nv) +
-                                      " vertices; -1 restarts a strip)");
+        throw ReadError(path, ln,
+                        "tristrips " + std::to_string(s + 1) + ": vertex index " +
+                            std::to_string(static_cast<long long>(v)) + " is out of range (" +
+                            std::to_string(nv) + " vertices; -1 restarts a strip)");
       strip.push_back(static_cast<std::uint32_t>(v));
     }
     flush();
@@ -260,10 +282,12 @@ Plc read_ply_surface(const std::string& path) {
           if (p.list) {
             std::uint64_t n = in.count(t++, "a list count");
             // n - as written - may be anything up to 2^64 - 1: compare without overflow.
-            if (n > in.size() - t) in.fail("expected " + std::to_string(n) + " list items for " + p.name);
+            if (n > in.size() - t)
+              in.fail("expected " + std::to_string(n) + " list items for " + p.name);
             if (is_face && static_cast<int>(k) == r.indices) {
               idx.clear();
-              for (std::uint64_t j = 0; j < n; ++j) idx.push_back(static_cast<double>(in.count(t + j, "a vertex index")));
+              for (std::uint64_t j = 0; j < n; ++j)
+                idx.push_back(static_cast<double>(in.count(t + j, "a vertex index")));
               add_face(idx, i, in.line());
             }
             if (is_strips && static_cast<int>(k) == r.indices) {
@@ -277,8 +301,11 @@ Plc read_ply_surface(const std::string& path) {
             t += n;
             continue;
           }
-          if (is_vertex && (static_cast<int>(k) == r.x || static_cast<int>(k) == r.y || static_cast<int>(k) == r.z)) {
-            xyz[static_cast<int>(k) == r.x ? 0 : static_cast<int>(k) == r.y ? 1 : 2] = in.coordinate(t);
+          if (is_vertex && (static_cast<int>(k) == r.x || static_cast<int>(k) == r.y ||
+                            static_cast<int>(k) == r.z)) {
+            xyz[static_cast<int>(k) == r.x   ? 0
+                : static_cast<int>(k) == r.y ? 1
+                                             : 2] = in.coordinate(t);
           }
           ++t;
         }
@@ -293,8 +320,9 @@ Plc read_ply_surface(const std::string& path) {
   std::size_t pos = cursor.offset();
   auto need = [&](std::size_t bytes, const Element& e, std::uint64_t i) {
     if (pos + bytes > data.size())
-      throw ReadError(path, 0, "unexpected end of binary data in " + e.name + " " +
-                                   std::to_string(i + 1) + " of " + std::to_string(e.count));
+      throw ReadError(path, 0,
+                      "unexpected end of binary data in " + e.name + " " + std::to_string(i + 1) +
+                          " of " + std::to_string(e.count));
   };
   for (const Element& e : elements) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
@@ -308,7 +336,9 @@ Plc read_ply_surface(const std::string& path) {
           need(size_of(p.count_type), e, i);
           double n = load(data.data() + pos, p.count_type, big);
           pos += size_of(p.count_type);
-          if (n < 0) throw ReadError(path, 0, "negative list count in " + e.name + " " + std::to_string(i + 1));
+          if (n < 0)
+            throw ReadError(path, 0,
+                            "negative list count in " + e.name + " " + std::to_string(i + 1));
           const auto count = static_cast<std::size_t>(n);
           need(count * size_of(p.type), e, i);
           if (is_face && static_cast<int>(k) == r.indices) {

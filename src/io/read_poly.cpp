@@ -37,8 +37,7 @@ std::uint64_t read_nodes(TokenLines& in, Plc& plc, std::uint64_t count) {
       if (index > 1) in.fail("the first node index must be 0 or 1, got " + std::to_string(index));
       base = index;
     } else if (index != base + i) {
-      in.fail("expected node index " + std::to_string(base + i) + ", got " +
-              std::to_string(index));
+      in.fail("expected node index " + std::to_string(base + i) + ", got " + std::to_string(index));
     }
     plc.add_point(in.coordinate(1), in.coordinate(2), in.coordinate(3));
     for (std::uint64_t a = 0; a < nattr; ++a)
@@ -51,7 +50,8 @@ std::uint64_t read_nodes(TokenLines& in, Plc& plc, std::uint64_t count) {
 std::string node_path_for(const std::string& path) {
   std::size_t slash = path.find_last_of('/');
   std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + ".node";
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+    return path + ".node";
   return path.substr(0, dot) + ".node";
 }
 
@@ -157,7 +157,11 @@ Plc read_tetgen(const std::string& path, bool smesh) {
 
 }  // namespace
 
-Plc read_poly(const std::string& path) { return read_tetgen(path, false); }
-Plc read_smesh(const std::string& path) { return read_tetgen(path, true); }
+Plc read_poly(const std::string& path) {
+  return read_tetgen(path, false);
+}
+Plc read_smesh(const std::string& path) {
+  return read_tetgen(path, true);
+}
 
 }  // namespace delmesh::io

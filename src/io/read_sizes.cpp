@@ -15,7 +15,8 @@ std::vector<double> read_sizes(const std::string& path) {
   detail::LineCursor cursor(text);
   std::string_view line;
   std::vector<std::string_view> tokens;
-  if (!cursor.next_data(line)) throw ReadError(path, 0, "expected '<count> [1]', found an empty file");
+  if (!cursor.next_data(line))
+    throw ReadError(path, 0, "expected '<count> [1]', found an empty file");
   detail::split(detail::strip_comment(line), tokens);
   std::uint64_t count = 0, columns = 1;
   if (tokens.empty() || tokens.size() > 2 || !detail::parse_uint(tokens[0], count) ||
@@ -28,9 +29,9 @@ std::vector<double> read_sizes(const std::string& path) {
   sizes.reserve(detail::reserve_count(count, text.size(), 2));
   while (sizes.size() < count) {
     if (!cursor.next_data(line))
-      throw ReadError(path, cursor.line(),
-                      "expected " + std::to_string(count) + " sizes, found " +
-                          std::to_string(sizes.size()));
+      throw ReadError(
+          path, cursor.line(),
+          "expected " + std::to_string(count) + " sizes, found " + std::to_string(sizes.size()));
     detail::split(detail::strip_comment(line), tokens);
     double v = 0;
     if (tokens.size() != 1 || !detail::parse_double(tokens[0], v) || !std::isfinite(v))

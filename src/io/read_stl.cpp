@@ -104,7 +104,8 @@ Plc read_ascii(const std::string& path, const std::string& text) {
   std::vector<std::uint32_t> loop;
   auto expect = [&](std::string_view word, const char* what) {
     in.require_next(what);
-    if (!iequals(in[0], word)) in.fail(std::string("expected ") + what + ", got " + detail::quote(in[0]));
+    if (!iequals(in[0], word))
+      in.fail(std::string("expected ") + what + ", got " + detail::quote(in[0]));
   };
   while (in.next()) {
     if (iequals(in[0], "solid")) {
@@ -154,7 +155,8 @@ Plc read_stl(const std::string& path) {
     if (data.size() == 84 + 50 * std::uint64_t(count)) return read_binary(path, data, count);
   }
   std::size_t i = 0;
-  while (i < data.size() && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r' || data[i] == '\n'))
+  while (i < data.size() &&
+         (data[i] == ' ' || data[i] == '\t' || data[i] == '\r' || data[i] == '\n'))
     ++i;
   if (data.size() - i >= 5 && iequals(std::string_view(data).substr(i, 5), "solid"))
     return read_ascii(path, data);

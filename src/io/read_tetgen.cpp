@@ -24,38 +24,41 @@ void read_face_file(const std::string& path, std::uint64_t first, std::size_t nv
   detail::LineCursor cursor(text);
   std::vector<std::string_view> tokens;
   std::string_view line;
-  if (!cursor.next_data(line)) throw ReadError(path, 0, "expected a header 'count [1]', got an empty file");
+  if (!cursor.next_data(line))
+    throw ReadError(path, 0, "expected a header 'count [1]', got an empty file");
   detail::split(line, tokens);
   std::uint64_t count = 0, markers = 0;
   if (tokens.empty() || tokens.size() > 2 || !detail::parse_uint(tokens[0], count) ||
       (tokens.size() == 2 && (!detail::parse_uint(tokens[1], markers) || markers > 1)))
     throw ReadError(path, cursor.line(), "expected a header 'count [0|1]'");
   if (count > text.size())
-    throw ReadError(path, cursor.line(), "face count " + std::to_string(count) + " exceeds what the file can hold");
+    throw ReadError(path, cursor.line(),
+                    "face count " + std::to_string(count) + " exceeds what the file can hold");
   faces.tri.reserve(3 * detail::reserve_count(count, text.size(), 8));
   faces.marker.reserve(detail::reserve_count(count, text.size(), 8));
   for (std::uint64_t i = 0; i < count; ++i) {
     if (!cursor.next_data(line))
-      throw ReadError(path, cursor.line(), "expected " + std::to_string(count) +
-                                               " faces, file ends after " + std::to_string(i));
+      throw ReadError(
+          path, cursor.line(),
+          "expected " + std::to_string(count) + " faces, file ends after " + std::to_string(i));
     detail::split(line, tokens);
     if (tokens.size() != 4 + markers)
-      throw ReadError(path, cursor.line(), "expected " + std::to_string(4 + markers) +
-                                               " numbers (index, 3 nodes" +
-                                               (markers ? ", marker" : "") + "), got " +
-                                               std::to_string(tokens.size()));
+      throw ReadError(path, cursor.line(),
+                      "expected " + std::to_string(4 + markers) + " numbers (index, 3 nodes" +
+                          (markers ? ", marker" : "") + "), got " + std::to_string(tokens.size()));
     for (int k = 1; k <= 3; ++k) {
       std::uint64_t v = 0;
       if (!detail::parse_uint(tokens[k], v) || v < first || v - first >= nv)
-        throw ReadError(path, cursor.line(), "expected a point index in " + std::to_string(first) + ".." +
-                                                 std::to_string(first + nv - 1) + ", got " +
-                                                 detail::quote(tokens[k]));
+        throw ReadError(path, cursor.line(),
+                        "expected a point index in " + std::to_string(first) + ".." +
+                            std::to_string(first + nv - 1) + ", got " + detail::quote(tokens[k]));
       faces.tri.push_back(static_cast<VertexId>(v - first));
     }
     double m = 0;
     if (markers && (!detail::parse_double(tokens[4], m) || !(std::abs(m) < 2147483648.0) ||
                     m != std::floor(m)))
-      throw ReadError(path, cursor.line(), "expected an integer marker, got " + detail::quote(tokens[4]));
+      throw ReadError(path, cursor.line(),
+                      "expected an integer marker, got " + detail::quote(tokens[4]));
     faces.marker.push_back(static_cast<int>(m));
   }
 }

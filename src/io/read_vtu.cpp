@@ -329,7 +329,8 @@ TetMesh read_vtu(const std::string& path, BoundaryFaces* faces) {
   if (have_region) {
     std::vector<double> region = read_array(ctx, region_tag, nc);
     mesh.tet_region.reserve(tet_cells.size());
-    for (std::uint64_t c : tet_cells) mesh.tet_region.push_back(int_value(region[c], region_tag, "region", c));
+    for (std::uint64_t c : tet_cells)
+      mesh.tet_region.push_back(int_value(region[c], region_tag, "region", c));
   }
   detail::finish_read_mesh(mesh);
   if (faces) {
@@ -346,7 +347,8 @@ TetMesh read_vtu(const std::string& path, BoundaryFaces* faces) {
         }
         faces->tri.push_back(static_cast<VertexId>(conn[i]));
       }
-      faces->marker.push_back(have_marker ? int_value(marker[c], marker_tag, "marker", c) : kHullMarker);
+      faces->marker.push_back(have_marker ? int_value(marker[c], marker_tag, "marker", c)
+                                          : kHullMarker);
     }
     detail::match_boundary_faces(mesh, *faces);
   }

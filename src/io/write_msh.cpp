@@ -20,15 +20,13 @@ namespace {
 
 /// One geometric entity (a volume per region, a surface per marker) with its elements.
 struct Entity {
-  int value = 0;          ///< region or marker
-  int physical = 0;       ///< physical tag
+  int value = 0;                      ///< region or marker
+  int physical = 0;                   ///< physical tag
   std::vector<std::size_t> elements;  ///< tet slots (volumes) or face indices (surfaces)
-  std::array<double, 6> box{std::numeric_limits<double>::infinity(),
-                            std::numeric_limits<double>::infinity(),
-                            std::numeric_limits<double>::infinity(),
-                            -std::numeric_limits<double>::infinity(),
-                            -std::numeric_limits<double>::infinity(),
-                            -std::numeric_limits<double>::infinity()};
+  std::array<double, 6> box{
+      std::numeric_limits<double>::infinity(),  std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity(),  -std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   void grow(const double* p) {
     for (int k = 0; k < 3; ++k) {
       box[k] = std::min(box[k], p[k]);

@@ -125,7 +125,8 @@ enum SlotBits : std::uint8_t {
 bool sizes_ok(const TetMesh& m, Reporter& rep) {
   const std::size_t before = rep.count();
   const std::size_t slots = m.tet_flags.size();
-  if (m.coords.size() % 3 != 0) rep.add("size: coords has ", m.coords.size(), " entries, not 3 per vertex");
+  if (m.coords.size() % 3 != 0)
+    rep.add("size: coords has ", m.coords.size(), " entries, not 3 per vertex");
   const std::size_t nv = m.coords.size() / 3;
   if (m.vertex_tet.size() != nv)
     rep.add("size: vertex_tet has ", m.vertex_tet.size(), " entries for ", nv, " vertices");
@@ -174,7 +175,8 @@ void check_topology(const TetMesh& m, std::vector<std::uint8_t>& state, Reporter
       if (!m.is_deleted(t)) rep.add("free list: tet ", t, " is listed but not deleted");
     }
     if (deleted != m.free_tets.size())
-      rep.add("free list: ", deleted, " deleted tets but ", m.free_tets.size(), " free list entries");
+      rep.add("free list: ", deleted, " deleted tets but ", m.free_tets.size(),
+              " free list entries");
     for (TetId t = 0; t < slots && !rep.full(); ++t)
       if (m.is_deleted(t) && !on_list[t]) rep.add("free list: deleted tet ", t, " is not listed");
   }
@@ -233,9 +235,9 @@ void check_topology(const TetMesh& m, std::vector<std::uint8_t>& state, Reporter
       if (back != 4 * t + FaceId(f)) {
         rep.add("asymmetric adjacency: ", T{m, t}, " face ", f, " -> tet ", u, " face ", g,
                 ", but tet ", u, " face ", g, " -> ",
-                back == kNone ? std::string("none")
-                              : "tet " + std::to_string(back >> 2) + " face " +
-                                    std::to_string(back & 3));
+                back == kNone
+                    ? std::string("none")
+                    : "tet " + std::to_string(back >> 2) + " face " + std::to_string(back & 3));
         continue;
       }
       if (!(state[u] & kSlotVertsOk)) continue;
@@ -244,8 +246,8 @@ void check_topology(const TetMesh& m, std::vector<std::uint8_t>& state, Reporter
         state[t] |= std::uint8_t(kSlotFace0Ok << f);
       } else if (cmp == 1) {
         if (t < u)  // report each pair once
-          rep.add("face mismatch: ", T{m, t}, " ", F{m, t, f}, " and ", T{m, u}, " ",
-                  F{m, u, g}, " have the same orientation (a tet is inverted)");
+          rep.add("face mismatch: ", T{m, t}, " ", F{m, t, f}, " and ", T{m, u}, " ", F{m, u, g},
+                  " have the same orientation (a tet is inverted)");
       } else if (t < u) {
         rep.add("face mismatch: ", T{m, t}, " ", F{m, t, f}, " is linked to ", T{m, u}, " ",
                 F{m, u, g}, " with different vertices");
@@ -449,7 +451,8 @@ class QuickHull {
     std::uint32_t i3 = kNone;
     double best3 = 0;
     for (std::uint32_t i = 0; i < n_; ++i) {
-      const double d = std::fabs(static_cast<double>(signed_volume6(pt(i0), pt(i1), pt(i2), pt(i))));
+      const double d =
+          std::fabs(static_cast<double>(signed_volume6(pt(i0), pt(i1), pt(i2), pt(i))));
       if (d > best3) best3 = d, i3 = i;
     }
     if (i3 == kNone || geom::orient3d(pt(i0), pt(i1), pt(i2), pt(i3)) == Sign::Zero) {
@@ -460,8 +463,7 @@ class QuickHull {
     }
     if (geom::orient3d(pt(i0), pt(i1), pt(i2), pt(i3)) == Sign::Negative) std::swap(i0, i1);
     const std::uint32_t s[4] = {i0, i1, i2, i3};
-    for (int k = 0; k < 3; ++k)
-      o_[k] = (pt(i0)[k] + pt(i1)[k] + pt(i2)[k] + pt(i3)[k]) / 4;
+    for (int k = 0; k < 3; ++k) o_[k] = (pt(i0)[k] + pt(i1)[k] + pt(i2)[k] + pt(i3)[k]) / 4;
 
     // The four outward faces of the positive tet s, in the mesh's kFaceVertex order.
     for (int f = 0; f < 4; ++f) {
@@ -675,10 +677,11 @@ CheckResult check_point_set_triangulation(const TetMesh& m, std::span<const Vert
     // Sphere: V - E + F = 2 with E = 3F/2 (each hull edge in exactly two hull triangles).
     std::size_t hull_vertices = 0;
     for (VertexId v = 0; v < nv; ++v) hull_vertices += (used[v] & 2) ? 1 : 0;
-    const long long chi = (long long)hull_vertices - (long long)(3 * ghosts / 2) + (long long)ghosts;
+    const long long chi =
+        (long long)hull_vertices - (long long)(3 * ghosts / 2) + (long long)ghosts;
     if (ghosts % 2 != 0 || chi != 2)
-      rep.add("hull: ", hull_vertices, " vertices, ", ghosts,
-              " triangles: Euler characteristic ", chi, ", not 2 (not a sphere)");
+      rep.add("hull: ", hull_vertices, " vertices, ", ghosts, " triangles: Euler characteristic ",
+              chi, ", not 2 (not a sphere)");
   }
 
   // Local convexity: across each hull edge, the far vertex of the neighbouring hull triangle is
@@ -695,8 +698,8 @@ CheckResult check_point_set_triangulation(const TetMesh& m, std::span<const Vert
       const VertexId x = m.vertex(u, int(adj & 3));
       if (x == kGhost) continue;  // reported as a face mismatch by the topology pass
       if (geom::orient3d(a, b, c, m.point(x)) == Sign::Positive)
-        rep.add("convexity: hull vertex ", x, " of ghost ", T{m, u}, " is outside the plane of ghost ",
-                T{m, t});
+        rep.add("convexity: hull vertex ", x, " of ghost ", T{m, u},
+                " is outside the plane of ghost ", T{m, t});
     }
   }
 
@@ -752,7 +755,9 @@ CheckResult check_point_set_triangulation(const TetMesh& m, std::span<const Vert
   return result;
 }
 
-double convex_hull_volume(std::span<const double> xyz) { return QuickHull(xyz).volume(); }
+double convex_hull_volume(std::span<const double> xyz) {
+  return QuickHull(xyz).volume();
+}
 
 std::vector<std::array<VertexId, 4>> canonical_tets(const TetMesh& m) {
   std::vector<std::array<VertexId, 4>> out;

@@ -1,4 +1,3 @@
-#include "delmesh/error.hpp"
 #include "delmesh/mesh/quality.hpp"
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "delmesh/error.hpp"
 #include "delmesh/geom/measures.hpp"
 
 namespace delmesh {
@@ -97,13 +97,13 @@ QualityReport quality_report(const TetMesh& mesh) {
   const std::size_t slots = mesh.num_tet_slots();
   const bool with_regions = !mesh.tet_region.empty();
   if (with_regions && mesh.tet_region.size() != slots)
-    throw Error(ErrorKind::InvalidArgument, "quality_report: tet_region has " +
-                             std::to_string(mesh.tet_region.size()) + " entries for " +
-                             std::to_string(slots) + " tet slots");
+    throw Error(ErrorKind::InvalidArgument,
+                "quality_report: tet_region has " + std::to_string(mesh.tet_region.size()) +
+                    " entries for " + std::to_string(slots) + " tet slots");
   if (mesh.tet_vertices.size() < 4 * slots)
-    throw Error(ErrorKind::InvalidArgument, "quality_report: tet_vertices has " +
-                             std::to_string(mesh.tet_vertices.size()) + " entries for " +
-                             std::to_string(slots) + " tet slots");
+    throw Error(ErrorKind::InvalidArgument,
+                "quality_report: tet_vertices has " + std::to_string(mesh.tet_vertices.size()) +
+                    " entries for " + std::to_string(slots) + " tet slots");
   const std::size_t nv = r.num_vertices;
   RegionIndex region_index;
 

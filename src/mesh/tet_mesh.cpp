@@ -70,6 +70,8 @@ void TetMesh::compact() {
     if (h != kNone) h = new_id[h];
 }
 
-void TetMesh::clear() { *this = TetMesh{}; }
+void TetMesh::clear() {
+  *this = TetMesh{};
+}
 
 }  // namespace delmesh

@@ -91,8 +91,8 @@ Check2DResult check_mesh2d(const Mesh2D& mesh, const Pslg& pslg, const Check2DOp
       if (!options.conforming_delaunay && segs.count(ukey(a, b))) continue;
       if (geom::incircle(P(v[0]), P(v[1]), P(v[2]), P(w[j])) == Sign::Positive) {
         ++r.non_delaunay;
-        problem(r, "edge " + std::to_string(a) + "-" + std::to_string(b) +
-                       " is not locally Delaunay");
+        problem(r,
+                "edge " + std::to_string(a) + "-" + std::to_string(b) + " is not locally Delaunay");
       }
     }
   }
@@ -103,9 +103,8 @@ Check2DResult check_mesh2d(const Mesh2D& mesh, const Pslg& pslg, const Check2DOp
     const double a = 0.5 * geom::orient2d_value(P(v[0]), P(v[1]), P(v[2]));
     r.area += a;
     const int reg = t < mesh.triangle_regions.size() ? mesh.triangle_regions[t] : -1;
-    const std::size_t slot = reg >= 0 && std::size_t(reg) < pslg.regions.size()
-                                 ? std::size_t(reg)
-                                 : pslg.regions.size();
+    const std::size_t slot =
+        reg >= 0 && std::size_t(reg) < pslg.regions.size() ? std::size_t(reg) : pslg.regions.size();
     r.region_area[slot] += a;
   }
   if (std::fabs(r.area - r.boundary_area) > 1e-9 * std::max(1e-300, std::fabs(r.area))) {
@@ -158,8 +157,7 @@ Check2DResult check_mesh2d(const Mesh2D& mesh, const Pslg& pslg, const Check2DOp
       problem(r, "input segment " + std::to_string(s) + " is not covered by subsegments");
     }
   }
-  if (r.inverted || r.bad_adjacency || r.non_delaunay || r.open_boundary ||
-      r.uncovered_segments) {
+  if (r.inverted || r.bad_adjacency || r.non_delaunay || r.open_boundary || r.uncovered_segments) {
     r.ok = false;
   }
   return r;

@@ -1,11 +1,10 @@
 /// quality2d and its SVG histograms (quality.hpp).
 
-#include "delmesh/mesh2d/quality.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "delmesh/mesh2d/quality.hpp"
 #include "io/atomic_file.hpp"
 
 namespace delmesh::mesh2d {
@@ -92,10 +91,14 @@ std::string quality2d_svg(const Quality2D& q, const std::string& title) {
       ".title { font: 15px sans-serif; }\n</style>\n<rect width=\"100%\" height=\"100%\" "
       "fill=\"#fff\"/>\n<text x=\"20\" y=\"25\" class=\"title\">";
   for (const char c : title) {
-    if (c == '<') s += "&lt;";
-    else if (c == '>') s += "&gt;";
-    else if (c == '&') s += "&amp;";
-    else s += c;
+    if (c == '<')
+      s += "&lt;";
+    else if (c == '>')
+      s += "&gt;";
+    else if (c == '&')
+      s += "&amp;";
+    else
+      s += c;
   }
   char buf[200];
   std::snprintf(buf, sizeof buf, " — %zu triangles, angles %.2f to %.2f degrees</text>\n",

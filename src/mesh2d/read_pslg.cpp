@@ -67,14 +67,14 @@ std::uint64_t read_vertices(Reader& r, std::uint64_t count, std::uint64_t attrib
     const std::uint64_t index = r.uint_at(0, "the vertex index");
     if (i == 0) {
       if (index > 1) {
-        throw ReadError(r.path, r.cursor.line(), "expected the first vertex index 0 or 1, got " +
-                                                     std::to_string(index));
+        throw ReadError(r.path, r.cursor.line(),
+                        "expected the first vertex index 0 or 1, got " + std::to_string(index));
       }
       first = index;
     } else if (index != first + i) {
-      throw ReadError(r.path, r.cursor.line(), "expected vertex index " +
-                                                   std::to_string(first + i) + ", got " +
-                                                   std::to_string(index));
+      throw ReadError(
+          r.path, r.cursor.line(),
+          "expected vertex index " + std::to_string(first + i) + ", got " + std::to_string(index));
     }
     if (r.tokens.size() < 3 + attributes + markers) {
       throw ReadError(r.path, r.cursor.line(),
@@ -158,10 +158,10 @@ Pslg read_pslg(const std::string& path) {
   const std::uint64_t holes = r.uint_at(0, "the hole count");
   for (std::uint64_t i = 0; i < holes; ++i) {
     r.next("a hole line 'index x y'");
-    pslg.holes.push_back(text::parse_coordinate(r.tokens.size() > 1 ? r.tokens[1] : "", r.path,
-                                                r.cursor.line()));
-    pslg.holes.push_back(text::parse_coordinate(r.tokens.size() > 2 ? r.tokens[2] : "", r.path,
-                                                r.cursor.line()));
+    pslg.holes.push_back(
+        text::parse_coordinate(r.tokens.size() > 1 ? r.tokens[1] : "", r.path, r.cursor.line()));
+    pslg.holes.push_back(
+        text::parse_coordinate(r.tokens.size() > 2 ? r.tokens[2] : "", r.path, r.cursor.line()));
   }
   if (!r.cursor.next_data(line)) return pslg;
   text::split(line, r.tokens);
@@ -169,10 +169,8 @@ Pslg read_pslg(const std::string& path) {
   for (std::uint64_t i = 0; i < regions; ++i) {
     r.next("a region line 'index x y attribute [max area]'");
     Region reg;
-    reg.x = text::parse_coordinate(r.tokens.size() > 1 ? r.tokens[1] : "", r.path,
-                                   r.cursor.line());
-    reg.y = text::parse_coordinate(r.tokens.size() > 2 ? r.tokens[2] : "", r.path,
-                                   r.cursor.line());
+    reg.x = text::parse_coordinate(r.tokens.size() > 1 ? r.tokens[1] : "", r.path, r.cursor.line());
+    reg.y = text::parse_coordinate(r.tokens.size() > 2 ? r.tokens[2] : "", r.path, r.cursor.line());
     reg.attribute = r.tokens.size() > 3 ? r.double_at(3, "the regional attribute") : 0;
     reg.max_area = r.tokens.size() > 4 ? r.double_at(4, "the area bound") : -1;
     pslg.regions.push_back(reg);

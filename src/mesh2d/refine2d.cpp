@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
-#include <string>
 #include <deque>
 #include <queue>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace delmesh::mesh2d::detail {
@@ -113,9 +113,7 @@ class Refiner {
     return dot * dot >= lens_ * (ax * ax + ay * ay) * (bx * bx + by * by);
   }
 
-  double size_at(Index v) const {
-    return v < s_.vertex_size.size() ? s_.vertex_size[v] : 0;
-  }
+  double size_at(Index v) const { return v < s_.vertex_size.size() ? s_.vertex_size[v] : 0; }
 
   void test_triangle(Index t) {
     if (!domain(t) || tr_.ghost(t)) return;
@@ -357,7 +355,9 @@ class Refiner {
     if (debug_) {
       const std::string problem = tr_.validate();
       if (!problem.empty()) {
-        throw std::logic_error("refine2d: insertion " + std::string(on_edge != kNone ? "on edge" : "in triangle") + ": " + problem);
+        throw std::logic_error("refine2d: insertion " +
+                               std::string(on_edge != kNone ? "on edge" : "in triangle") + ": " +
+                               problem);
       }
     }
     // Withdraw the point if it encroaches a subsegment (Ruppert's rule).

@@ -77,8 +77,7 @@ Index find_triangle(const Triangulation& tr, const double* p) {
     if (!tr.alive(t) || tr.ghost(t)) continue;
     bool inside = true;
     for (Index i = 0; i < 3 && inside; ++i) {
-      if (geom::orient2d(tr.pt(tr.org(3 * t + i)), tr.pt(tr.dst(3 * t + i)), p) ==
-          Sign::Negative) {
+      if (geom::orient2d(tr.pt(tr.org(3 * t + i)), tr.pt(tr.dst(3 * t + i)), p) == Sign::Negative) {
         inside = false;
       }
     }
@@ -224,8 +223,8 @@ void measure(Mesh2D& mesh) {
       const double dy = p[(i + 1) % 3][1] - p[(i + 2) % 3][1];
       l[i] = dx * dx + dy * dy;
     }
-    const double area2 = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) -
-                         (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    const double area2 =
+        (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
     const int s = l[0] <= l[1] && l[0] <= l[2] ? 0 : (l[1] <= l[2] ? 1 : 2);
     const int g = l[0] >= l[1] && l[0] >= l[2] ? 0 : (l[1] >= l[2] ? 1 : 2);
     // sin^2(min) = area2^2 / (b^2 c^2) with b, c the edges around the smallest angle.
@@ -327,8 +326,8 @@ Mesh2D triangulate(const Pslg& pslg, const Options2D& options) {
 
   const std::vector<double> angles =
       ns > 0 ? input_angles(tr, seg_ends, ns) : std::vector<double>();
-  for (const double a : angles) report.smallest_input_angle_degrees =
-      std::min(report.smallest_input_angle_degrees, a);
+  for (const double a : angles)
+    report.smallest_input_angle_degrees = std::min(report.smallest_input_angle_degrees, a);
 
   const bool refining = options.quality || options.max_area > 0 || options.region_areas ||
                         !options.vertex_sizes.empty() || options.size ||

@@ -467,8 +467,7 @@ void triangulate_pseudo_polygon(const Triangulation& tr, Index a, Index b, const
   std::size_t ci = 0;
   for (std::size_t i = 1; i < n; ++i) {
     const Index c = chain[ci], d = chain[i];
-    if (geom::incircle_sos(tr.pt(a), tr.pt(b), tr.pt(c), tr.pt(d), a, b, c, d) ==
-        Sign::Positive) {
+    if (geom::incircle_sos(tr.pt(a), tr.pt(b), tr.pt(c), tr.pt(d), a, b, c, d) == Sign::Positive) {
       ci = i;
     }
   }
@@ -486,8 +485,7 @@ std::uint64_t edge_key(Index x, Index y) {
 
 }  // namespace
 
-void Triangulation::insert_segment(Index a0, Index b0, int segment_id,
-                                   std::size_t& intersections) {
+void Triangulation::insert_segment(Index a0, Index b0, int segment_id, std::size_t& intersections) {
   std::vector<std::pair<Index, Index>> work{{a0, b0}};
   std::vector<Index> left, right, tris, fresh;
   std::unordered_map<std::uint64_t, Index> boundary, made;
@@ -543,7 +541,8 @@ void Triangulation::insert_segment(Index a0, Index b0, int segment_id,
         a = collinear;
         continue;
       }
-      if (start == kNone) throw Input2DError("triangulate: segment walk failed", ErrorKind::Internal);
+      if (start == kNone)
+        throw Input2DError("triangulate: segment walk failed", ErrorKind::Internal);
       // Walk across the triangles the segment crosses.
       left.clear();
       right.clear();
@@ -647,9 +646,11 @@ void Triangulation::insert_segment(Index a0, Index b0, int segment_id,
           made[edge_key(x, y)] = hh;
         }
       }
-      if (!made.empty()) throw Input2DError("triangulate: segment cavity not closed", ErrorKind::Internal);
+      if (!made.empty())
+        throw Input2DError("triangulate: segment cavity not closed", ErrorKind::Internal);
       const Index ea = find_edge(a, end);
-      if (ea == kNone) throw Input2DError("triangulate: segment insertion failed", ErrorKind::Internal);
+      if (ea == kNone)
+        throw Input2DError("triangulate: segment insertion failed", ErrorKind::Internal);
       seg[ea] = segment_id;
       seg[adj[ea]] = segment_id;
       a = end;
@@ -668,7 +669,8 @@ std::string Triangulation::validate() const {
       if (org(o) != dst(h) || dst(o) != org(h)) return "edge mismatch at " + std::to_string(h);
       if ((seg[h] == kNoSegment) != (seg[o] == kNoSegment)) return "segment flag mismatch";
     }
-    if (!ghost(t) && orient(pt(tv[3 * t]), pt(tv[3 * t + 1]), pt(tv[3 * t + 2])) != Sign::Positive) {
+    if (!ghost(t) &&
+        orient(pt(tv[3 * t]), pt(tv[3 * t + 1]), pt(tv[3 * t + 2])) != Sign::Positive) {
       return "triangle " + std::to_string(t) + " not counterclockwise";
     }
   }

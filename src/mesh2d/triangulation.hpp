@@ -42,21 +42,25 @@ inline constexpr int kOutside = -1;
 /// What a vertex is, for the segment-splitting and small-angle rules of refinement.
 enum class VertexKind : std::uint8_t { Input, Segment, Free };
 
-inline Index next3(Index i) { return i == 2 ? 0 : i + 1; }
-inline Index prev3(Index i) { return i == 0 ? 2 : i - 1; }
+inline Index next3(Index i) {
+  return i == 2 ? 0 : i + 1;
+}
+inline Index prev3(Index i) {
+  return i == 0 ? 2 : i - 1;
+}
 
 class Triangulation {
  public:
   // Vertices.
   std::vector<double> xy;
-  std::vector<Index> vtri;            ///< a live triangle containing the vertex
+  std::vector<Index> vtri;  ///< a live triangle containing the vertex
   std::vector<VertexKind> vkind;
-  std::vector<Index> vseg;            ///< Segment vertices: the input segment they lie on
+  std::vector<Index> vseg;  ///< Segment vertices: the input segment they lie on
   // Triangles.
-  std::vector<Index> tv;              ///< 3 per triangle
-  std::vector<Index> adj;             ///< 3 per triangle: half-edge across
-  std::vector<int> seg;               ///< 3 per triangle: segment id of the edge, or kNoSegment
-  std::vector<int> tag;               ///< per triangle (kDead, kOutside, region)
+  std::vector<Index> tv;   ///< 3 per triangle
+  std::vector<Index> adj;  ///< 3 per triangle: half-edge across
+  std::vector<int> seg;    ///< 3 per triangle: segment id of the edge, or kNoSegment
+  std::vector<int> tag;    ///< per triangle (kDead, kOutside, region)
 
   std::size_t num_vertices() const { return xy.size() / 2; }
   std::size_t num_slots() const { return tag.size(); }
@@ -65,8 +69,8 @@ class Triangulation {
     return tv[3 * t] == kGhost || tv[3 * t + 1] == kGhost || tv[3 * t + 2] == kGhost;
   }
   bool alive(Index t) const { return tag[t] != kDead; }
-  Index org(Index h) const { return tv[3 * (h / 3) + next3(h % 3)]; }   ///< first vertex of h
-  Index dst(Index h) const { return tv[3 * (h / 3) + prev3(h % 3)]; }   ///< second vertex of h
+  Index org(Index h) const { return tv[3 * (h / 3) + next3(h % 3)]; }  ///< first vertex of h
+  Index dst(Index h) const { return tv[3 * (h / 3) + prev3(h % 3)]; }  ///< second vertex of h
   Index apex(Index h) const { return tv[h]; }
 
   Index add_vertex(double x, double y, VertexKind kind, Index on_segment = kNone);

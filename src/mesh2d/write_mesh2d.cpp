@@ -31,12 +31,23 @@ std::string xml_escape(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += (static_cast<unsigned char>(c) < 32 && c != '\n' && c != '\t') ? '?' : c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += (static_cast<unsigned char>(c) < 32 && c != '\n' && c != '\t') ? '?' : c;
     }
   }
   return out;
@@ -318,8 +329,8 @@ std::string mesh_svg(const Mesh2D& mesh, const std::string& title) {
   auto Y = [&](double y) { return top + (hi[1] - y) * scale; };  // y up
   static const char* const kPalette[] = {"#a6cee3", "#b2df8a", "#fb9a99", "#fdbf6f", "#cab2d6",
                                          "#ffff99", "#8dd3c7", "#bebada", "#fccde5", "#d9d9d9"};
-  static const char* const kMarkers[] = {"#1f78b4", "#e31a1c", "#33a02c", "#ff7f00", "#6a3d9a",
-                                         "#b15928"};
+  static const char* const kMarkers[] = {"#1f78b4", "#e31a1c", "#33a02c",
+                                         "#ff7f00", "#6a3d9a", "#b15928"};
   char buf[256];
   std::string s;
   std::snprintf(buf, sizeof buf,
@@ -328,12 +339,14 @@ std::string mesh_svg(const Mesh2D& mesh, const std::string& title) {
                 width, height, width, height);
   s += buf;
   s += "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
-  s += "<text x=\"" + std::to_string(int(margin)) + "\" y=\"25\" font-family=\"sans-serif\" "
-       "font-size=\"16\">" + xml_escape(title) + " (" + std::to_string(mesh.num_triangles()) +
-       " triangles, " + std::to_string(mesh.num_points()) + " vertices)</text>\n";
+  s += "<text x=\"" + std::to_string(int(margin)) +
+       "\" y=\"25\" font-family=\"sans-serif\" "
+       "font-size=\"16\">" +
+       xml_escape(title) + " (" + std::to_string(mesh.num_triangles()) + " triangles, " +
+       std::to_string(mesh.num_points()) + " vertices)</text>\n";
   const double stroke = std::clamp(0.6 * std::sqrt(1000.0 / (mesh.num_triangles() + 1)), 0.05, 1.0);
-  std::snprintf(buf, sizeof buf, "<g stroke=\"#333\" stroke-width=\"%.3f\" stroke-linejoin=\"round\">\n",
-                stroke);
+  std::snprintf(buf, sizeof buf,
+                "<g stroke=\"#333\" stroke-width=\"%.3f\" stroke-linejoin=\"round\">\n", stroke);
   s += buf;
   for (std::size_t t = 0; t < mesh.num_triangles(); ++t) {
     const int r = mesh.triangle_regions.empty() ? -1 : mesh.triangle_regions[t];
@@ -353,10 +366,9 @@ std::string mesh_svg(const Mesh2D& mesh, const std::string& title) {
   for (std::size_t e = 0; e < mesh.num_segments(); ++e) {
     const double* a = &mesh.points[2 * mesh.segments[2 * e]];
     const double* b = &mesh.points[2 * mesh.segments[2 * e + 1]];
-    std::snprintf(buf, sizeof buf,
-                  "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\"/>\n",
-                  X(a[0]), Y(a[1]), X(b[0]), Y(b[1]),
-                  kMarkers[marker_colour[mesh.segment_markers[e]]]);
+    std::snprintf(
+        buf, sizeof buf, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" stroke=\"%s\"/>\n",
+        X(a[0]), Y(a[1]), X(b[0]), Y(b[1]), kMarkers[marker_colour[mesh.segment_markers[e]]]);
     s += buf;
   }
   s += "</g>\n</svg>\n";

@@ -10,8 +10,7 @@ bool Refiner::conflicts_across(std::uint32_t ti, const double* p) const {
   const std::array<FaceId, 2> sides = triangle_faces(ti);
   if (sides[0] == kNone) return true;
   const VertexId pid = static_cast<VertexId>(m_.num_vertices());
-  return conflict(sides[0] >> 2, p, pid) ||
-         (sides[1] != kNone && conflict(sides[1] >> 2, p, pid));
+  return conflict(sides[0] >> 2, p, pid) || (sides[1] != kNone && conflict(sides[1] >> 2, p, pid));
 }
 
 void Refiner::facet_cavity(const double* p, const std::vector<std::uint32_t>& seeds,
@@ -27,8 +26,8 @@ void Refiner::facet_cavity(const double* p, const std::vector<std::uint32_t>& se
       const VertexId u = v[k], w = v[(k + 1) % 3];
       if (segs_.contains(edge_key(u, w))) continue;
       const std::uint32_t nb = sf_.neighbor(ti, u, w);
-      if (nb == kNone || std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-                                   nb) != out.end())
+      if (nb == kNone ||
+          std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(), nb) != out.end())
         continue;
       if (sf_.in_circumcircle(nb, p) || (sf_.on_circumcircle(nb, p) && conflicts_across(nb, p)))
         out.push_back(nb);

@@ -1,8 +1,6 @@
 // The driver: the queues served in order, relabelling, the end checks and the result, and
 // refine() with its restart in the conservative mode.
 
-#include "refine/refiner.hpp"
-
 #include <chrono>
 #include <map>
 #include <stdexcept>
@@ -10,6 +8,7 @@
 #include <unordered_map>
 
 #include "mesh/stopwatch.hpp"
+#include "refine/refiner.hpp"
 #include "volume/compact.hpp"
 
 namespace delmesh::refine_detail {
@@ -140,7 +139,8 @@ bool Refiner::run() {
       if (!si) continue;
       if (limit && !segs_.missing[*si]) continue;
       level_ = it.level;
-      split_segment(it.key, point_floor({edge_key_lo(it.key), edge_key_hi(it.key), it.v}, 0), 0, nullptr);
+      split_segment(it.key, point_floor({edge_key_lo(it.key), edge_key_hi(it.key), it.v}, 0), 0,
+                    nullptr);
       level_ = 0;
       continue;
     }
@@ -153,8 +153,7 @@ bool Refiner::run() {
       split_facet(ti, point_floor({v[0], v[1], v[2]}, 0), 0, &why_lost);
       if (!failed_ && !sf_.dead[ti] && sf_.missing[ti]) {
         if (++attempts[ti] > 8)
-          fail("lost subfacet " + std::to_string(ti) + " still lost after 8 attempts: " +
-               why_lost);
+          fail("lost subfacet " + std::to_string(ti) + " still lost after 8 attempts: " + why_lost);
         else
           miss_queue_.insert(miss_queue_.begin(), ti);  // after the splits it queued
       }

@@ -160,8 +160,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
         if (s.marked) ti = face_triangle(fid);
       } else if (!new_keys.empty()) {
         const TriKey k = face_key(fid);
-        const auto it = std::lower_bound(new_keys.begin(), new_keys.end(),
-                                         std::make_pair(k, std::uint32_t{0}));
+        const auto it =
+            std::lower_bound(new_keys.begin(), new_keys.end(), std::make_pair(k, std::uint32_t{0}));
         if (it != new_keys.end() && it->first == k) {
           ti = it->second;
           new_key_found[static_cast<std::size_t>(it - new_keys.begin())] = 1;
@@ -186,7 +186,8 @@ VertexId Refiner::commit(const double* p, Kind kind, const Cavity& cav,
       }
       if (kind == Kind::Segment)  // only a new subsegment (end, p) is looked for among them
         for (int e = 0; e < 2; ++e)
-          end_in_star[e] = end_in_star[e] || uv[0] == (e ? edge_key_hi(split_seg) : edge_key_lo(split_seg)) ||
+          end_in_star[e] = end_in_star[e] ||
+                           uv[0] == (e ? edge_key_hi(split_seg) : edge_key_lo(split_seg)) ||
                            uv[1] == (e ? edge_key_hi(split_seg) : edge_key_lo(split_seg));
     }
     if (s.v[3] != kGhost)

@@ -15,9 +15,7 @@ TetId Refiner::find_edge_tet(VertexId a, VertexId b) const {
   // Around a: cross the faces of tets of a that contain a.
   return search(
       start, [&](TetId t) { return has(t, b); },
-      [&](TetId t, int f) {
-        return has(t, a) && m_.vertex(t, f) != a ? Step::Cross : Step::Skip;
-      });
+      [&](TetId t, int f) { return has(t, a) && m_.vertex(t, f) != a ? Step::Cross : Step::Skip; });
 }
 
 TetId Refiner::find_triangle_tet(std::uint32_t ti) const {

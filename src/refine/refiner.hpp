@@ -50,7 +50,6 @@
 
 namespace delmesh::refine_detail {
 
-
 using geom::Vec3;
 
 /// Region tag of the tets outside the domain (outside the surface, or in a volume hole) while
@@ -391,7 +390,7 @@ class Refiner {
   const RefineOptions& opt_;
   RefineStats& st_;
   bool crossing_ = true;
-  bool full_ = false;  ///< the outside tets are present (the full tetrahedralization)
+  bool full_ = false;          ///< the outside tets are present (the full tetrahedralization)
   TetMesh* handed_ = nullptr;  ///< the full tetrahedralization from mesh(), or null
 
   Subfacets sf_;
@@ -408,8 +407,8 @@ class Refiner {
   bool failed_ = false;
 
   // Sizing.
-  std::vector<double> h_;            ///< per vertex: inherited initial local spacing
-  std::vector<std::int32_t> apex_;   ///< per vertex: small angle within whose reach it lies, or -1
+  std::vector<double> h_;           ///< per vertex: inherited initial local spacing
+  std::vector<std::int32_t> apex_;  ///< per vertex: small angle within whose reach it lies, or -1
   /// Per vertex: the target edge length (RefineOptions::vertex_size; +inf where none), new
   /// vertices interpolate it from the element they split (next_size_).
   std::vector<double> size_;

@@ -1,12 +1,11 @@
 // The refiner's state built from a MeshResult: subsegment and surface-triangle indexes, the full
 // tetrahedralization (handed over by mesh() or computed again), the facets' records, reserves.
 
-#include "refine/refiner.hpp"
-
 #include <stdexcept>
 #include <unordered_map>
 
 #include "delmesh/delaunay/delaunay.hpp"
+#include "refine/refiner.hpp"
 
 namespace delmesh::refine_detail {
 
@@ -72,8 +71,7 @@ void Refiner::build_maps() {
     uses.reserve(3 * nt);
     for (std::uint32_t i = 0; i < nt; ++i) {
       const std::uint32_t* v = sf_.vertices(i);
-      for (int k = 0; k < 3; ++k)
-        uses.push_back({edge_key(v[k], v[(k + 1) % 3]), sf_.facet(i)});
+      for (int k = 0; k < 3; ++k) uses.push_back({edge_key(v[k], v[(k + 1) % 3]), sf_.facet(i)});
     }
     std::sort(uses.begin(), uses.end());
     std::vector<std::uint64_t> listed;
@@ -89,7 +87,8 @@ void Refiner::build_maps() {
         extra.push_back(uses[i].first);
       i = j;
     }
-    for (std::uint64_t k : extra) r_.segments.insert(r_.segments.end(), {edge_key_lo(k), edge_key_hi(k)});
+    for (std::uint64_t k : extra)
+      r_.segments.insert(r_.segments.end(), {edge_key_lo(k), edge_key_hi(k)});
   }
   const std::size_t ns = r_.segments.size() / 2;
   segs_.dead.assign(ns, 0);
@@ -104,7 +103,6 @@ void Refiner::build_maps() {
     for (const RegionSummary& g : r_.regions)
       if (g.max_volume > 0) region_max_volume_[g.id] = g.max_volume;
 }
-
 
 bool Refiner::take_full_triangulation(TetMesh& f) {
   const std::size_t slots = f.num_tet_slots();

@@ -1,9 +1,9 @@
 // Sizing: the size floor (local spacing and small input angles), vertex size targets, tet
 // badness against the bounds.
 
-#include "refine/refiner.hpp"
-
 #include <cstdio>
+
+#include "refine/refiner.hpp"
 
 namespace delmesh::refine_detail {
 
@@ -11,10 +11,9 @@ void Refiner::init_sizes() {
   size_.assign(m_.num_vertices(), std::numeric_limits<double>::infinity());
   if (!opt_.vertex_size.empty()) {
     if (opt_.vertex_size.size() != m_.num_vertices())
-      throw std::invalid_argument("refine: vertex_size has " +
-                                  std::to_string(opt_.vertex_size.size()) +
-                                  " entries for a mesh of " + std::to_string(m_.num_vertices()) +
-                                  " vertices");
+      throw std::invalid_argument(
+          "refine: vertex_size has " + std::to_string(opt_.vertex_size.size()) +
+          " entries for a mesh of " + std::to_string(m_.num_vertices()) + " vertices");
     for (std::size_t v = 0; v < size_.size(); ++v) {
       const double sz = opt_.vertex_size[v];
       if (sz > 0 && std::isfinite(sz)) {
@@ -106,7 +105,6 @@ void Refiner::compute_input_angles() {
       }
   }
 }
-
 
 double Refiner::max_volume_of(TetId t) const {
   double mv = opt_.max_volume > 0 ? opt_.max_volume : -1;

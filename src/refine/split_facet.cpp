@@ -1,9 +1,9 @@
 // The split of a subfacet at its circumcentre (or a subsegment it encroaches instead).
 
-#include "refine/refiner.hpp"
-
 #include <cstdio>
 #include <string>
+
+#include "refine/refiner.hpp"
 
 namespace delmesh::refine_detail {
 
@@ -46,10 +46,10 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
   std::vector<TetId>& forced = lease.s.forced;
   std::vector<std::uint32_t>& seeds = lease.s.seeds;
   TetId start = kNone;
-  const Vec3 centroid = geom::scale(geom::add(geom::add(Vec3{pt(a)[0], pt(a)[1], pt(a)[2]},
-                                                        Vec3{pt(b)[0], pt(b)[1], pt(b)[2]}),
-                                              Vec3{pt(c)[0], pt(c)[1], pt(c)[2]}),
-                                    1.0 / 3);
+  const Vec3 centroid = geom::scale(
+      geom::add(geom::add(Vec3{pt(a)[0], pt(a)[1], pt(a)[2]}, Vec3{pt(b)[0], pt(b)[1], pt(b)[2]}),
+                Vec3{pt(c)[0], pt(c)[1], pt(c)[2]}),
+      1.0 / 3);
   const Vec3 centre = cc;
   for (int attempt = 0;; ++attempt) {
     std::uint64_t crossed = 0;
@@ -96,14 +96,14 @@ bool Refiner::split_facet(std::uint32_t ti, double floor, int depth, std::string
     ++st_.rejected;
     char buf[160];
     std::snprintf(buf, sizeof buf,
-                  "subfacet (%u,%u,%u) split point within %.3g of a vertex (size floor %.3g)", a,
-                  b, c, cav.nearest, floor);
+                  "subfacet (%u,%u,%u) split point within %.3g of a vertex (size floor %.3g)", a, b,
+                  c, cav.nearest, floor);
     return give_up(buf);
   }
   const std::int32_t region = m_.tet_region[start] == kOutsideRegion ? 0 : m_.tet_region[start];
   next_size_ = size_at(cc.data(), {a, b, c});
-  commit(cc.data(), Kind::Facet, cav, removed, ~std::uint64_t{0},
-         point_spacing({a, b, c}, region), apex_near(cc.data(), {a, b, c}));
+  commit(cc.data(), Kind::Facet, cav, removed, ~std::uint64_t{0}, point_spacing({a, b, c}, region),
+         apex_near(cc.data(), {a, b, c}));
   push_new_tets();
   return true;
 }

@@ -1,9 +1,9 @@
 // The split of a subsegment: at its midpoint, or on a concentric shell next to a small angle.
 
-#include "refine/refiner.hpp"
-
 #include <cstdio>
 #include <string>
+
+#include "refine/refiner.hpp"
 
 namespace delmesh::refine_detail {
 
@@ -41,8 +41,8 @@ bool Refiner::split_segment(std::uint64_t s, double floor, int depth, std::strin
   const double r_new = std::min(geom::distance(m.data(), pt(a)), geom::distance(m.data(), pt(b)));
   if (r_new < floor) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "subsegment (%u,%u) of length %.3g is at the size floor %.3g",
-                  a, b, len, floor);
+    std::snprintf(buf, sizeof buf, "subsegment (%u,%u) of length %.3g is at the size floor %.3g", a,
+                  b, len, floor);
     return give_up(buf);
   }
   TetId start = lost ? kNone : find_edge_tet(a, b);

@@ -1,9 +1,9 @@
 // The split of a bad tet at its circumcentre (or the subsegment or subfacet it encroaches).
 
-#include "refine/refiner.hpp"
-
 #include <cstdio>
 #include <string>
+
+#include "refine/refiner.hpp"
 
 namespace delmesh::refine_detail {
 

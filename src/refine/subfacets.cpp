@@ -37,8 +37,8 @@ void Subfacets::build_edges() {
   for (std::uint32_t i = 0; i < nt; ++i) {
     const std::uint32_t* v = vertices(i);
     const std::uint32_t f = facet(i);
-    normal[f] = geom::add(normal[f], geom::cross(geom::sub(pt(v[1]), pt(v[0])),
-                                                 geom::sub(pt(v[2]), pt(v[0]))));
+    normal[f] = geom::add(
+        normal[f], geom::cross(geom::sub(pt(v[1]), pt(v[0])), geom::sub(pt(v[2]), pt(v[0]))));
     link_edges(v, f, i);
   }
   // Each facet is projected on the coordinate plane most nearly parallel to it.
@@ -49,8 +49,7 @@ void Subfacets::build_edges() {
 void Subfacets::link_edges(const VertexId* v, std::uint32_t facet, std::uint32_t ti) {
   for (int k = 0; k < 3; ++k) {
     std::array<std::uint32_t, 2>& at =
-        *edges_.try_emplace(EdgeFacetKey{edge_key(v[k], v[(k + 1) % 3]), facet},
-                                {kNone, kNone})
+        *edges_.try_emplace(EdgeFacetKey{edge_key(v[k], v[(k + 1) % 3]), facet}, {kNone, kNone})
              .first;
     if (at[0] == kNone)
       at[0] = ti;
@@ -95,8 +94,7 @@ bool Subfacets::kill(std::uint32_t ti) {
 }
 
 std::uint32_t Subfacets::neighbor(std::uint32_t ti, VertexId u, VertexId v) const {
-  const std::array<std::uint32_t, 2>* at =
-      edges_.find(EdgeFacetKey{edge_key(u, v), facet(ti)});
+  const std::array<std::uint32_t, 2>* at = edges_.find(EdgeFacetKey{edge_key(u, v), facet(ti)});
   if (!at) return kNone;
   if ((*at)[0] == ti) return (*at)[1];
   if ((*at)[1] == ti) return (*at)[0];

@@ -56,8 +56,10 @@ struct Subsegments {
     for (int i = 0; i < 2; ++i, std::swap(a, b)) {
       std::array<VertexId, 2>& e = ends[a];
       if (e[0] == kManyEnds) continue;
-      if (e[0] == b) e[0] = e[1], e[1] = kNone;
-      else if (e[1] == b) e[1] = kNone;
+      if (e[0] == b)
+        e[0] = e[1], e[1] = kNone;
+      else if (e[1] == b)
+        e[1] = kNone;
     }
   }
 };

@@ -16,7 +16,6 @@
 namespace delmesh::surface {
 namespace {
 
-
 std::string loop_edge_name(std::uint32_t loop, std::uint32_t edge) {
   return "loop " + std::to_string(loop) + " edge " + std::to_string(edge);
 }

@@ -1,8 +1,9 @@
-#include "delmesh/error.hpp"
 #include "delmesh/surface/plc.hpp"
 
 #include <cmath>
 #include <limits>
+
+#include "delmesh/error.hpp"
 
 namespace delmesh {
 
@@ -15,7 +16,8 @@ namespace {
 void check_offsets(const std::vector<std::uint32_t>& offsets, std::size_t total, const char* name) {
   if (offsets.empty() || offsets.front() != 0) invalid(std::string(name) + " must start with 0");
   for (std::size_t i = 1; i < offsets.size(); ++i)
-    if (offsets[i] < offsets[i - 1]) invalid(std::string(name) + " decreases at " + std::to_string(i));
+    if (offsets[i] < offsets[i - 1])
+      invalid(std::string(name) + " decreases at " + std::to_string(i));
   if (offsets.back() != total)
     invalid(std::string(name) + " ends at " + std::to_string(offsets.back()) + ", expected " +
             std::to_string(total));

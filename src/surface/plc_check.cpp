@@ -1,7 +1,6 @@
 /// check_plc: the input checks of DESIGN.md §7 (see surface/plc_check.hpp for the list), and
 /// the exact-duplicate vertex merge.
 
-#include "delmesh/error.hpp"
 #include "delmesh/surface/plc_check.hpp"
 
 #include <algorithm>
@@ -10,6 +9,7 @@
 #include <numeric>
 #include <unordered_set>
 
+#include "delmesh/error.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/surface/facet_triangulation.hpp"
 #include "plc_check_intersect.hpp"
@@ -18,29 +18,41 @@ namespace delmesh {
 
 const char* to_string(PlcProblemKind kind) {
   switch (kind) {
-    case PlcProblemKind::InvalidInput: return "invalid input";
-    case PlcProblemKind::DuplicateVertex: return "duplicate vertex";
-    case PlcProblemKind::DegenerateFacet: return "degenerate facet";
-    case PlcProblemKind::DuplicateFacet: return "duplicate facet";
-    case PlcProblemKind::NonPlanarFacet: return "non-planar facet";
-    case PlcProblemKind::InvalidFacet: return "invalid facet";
-    case PlcProblemKind::OpenEdge: return "open edge";
-    case PlcProblemKind::NonManifoldEdge: return "non-manifold edge";
-    case PlcProblemKind::InconsistentOrientation: return "inconsistent orientation";
-    case PlcProblemKind::NonManifoldVertex: return "non-manifold vertex";
-    case PlcProblemKind::IntersectingFacets: return "intersecting facets";
+    case PlcProblemKind::InvalidInput:
+      return "invalid input";
+    case PlcProblemKind::DuplicateVertex:
+      return "duplicate vertex";
+    case PlcProblemKind::DegenerateFacet:
+      return "degenerate facet";
+    case PlcProblemKind::DuplicateFacet:
+      return "duplicate facet";
+    case PlcProblemKind::NonPlanarFacet:
+      return "non-planar facet";
+    case PlcProblemKind::InvalidFacet:
+      return "invalid facet";
+    case PlcProblemKind::OpenEdge:
+      return "open edge";
+    case PlcProblemKind::NonManifoldEdge:
+      return "non-manifold edge";
+    case PlcProblemKind::InconsistentOrientation:
+      return "inconsistent orientation";
+    case PlcProblemKind::NonManifoldVertex:
+      return "non-manifold vertex";
+    case PlcProblemKind::IntersectingFacets:
+      return "intersecting facets";
   }
   return "?";
 }
 
 bool is_error(PlcProblemKind kind) {
   return kind != PlcProblemKind::DuplicateVertex && kind != PlcProblemKind::DuplicateFacet &&
-         kind != PlcProblemKind::NonManifoldEdge &&
-         kind != PlcProblemKind::NonManifoldVertex &&
+         kind != PlcProblemKind::NonManifoldEdge && kind != PlcProblemKind::NonManifoldVertex &&
          kind != PlcProblemKind::InconsistentOrientation;
 }
 
-bool PlcCheckReport::has_errors() const { return num_errors() > 0; }
+bool PlcCheckReport::has_errors() const {
+  return num_errors() > 0;
+}
 
 std::size_t PlcCheckReport::num_errors() const {
   std::size_t n = 0;
@@ -61,8 +73,8 @@ std::string PlcCheckReport::summary() const {
       else
         name += 's';
     }
-    s += std::to_string(counts[k]) + " " + name +
-         (is_error(kind) ? " (error)" : " (warning)") + "\n";
+    s += std::to_string(counts[k]) + " " + name + (is_error(kind) ? " (error)" : " (warning)") +
+         "\n";
   }
   for (const PlcProblem& p : problems)
     if (is_error(p.kind)) s += "  " + p.message + "\n";
@@ -187,7 +199,9 @@ struct EdgeUse {
   /// +1 when the facet's (only) loop runs from the smaller index to the larger, -1 for the
   /// other way, 0 when the facet has several loops (their orientations are not comparable).
   int dir;
-  bool operator<(const EdgeUse& o) const { return key < o.key || (key == o.key && facet < o.facet); }
+  bool operator<(const EdgeUse& o) const {
+    return key < o.key || (key == o.key && facet < o.facet);
+  }
 };
 
 /// True when two of the facets using one edge (edges[i, j), single-loop facets only) leave it
@@ -198,8 +212,8 @@ struct EdgeUse {
 /// n x e (n: its loop's Newell normal, e: the edge as the loop runs along it), which points
 /// into the facet; two sides count as one direction within a relative 1e-9. Facets of several
 /// loops (holes) have no known side and are taken to be consistent.
-bool folded_at_edge(const Plc& plc, const std::vector<EdgeUse>& edges, std::size_t i,
-                    std::size_t j, const std::vector<std::array<double, 3>>& loop_normal) {
+bool folded_at_edge(const Plc& plc, const std::vector<EdgeUse>& edges, std::size_t i, std::size_t j,
+                    const std::vector<std::array<double, 3>>& loop_normal) {
   const auto a = static_cast<std::uint32_t>(edges[i].key >> 32);
   const auto b = static_cast<std::uint32_t>(edges[i].key & 0xFFFFFFFFu);
   const double* pa = plc.point(a);
@@ -210,8 +224,8 @@ bool folded_at_edge(const Plc& plc, const std::vector<EdgeUse>& edges, std::size
     if (edges[k].dir == 0 || (n[0] == 0 && n[1] == 0 && n[2] == 0)) continue;
     const double s = edges[k].dir;
     const double e[3] = {s * (pb[0] - pa[0]), s * (pb[1] - pa[1]), s * (pb[2] - pa[2])};
-    sides.push_back({n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2],
-                     n[0] * e[1] - n[1] * e[0]});
+    sides.push_back(
+        {n[1] * e[2] - n[2] * e[1], n[2] * e[0] - n[0] * e[2], n[0] * e[1] - n[1] * e[0]});
   }
   for (std::size_t x = 0; x < sides.size(); ++x) {
     for (std::size_t y = x + 1; y < sides.size(); ++y) {
@@ -222,7 +236,8 @@ bool folded_at_edge(const Plc& plc, const std::vector<EdgeUse>& edges, std::size
                            u[0] * v[1] - u[1] * v[0]};
       const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
       const double vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      if (dot > 0 && std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) <= 1e-9 * std::sqrt(uu * vv))
+      if (dot > 0 &&
+          std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) <= 1e-9 * std::sqrt(uu * vv))
         return true;
     }
   }
@@ -231,7 +246,8 @@ bool folded_at_edge(const Plc& plc, const std::vector<EdgeUse>& edges, std::size
 
 /// For each facet, the earlier facet it repeats (single polygon, same set of merged vertices),
 /// or kNone.
-std::vector<std::uint32_t> repeated_facets(const Plc& plc, const std::vector<std::uint32_t>& first) {
+std::vector<std::uint32_t> repeated_facets(const Plc& plc,
+                                           const std::vector<std::uint32_t>& first) {
   const std::size_t nf = plc.num_facets();
   std::vector<std::uint32_t> offs{0}, verts, order;
   std::vector<std::uint32_t> dup(nf, kNone);
@@ -280,7 +296,8 @@ Plc remove_duplicate_facets(const Plc& plc, std::vector<std::uint32_t>* kept) {
   for (std::uint32_t f = 0; f < plc.num_facets(); ++f) {
     if (dup[f] != kNone) continue;
     out.begin_facet(plc.facet_markers[f]);
-    for (std::size_t q = plc.facet_first_polygon(f); q < plc.facet_first_polygon(f) + plc.facet_num_polygons(f); ++q)
+    for (std::size_t q = plc.facet_first_polygon(f);
+         q < plc.facet_first_polygon(f) + plc.facet_num_polygons(f); ++q)
       out.add_polygon(plc.polygon(q));
     for (std::size_t h = 0; h < plc.facet_num_holes(f); ++h) {
       const double* p = plc.facet_hole(f, h);
@@ -294,7 +311,8 @@ Plc remove_duplicate_facets(const Plc& plc, std::vector<std::uint32_t>* kept) {
 MergedPlc merge_duplicate_vertices(const Plc& plc) {
   plc.validate_indices();
   for (double c : plc.points)
-    if (!std::isfinite(c)) throw Error(ErrorKind::InvalidInput, "invalid Plc: non-finite coordinate");
+    if (!std::isfinite(c))
+      throw Error(ErrorKind::InvalidInput, "invalid Plc: non-finite coordinate");
   MergedPlc m;
   const std::vector<std::uint32_t> first = first_copies(plc);
   const std::size_t n = plc.num_points();
@@ -310,9 +328,10 @@ MergedPlc merge_duplicate_vertices(const Plc& plc) {
     m.old_to_new[v] = static_cast<std::uint32_t>(out.num_points());
     out.add_point(plc.points[3 * v], plc.points[3 * v + 1], plc.points[3 * v + 2]);
     if (!plc.point_markers.empty()) out.point_markers.push_back(plc.point_markers[v]);
-    out.point_attributes.insert(out.point_attributes.end(),
-                                plc.point_attributes.begin() + static_cast<std::ptrdiff_t>(v * na),
-                                plc.point_attributes.begin() + static_cast<std::ptrdiff_t>((v + 1) * na));
+    out.point_attributes.insert(
+        out.point_attributes.end(),
+        plc.point_attributes.begin() + static_cast<std::ptrdiff_t>(v * na),
+        plc.point_attributes.begin() + static_cast<std::ptrdiff_t>((v + 1) * na));
   }
   for (std::size_t v = 0; v < n; ++v) m.old_to_new[v] = m.old_to_new[first[v]];
   m.num_merged = n - out.num_points();
@@ -328,8 +347,8 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
     plc.validate_indices();
     for (std::size_t i = 0; i < plc.points.size(); ++i)
       if (!std::isfinite(plc.points[i]))
-        throw Error(ErrorKind::InvalidInput, "invalid Plc: point " + std::to_string(i / 3) +
-                                    " has a non-finite coordinate");
+        throw Error(ErrorKind::InvalidInput,
+                    "invalid Plc: point " + std::to_string(i / 3) + " has a non-finite coordinate");
   } catch (const Error& e) {
     rep.count(PlcProblemKind::InvalidInput);
     PlcProblem p;
@@ -407,9 +426,10 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
         PlcProblem p;
         p.kind = PlcProblemKind::DegenerateFacet;
         p.facets[0] = f;
-        p.message = "facet " + std::to_string(f) + ", polygon " + std::to_string(q - q0) + ": " +
-                    (few ? "fewer than 3 distinct vertices" : "all vertices on one line (zero area)") +
-                    ", vertices";
+        p.message =
+            "facet " + std::to_string(f) + ", polygon " + std::to_string(q - q0) + ": " +
+            (few ? "fewer than 3 distinct vertices" : "all vertices on one line (zero area)") +
+            ", vertices";
         for (std::uint32_t v : plc.polygon(q)) {
           p.message += ' ';
           p.message += std::to_string(v);
@@ -465,7 +485,8 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       for (std::uint32_t v : all) {
         const double* p = plc.point(v);
         const double d = std::fabs((p[0] - c[0]) * ref_normal[0] + (p[1] - c[1]) * ref_normal[1] +
-                                   (p[2] - c[2]) * ref_normal[2]) / len;
+                                   (p[2] - c[2]) * ref_normal[2]) /
+                         len;
         if (d > worst) worst = d, worst_v = v;
       }
       if (worst > options.planarity_tolerance * diam) {
@@ -477,8 +498,7 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.3g", p.value);
         p.message = "facet " + std::to_string(f) + " is not planar: vertex " +
-                    fmt_vertex(plc, worst_v) + " is " + buf +
-                    " facet diameters from its plane";
+                    fmt_vertex(plc, worst_v) + " is " + buf + " facet diameters from its plane";
         add(std::move(p));
         facet_ok[f] = 0;
       }
@@ -581,7 +601,8 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
       roots.clear();
       for (std::uint32_t x = 0; x < facets.size(); ++x) roots.push_back(find(x));
       std::sort(roots.begin(), roots.end());
-      const auto fans = static_cast<std::size_t>(std::unique(roots.begin(), roots.end()) - roots.begin());
+      const auto fans =
+          static_cast<std::size_t>(std::unique(roots.begin(), roots.end()) - roots.begin());
       if (fans > 1) {
         PlcProblem p;
         p.kind = PlcProblemKind::NonManifoldVertex;
@@ -630,7 +651,8 @@ PlcCheckReport check_plc(const Plc& plc, const PlcCheckOptions& options) {
         PlcProblem p;
         p.kind = PlcProblemKind::InvalidFacet;
         p.facets[0] = f;
-        p.message = "facet " + std::to_string(f) + " cannot be triangulated in its plane: " + e.what();
+        p.message =
+            "facet " + std::to_string(f) + " cannot be triangulated in its plane: " + e.what();
         add(std::move(p));
       }
     }

@@ -41,7 +41,9 @@ Sign orient3d(const double* a, const double* b, const double* c, const double* d
 struct P2 {
   double v[2];
 };
-P2 project(const double* p, int k) { return {{p[(k + 1) % 3], p[(k + 2) % 3]}}; }
+P2 project(const double* p, int k) {
+  return {{p[(k + 1) % 3], p[(k + 2) % 3]}};
+}
 
 /// orient2d, except that three points on one axis-parallel line give zero at once (the
 /// predicate would prove the zero in its exact stage; such lines are common in CAD inputs).
@@ -98,7 +100,8 @@ bool triangles_2d(const P2* p, const P2* q) {
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (segments_meet_2d(p[i], p[(i + 1) % 3], q[j], q[(j + 1) % 3])) return true;
-  return point_in_triangle_2d(p[0], q[0], q[1], q[2]) || point_in_triangle_2d(q[0], p[0], p[1], p[2]);
+  return point_in_triangle_2d(p[0], q[0], q[1], q[2]) ||
+         point_in_triangle_2d(q[0], p[0], p[1], p[2]);
 }
 
 /// The sign of orient3d(a, b, c, d) when geom::orient3d's floating-point filter decides it,
@@ -108,7 +111,8 @@ int orient3d_filtered(const double* a, const double* b, const double* c, const d
   const double px = b[0] - a[0], py = b[1] - a[1], pz = b[2] - a[2];
   const double qx = c[0] - a[0], qy = c[1] - a[1], qz = c[2] - a[2];
   const double rx = d[0] - a[0], ry = d[1] - a[1], rz = d[2] - a[2];
-  const double det = (px * (qy * rz - qz * ry) - py * (qx * rz - qz * rx)) + pz * (qx * ry - qy * rx);
+  const double det =
+      (px * (qy * rz - qz * ry) - py * (qx * rz - qz * rx)) + pz * (qx * ry - qy * rx);
   const double mx = std::max({std::fabs(px), std::fabs(qx), std::fabs(rx)});
   const double my = std::max({std::fabs(py), std::fabs(qy), std::fabs(ry)});
   const double mz = std::max({std::fabs(pz), std::fabs(qz), std::fabs(rz)});
@@ -300,7 +304,8 @@ class AabbTree {
     // Filled in one pass (no value-initialization first: the items are 56 bytes each).
     const std::size_t n = triangles.size() / 3;
     items_.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) items_.push_back({box_of(i), static_cast<std::uint32_t>(i)});
+    for (std::size_t i = 0; i < n; ++i)
+      items_.push_back({box_of(i), static_cast<std::uint32_t>(i)});
     nodes_.reserve(2 * items_.size() / kLeaf + 2);
     if (!items_.empty()) {
       nodes_.emplace_back();
@@ -377,9 +382,9 @@ class AabbTree {
  private:
   struct Node {
     Box box;
-    std::uint32_t first = 0;   ///< leaf: first position in items_; inner: left child (right = +1)
-    std::uint32_t count = 0;   ///< leaf: number of triangles; inner: 0
-    std::uint32_t size = 0;    ///< the number of triangles below the node
+    std::uint32_t first = 0;  ///< leaf: first position in items_; inner: left child (right = +1)
+    std::uint32_t count = 0;  ///< leaf: number of triangles; inner: 0
+    std::uint32_t size = 0;   ///< the number of triangles below the node
   };
 
   /// Splits [begin, end) at the median centre along the axis of widest centre spread. The
@@ -414,8 +419,9 @@ class AabbTree {
     for (int k = 1; k < 3; ++k)
       if (hi[k] - lo[k] > hi[axis] - lo[axis]) axis = k;
     const std::uint32_t mid = begin + (end - begin) / 2;
-    std::nth_element(items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
-                     [axis](const Item& a, const Item& b) { return a.centre(axis) < b.centre(axis); });
+    std::nth_element(
+        items_.begin() + begin, items_.begin() + mid, items_.begin() + end,
+        [axis](const Item& a, const Item& b) { return a.centre(axis) < b.centre(axis); });
     // Children are a consecutive pair, so an inner node stores one index.
     const auto left = static_cast<std::uint32_t>(nodes_.size());
     nodes_.emplace_back();

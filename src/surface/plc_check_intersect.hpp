@@ -27,9 +27,9 @@ bool triangles_intersect_improperly_exact(const double* points, const std::uint3
 /// one group are not tested). Candidate pairs: the overlapping boxes, from an AABB tree over the
 /// triangles' boxes descended against itself.
 /// Returns the number of pairs tested exactly.
-std::size_t find_intersecting_triangles(const double* points,
-                                        const std::vector<std::uint32_t>& triangles,
-                                        const std::vector<std::uint32_t>& group,
-                                        const std::function<void(std::uint32_t, std::uint32_t)>& report);
+std::size_t find_intersecting_triangles(
+    const double* points, const std::vector<std::uint32_t>& triangles,
+    const std::vector<std::uint32_t>& group,
+    const std::function<void(std::uint32_t, std::uint32_t)>& report);
 
 }  // namespace delmesh::plc_check_detail

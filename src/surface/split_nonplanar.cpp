@@ -18,11 +18,15 @@ namespace {
 
 using Vec = std::array<double, 3>;
 
-Vec sub(const double* a, const double* b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec sub(const double* a, const double* b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 Vec cross(const Vec& a, const Vec& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const Vec& a, const Vec& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 /// Whether every vertex of `loop` lies exactly in one plane. The reference triangle is the
 /// first vertex with the pair that spans the largest area with it, so a nearly collinear first
@@ -63,8 +67,9 @@ double min_angle(const double* a, const double* b, const double* c) {
 /// Triangles of the counterclockwise 2D polygon `xy` (n points) as indices into it, or empty
 /// when there is no valid one (the polygon overlaps itself). A quad takes the diagonal whose
 /// worse triangle has the larger smallest angle; larger polygons are clipped ear by ear, each
-/// step taking the ear with the largest smallest angle; an ear is a convex corner whose triangle contains no
-/// other remaining vertex, boundary included (exact orient2d on the projected coordinates).
+/// step taking the ear with the largest smallest angle; an ear is a convex corner whose triangle
+/// contains no other remaining vertex, boundary included (exact orient2d on the projected
+/// coordinates).
 std::vector<std::array<std::size_t, 3>> clip_ears(const std::vector<double>& xy) {
   const std::size_t n = xy.size() / 2;
   std::vector<std::size_t> left(n);

@@ -117,7 +117,8 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
     if (m.is_deleted(t)) continue;
     for (int f = 0; f < 4; ++f) {
       const auto& fv = kFaceVertex[f];
-      FaceSides& s = faces[sorted_triple(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]))];
+      FaceSides& s =
+          faces[sorted_triple(m.vertex(t, fv[0]), m.vertex(t, fv[1]), m.vertex(t, fv[2]))];
       if (s.n < 2) s.h[s.n] = 4 * t + static_cast<FaceId>(f);
       ++s.n;
     }
@@ -126,7 +127,8 @@ CheckResult check_mesh_conformity(const MeshResult& result, const Plc& plc,
   surface.reserve(2 * ns + 16);
   for (std::size_t i = 0; i < ns; ++i) {
     const std::uint32_t* t = &result.surface_triangles[3 * i];
-    auto [it, fresh] = surface.emplace(sorted_triple(t[0], t[1], t[2]), static_cast<std::uint32_t>(i));
+    auto [it, fresh] =
+        surface.emplace(sorted_triple(t[0], t[1], t[2]), static_cast<std::uint32_t>(i));
     if (!fresh)
       err.add("surface face: triangle " + std::to_string(i) + " " + tri_text(t) +
               " repeats triangle " + std::to_string(it->second));

@@ -191,7 +191,9 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
   const std::size_t ntri = triangles.size() / 3;
   c.surface_faces.assign(slots, 0);
   c.tet_cell.assign(slots, kNone);
-  auto mark = [&](FaceId h) { c.surface_faces[h >> 2] |= static_cast<std::uint8_t>(1u << (h & 3)); };
+  auto mark = [&](FaceId h) {
+    c.surface_faces[h >> 2] |= static_cast<std::uint8_t>(1u << (h & 3));
+  };
   auto marked = [&](FaceId h) { return (c.surface_faces[h >> 2] >> (h & 3)) & 1u; };
 
   // Surface triangles onto the faces of the tetrahedralization (both sides): the triangles are
@@ -216,8 +218,8 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
       if (marked(F)) {
         // The earlier triangle on this face (from either side).
         std::size_t j = 0;
-        while (j < i && !(tri_face[j] == F ||
-                          (tri_face[j] != kNone && dt.tet_adjacent[tri_face[j]] == F)))
+        while (j < i &&
+               !(tri_face[j] == F || (tri_face[j] != kNone && dt.tet_adjacent[tri_face[j]] == F)))
           ++j;
         throw MeshError(MeshError::Kind::Surface, "surface triangles " + std::to_string(j) +
                                                       " and " + std::to_string(i) +
@@ -232,9 +234,9 @@ Classification classify(TetMesh& dt, std::span<const std::uint32_t> triangles,
     std::array<std::uint32_t, 2> duplicate = {kNone, kNone};
     const TriangleIndex table(triangles, dt.num_vertices(), duplicate);
     if (duplicate[0] != kNone)
-      throw MeshError(MeshError::Kind::Surface, "surface triangles " + std::to_string(duplicate[0]) +
-                                                    " and " + std::to_string(duplicate[1]) +
-                                                    " are the same triangle");
+      throw MeshError(MeshError::Kind::Surface,
+                      "surface triangles " + std::to_string(duplicate[0]) + " and " +
+                          std::to_string(duplicate[1]) + " are the same triangle");
     for (TetId t = 0; t < slots; ++t) {
       if (dt.is_deleted(t) || dt.is_ghost(t)) continue;
       const VertexId* v = &dt.tet_vertices[4 * std::size_t(t)];

@@ -152,7 +152,7 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     const FaceId inner = out.tet_adjacent[front[k]];
     if (inner == kNone || out.is_ghost(inner >> 2))
       throw MeshError(MeshError::Kind::Internal, "front fill: front face of surface triangle " +
-                                                 std::to_string(front_tri[k]) + " left open");
+                                                     std::to_string(front_tri[k]) + " left open");
     faces.push_back({inner, front_tri[k]});
     auto& tf = tri_faces[front_tri[k]];
     (tf[0] == kNone ? tf[0] : tf[1]) = inner;
@@ -203,8 +203,9 @@ void front_fill(const TetMesh& dt, std::span<const std::uint32_t> triangles,
     const FaceId F =
         find_face(out, triangles[3 * i], triangles[3 * i + 1], triangles[3 * i + 2], scratch, seen);
     if (F == kNone || out.is_deleted(F >> 2))
-      throw MeshError(MeshError::Kind::Internal, "front fill: surface triangle " + std::to_string(i) +
-                                                 " inside a region is no face of the fill");
+      throw MeshError(MeshError::Kind::Internal, "front fill: surface triangle " +
+                                                     std::to_string(i) +
+                                                     " inside a region is no face of the fill");
     faces.push_back({F, static_cast<std::uint32_t>(i)});
     if (out.tet_adjacent[F] != kNone)
       faces.push_back({out.tet_adjacent[F], static_cast<std::uint32_t>(i)});

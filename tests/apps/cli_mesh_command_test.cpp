@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_run.hpp"
 #include "delmesh/io/mesh_io.hpp"
 #include "delmesh/mesh/check.hpp"
-#include "apps/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {
@@ -35,12 +35,13 @@ using delmesh::testing::TempDir;
 
 using Outcome = delmesh::testing::CliOutcome;
 using delmesh::testing::slurp;
-std::string quote(const std::string& s) { return delmesh::testing::shell_quote(s); }
+std::string quote(const std::string& s) {
+  return delmesh::testing::shell_quote(s);
+}
 
 /// Runs `delmesh args...` in `cwd` (default: the directory) with stdout and stderr captured.
 Outcome delmesh(const TempDir& dir, const std::vector<std::string>& args, std::string cwd = "") {
-  return delmesh::testing::run_cli(dir, args, "/dev/null",
-                                   cwd.empty() ? dir.path().string() : cwd);
+  return delmesh::testing::run_cli(dir, args, "/dev/null", cwd.empty() ? dir.path().string() : cwd);
 }
 
 bool have_meshio() {
@@ -280,9 +281,9 @@ TEST(MeshCommand, SizeFileAndSliverAngle) {
       for (int j = i + 1; j < 4; ++j) {
         const double* a = m.point(m.vertex(t, i));
         const double* b = m.point(m.vertex(t, j));
-        longest = std::max(longest, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) +
-                                              (a[1] - b[1]) * (a[1] - b[1]) +
-                                              (a[2] - b[2]) * (a[2] - b[2])));
+        longest = std::max(longest,
+                           std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                     (a[2] - b[2]) * (a[2] - b[2])));
       }
   EXPECT_LE(longest, 0.3 * (1 + 1e-12));
   EXPECT_GT(m.num_tet_slots(), 200u);

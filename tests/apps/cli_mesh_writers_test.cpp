@@ -10,8 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "delmesh/io/mesh_io.hpp"
 #include "apps/cli_run.hpp"
+#include "delmesh/io/mesh_io.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {
@@ -22,8 +22,8 @@ using delmesh::testing::slurp;
 
 /// Runs delmesh with `args` (no quoting needed: temporary paths), output to `dir`/log.
 int run_delmesh(const TempDir& dir, const std::string& args) {
-  const std::string cmd = std::string(DELMESH_BINARY) + " " + args + " >" + dir.file("log") +
-                          " 2>&1";
+  const std::string cmd =
+      std::string(DELMESH_BINARY) + " " + args + " >" + dir.file("log") + " 2>&1";
   return std::system(cmd.c_str());
 }
 

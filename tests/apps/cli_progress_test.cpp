@@ -79,8 +79,8 @@ PtyOutcome run_on_terminal(const std::vector<std::string>& args, const std::stri
 
 /// The demo refined to a volume bound small enough for some thousands of insertions (several
 /// progress reports from inside refinement), in well under a second.
-const std::vector<std::string> kDemoArgs = {"demo", "-o", "", "--no-check", "--max-volume",
-                                            "0.002"};
+const std::vector<std::string> kDemoArgs = {"demo",       "-o",           "",
+                                            "--no-check", "--max-volume", "0.002"};
 
 }  // namespace
 
@@ -119,8 +119,8 @@ TEST(CliProgress, PipeGetsPlainStageLinesOnly) {
   EXPECT_EQ(count_of(r.err, "delmesh: refine "), 1u) << r.err;
   EXPECT_EQ(r.err.find("points inserted"), std::string::npos) << r.err;
   // --quiet: nothing at all, on a terminal too.
-  const PtyOutcome q = run_on_terminal({"demo", "-o", "", "--no-check", "--quiet"},
-                                       dir.file("quiet.txt"));
+  const PtyOutcome q =
+      run_on_terminal({"demo", "-o", "", "--no-check", "--quiet"}, dir.file("quiet.txt"));
   ASSERT_EQ(q.code, 0) << q.terminal;
   EXPECT_EQ(q.terminal.find("delmesh: "), std::string::npos) << q.terminal;
 }
@@ -163,16 +163,15 @@ TEST(CliProgress, CtrlCStopsWithCode130AndWritesNothing) {
 
 TEST(CliProgress, NoOutputIsSaid) {
   TempDir dir;
-  const std::string poly =
-      std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/tetgen/example.poly";
+  const std::string poly = std::string(DELMESH_SHARED_DATA) + "/tetgen-tests/tetgen/example.poly";
   if (!fs::exists(poly)) GTEST_SKIP() << "shared data absent";
   const auto r = run_cli(dir, {"mesh", "--quiet", poly}, "/dev/null", dir.path().string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("output"), std::string::npos);
   EXPECT_NE(r.out.find("none written (-o OUT.vtu"), std::string::npos) << r.out;
   EXPECT_TRUE(fs::is_empty(dir.path()));
-  const auto w = run_cli(dir, {"mesh", "--quiet", poly, "-o", "e.vtu"}, "/dev/null",
-                         dir.path().string());
+  const auto w =
+      run_cli(dir, {"mesh", "--quiet", poly, "-o", "e.vtu"}, "/dev/null", dir.path().string());
   ASSERT_EQ(w.code, 0) << w.err;
   EXPECT_EQ(w.out.find("none written"), std::string::npos) << w.out;
 }
@@ -199,8 +198,7 @@ TEST(CliProgress, VersionNamesTheBuild) {
 
 TEST(CliProgress, InfoReadsWhatMeshWrites) {
   TempDir dir;
-  const auto gen = run_cli(dir,
-                           {"demo", "--quiet", "--no-check", "--radius-edge", "0", "-o", "."},
+  const auto gen = run_cli(dir, {"demo", "--quiet", "--no-check", "--radius-edge", "0", "-o", "."},
                            "/dev/null", dir.path().string());
   ASSERT_EQ(gen.code, 0) << gen.err;
   // The demo wrote .vtu and .msh; convert gives the other formats.

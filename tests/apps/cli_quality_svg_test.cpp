@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_run.hpp"
 #include "delmesh/geom/measures.hpp"
 #include "delmesh/io/mesh_io.hpp"
 #include "delmesh/mesh/check.hpp"
 #include "delmesh/mesh/quality.hpp"
-#include "apps/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {
@@ -23,7 +23,9 @@ namespace {
 using namespace delmesh;
 using delmesh::testing::TempDir;
 
-std::string quote(const std::string& s) { return delmesh::testing::shell_quote(s); }
+std::string quote(const std::string& s) {
+  return delmesh::testing::shell_quote(s);
+}
 using delmesh::testing::slurp;
 
 /// Exit code of a shell command.

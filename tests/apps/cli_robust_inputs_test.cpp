@@ -35,8 +35,9 @@ Outcome run(const TempDir& dir, const std::vector<std::string>& args) {
 /// `expr` evaluated by python3 on the JSON document `json` (as `d`).
 std::string json_eval(const TempDir& dir, const std::string& json, const std::string& expr) {
   const std::string doc = dir.write("robust_report.json", json);
-  const std::string script = dir.write(
-      "robust_eval.py", "import json, sys\nd = json.load(open(sys.argv[1]))\nprint(" + expr + ")\n");
+  const std::string script =
+      dir.write("robust_eval.py",
+                "import json, sys\nd = json.load(open(sys.argv[1]))\nprint(" + expr + ")\n");
   const std::string log = dir.file("robust_eval.log");
   const std::string cmd = "/usr/bin/python3 " + delmesh::testing::shell_quote(script) + " " +
                           delmesh::testing::shell_quote(doc) + " >" +
@@ -50,7 +51,8 @@ std::string json_eval(const TempDir& dir, const std::string& json, const std::st
 
 /// Whether this build meshes (volume layer) and refines (refine layer).
 bool can_refine(const TempDir& dir) {
-  const Outcome m = run(dir, {"mesh", kData + "/tristrip_box.ply", "--radius-edge", "2", "--quiet"});
+  const Outcome m =
+      run(dir, {"mesh", kData + "/tristrip_box.ply", "--radius-edge", "2", "--quiet"});
   return m.err.find("not part of this build") == std::string::npos;
 }
 #define REQUIRE_REFINE(dir) \
@@ -89,8 +91,8 @@ std::string two_boxes_poly() {
   facets.push_back({{id(1, 0, 0), id(1, 1, 0), id(1, 1, 1), id(1, 0, 1)}, 3});
   s << facets.size() << " 1\n";
   for (const auto& [loop, marker] : facets)
-    s << "1 0 " << marker << "\n4 " << loop[0] << ' ' << loop[1] << ' ' << loop[2] << ' '
-      << loop[3] << '\n';
+    s << "1 0 " << marker << "\n4 " << loop[0] << ' ' << loop[1] << ' ' << loop[2] << ' ' << loop[3]
+      << '\n';
   s << "0\n2\n1 0.5 0.5 0.5 10\n2 1.5 0.5 0.5 20\n";
   return s.str();
 }
@@ -111,15 +113,18 @@ Content content_of(const std::string& path) {
   Content c;
   c.vertices = m.num_vertices();
   for (delmesh::TetId t = 0; t < m.num_tet_slots(); ++t) {
-    std::array<delmesh::VertexId, 4> v{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2), m.vertex(t, 3)};
+    std::array<delmesh::VertexId, 4> v{m.vertex(t, 0), m.vertex(t, 1), m.vertex(t, 2),
+                                       m.vertex(t, 3)};
     std::sort(v.begin(), v.end());
     c.tets.push_back({v, m.tet_region.empty() ? 0 : m.tet_region[t]});
   }
   for (std::size_t i = 0; i < faces.size(); ++i) {
-    std::array<delmesh::VertexId, 3> v{faces.tri[3 * i], faces.tri[3 * i + 1], faces.tri[3 * i + 2]};
+    std::array<delmesh::VertexId, 3> v{faces.tri[3 * i], faces.tri[3 * i + 1],
+                                       faces.tri[3 * i + 2]};
     std::sort(v.begin(), v.end());
     c.faces.push_back({v, faces.marker[i]});
-    EXPECT_NE(faces.face[i], delmesh::kNone) << path << ": boundary triangle " << i << " is no tet face";
+    EXPECT_NE(faces.face[i], delmesh::kNone)
+        << path << ": boundary triangle " << i << " is no tet face";
   }
   std::sort(c.tets.begin(), c.tets.end());
   std::sort(c.faces.begin(), c.faces.end());
@@ -133,8 +138,12 @@ TEST(CliForms, QRatioBeforeOrAfterTheInput) {
   REQUIRE_REFINE(dir);
   const std::string in = kData + "/tristrip_box.ply";
   const std::vector<std::pair<std::vector<std::string>, double>> forms = {
-      {{"-q", "1.414", in}, 1.414}, {{"-q1.414", in}, 1.414}, {{in, "-q", "1.414"}, 1.414},
-      {{in, "-q"}, 2.0},           {{"-q", in}, 2.0},         {{"-q", "3", in, "--json"}, 3.0}};
+      {{"-q", "1.414", in}, 1.414},
+      {{"-q1.414", in}, 1.414},
+      {{in, "-q", "1.414"}, 1.414},
+      {{in, "-q"}, 2.0},
+      {{"-q", in}, 2.0},
+      {{"-q", "3", in, "--json"}, 3.0}};
   for (const auto& [words, ratio] : forms) {
     std::vector<std::string> args{"mesh"};
     args.insert(args.end(), words.begin(), words.end());
@@ -142,8 +151,9 @@ TEST(CliForms, QRatioBeforeOrAfterTheInput) {
     args.insert(args.end(), {"--quiet", "--no-improve", "--check"});
     const Outcome r = run(dir, args);
     ASSERT_EQ(r.code, 0) << words.front() << ' ' << r.err;
-    EXPECT_EQ(json_eval(dir, r.out, "abs(d['radius_edge'] - " + std::to_string(ratio) + ") < 1e-12"),
-              "True")
+    EXPECT_EQ(
+        json_eval(dir, r.out, "abs(d['radius_edge'] - " + std::to_string(ratio) + ") < 1e-12"),
+        "True")
         << r.out;
     EXPECT_EQ(json_eval(dir, r.out, "d['valid'] and d['refine']['remaining_bad'] == 0"), "True");
   }
@@ -159,16 +169,16 @@ TEST(CliForms, ScalarSizeIsATargetEverywhere) {
   TempDir dir;
   REQUIRE_REFINE(dir);
   // A 2 x 1 x 1 box of six quads.
-  const std::string box = dir.write(
-      "box.poly",
-      "8 3 0 0\n1 0 0 0\n2 2 0 0\n3 0 1 0\n4 2 1 0\n5 0 0 1\n6 2 0 1\n7 0 1 1\n8 2 1 1\n"
-      "6 0\n1\n4 1 3 4 2\n1\n4 5 6 8 7\n1\n4 1 2 6 5\n1\n4 3 7 8 4\n1\n4 1 5 7 3\n1\n"
-      "4 2 4 8 6\n0\n0\n");
+  const std::string box =
+      dir.write("box.poly",
+                "8 3 0 0\n1 0 0 0\n2 2 0 0\n3 0 1 0\n4 2 1 0\n5 0 0 1\n6 2 0 1\n7 0 1 1\n8 2 1 1\n"
+                "6 0\n1\n4 1 3 4 2\n1\n4 5 6 8 7\n1\n4 1 2 6 5\n1\n4 3 7 8 4\n1\n4 1 5 7 3\n1\n"
+                "4 2 4 8 6\n0\n0\n");
   for (double h : {0.5, 0.25}) {
     std::string out = std::to_string(h);
     out.append(".vtu");
-    const Outcome r = run(dir, {"mesh", box, "--size", std::to_string(h),
-                                "--delaunay", "-o", out, "--quiet", "--check", "--json"});
+    const Outcome r = run(dir, {"mesh", box, "--size", std::to_string(h), "--delaunay", "-o", out,
+                                "--quiet", "--check", "--json"});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(json_eval(dir, r.out, "d['valid'] and d['refine']['remaining_bad'] == 0"), "True");
     const delmesh::TetMesh m = delmesh::io::read_mesh(dir.file(out));
@@ -179,7 +189,8 @@ TEST(CliForms, ScalarSizeIsATargetEverywhere) {
     EXPECT_GT(longest, 0.5 * h) << h;
   }
   // Not a positive number: a file name, with the reader's message.
-  const Outcome missing = run(dir, {"mesh", kData + "/tristrip_box.ply", "--size", "-1", "--quiet"});
+  const Outcome missing =
+      run(dir, {"mesh", kData + "/tristrip_box.ply", "--size", "-1", "--quiet"});
   EXPECT_NE(missing.code, 0);
   EXPECT_NE(missing.err.find("-1"), std::string::npos) << missing.err;
 }
@@ -190,7 +201,8 @@ TEST(CliInputs, TristripPlyMeshesAndChecks) {
   const Outcome r = run(dir, {"mesh", kData + "/tristrip_box.ply", "--check", "--json", "--quiet"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(json_eval(dir, r.out, "d['valid']"), "True");
-  EXPECT_EQ(json_eval(dir, r.out, "abs(sum(g['volume'] for g in d['regions']) - 2) < 1e-12"), "True");
+  EXPECT_EQ(json_eval(dir, r.out, "abs(sum(g['volume'] for g in d['regions']) - 2) < 1e-12"),
+            "True");
   // A PLY of points only: refused by name, not as "no region to mesh".
   const std::string pts = dir.write("points.ply",
                                     "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
@@ -198,7 +210,8 @@ TEST(CliInputs, TristripPlyMeshesAndChecks) {
                                     "0\n0 1 0\n0 0 1\n");
   const Outcome bad = run(dir, {"mesh", pts, "--quiet"});
   EXPECT_EQ(bad.code, 1) << bad.err;
-  EXPECT_NE(bad.err.find("neither a `face` nor a `tristrips` element"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("neither a `face` nor a `tristrips` element"), std::string::npos)
+      << bad.err;
 }
 
 TEST(CliInputs, NonPlanarQuadsAreSplitUnlessStrict) {
@@ -227,7 +240,8 @@ TEST(CliInputs, NonPlanarQuadsAreSplitUnlessStrict) {
   EXPECT_EQ(off_plane.code, 4) << off_plane.err;
   EXPECT_NE(off_plane.err.find("region volume"), std::string::npos) << off_plane.err;
   // --strict-planar: beyond the tolerance, the box is refused naming its facets.
-  const Outcome strict = run(dir, {"mesh", kData + "/nonplanar_box.off", "--strict-planar", "--quiet"});
+  const Outcome strict =
+      run(dir, {"mesh", kData + "/nonplanar_box.off", "--strict-planar", "--quiet"});
   EXPECT_EQ(strict.code, 2) << strict.err;
   EXPECT_NE(strict.err.find("non-planar"), std::string::npos) << strict.err;
 }
@@ -236,8 +250,8 @@ TEST(CliInputs, EveryWrittenFormatReadsBackWithRegionsAndMarkers) {
   TempDir dir;
   REQUIRE_REFINE(dir);
   const std::string poly = dir.write("boxes.poly", two_boxes_poly());
-  const Outcome r = run(dir, {"mesh", poly, "-q1.414", "--max-volume", "0.01", "-o", "m.vtu", "-o", "m.msh", "-o",
-                              "m.mesh", "-o", "m.face", "--quiet"});
+  const Outcome r = run(dir, {"mesh", poly, "-q1.414", "--max-volume", "0.01", "-o", "m.vtu", "-o",
+                              "m.msh", "-o", "m.mesh", "-o", "m.face", "--quiet"});
   ASSERT_EQ(r.code, 0) << r.err;
   const Content reference = content_of(dir.file("m.face"));
   EXPECT_GT(reference.tets.size(), 200u);
@@ -269,20 +283,20 @@ TEST(CliInputs, ReadsMeshioWrittenMshAndMesh) {
   const Content reference = content_of(dir.file("m.vtu"));
   // meshio's own writers: Gmsh 2.2 with both cell blocks, 4.1 with the tets only (its 4.1
   // writer wants entity tags per node for several cell types), Medit with both.
-  const std::string script = dir.write(
-      "foreign.py",
-      "import meshio, sys\n"
-      "d = sys.argv[1]\n"
-      "m = meshio.read(d + '/m.vtu')\n"
-      "reg, mark = m.cell_data['region'][0], m.cell_data['marker'][1]\n"
-      "g = {'gmsh:physical': [reg, mark], 'gmsh:geometrical': [reg, mark]}\n"
-      "meshio.write(d + '/f22.msh', meshio.Mesh(m.points, m.cells, cell_data=g),\n"
-      "             file_format='gmsh22', binary=False)\n"
-      "g = {'gmsh:physical': [reg], 'gmsh:geometrical': [reg]}\n"
-      "meshio.write(d + '/f41.msh', meshio.Mesh(m.points, [m.cells[0]], cell_data=g),\n"
-      "             file_format='gmsh', binary=False)\n"
-      "meshio.write(d + '/f.mesh', meshio.Mesh(m.points, m.cells,\n"
-      "             cell_data={'medit:ref': [reg, mark]}))\n");
+  const std::string script =
+      dir.write("foreign.py",
+                "import meshio, sys\n"
+                "d = sys.argv[1]\n"
+                "m = meshio.read(d + '/m.vtu')\n"
+                "reg, mark = m.cell_data['region'][0], m.cell_data['marker'][1]\n"
+                "g = {'gmsh:physical': [reg, mark], 'gmsh:geometrical': [reg, mark]}\n"
+                "meshio.write(d + '/f22.msh', meshio.Mesh(m.points, m.cells, cell_data=g),\n"
+                "             file_format='gmsh22', binary=False)\n"
+                "g = {'gmsh:physical': [reg], 'gmsh:geometrical': [reg]}\n"
+                "meshio.write(d + '/f41.msh', meshio.Mesh(m.points, [m.cells[0]], cell_data=g),\n"
+                "             file_format='gmsh', binary=False)\n"
+                "meshio.write(d + '/f.mesh', meshio.Mesh(m.points, m.cells,\n"
+                "             cell_data={'medit:ref': [reg, mark]}))\n");
   ASSERT_EQ(std::system(("/usr/bin/python3 " + delmesh::testing::shell_quote(script) + " " +
                          delmesh::testing::shell_quote(dir.path().string()))
                             .c_str()),

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_run.hpp"
 #include "delmesh/io/mesh_io.hpp"
 #include "delmesh/io/points.hpp"
-#include "apps/cli_run.hpp"
 #include "io/temp_dir.hpp"
 
 namespace {

@@ -17,15 +17,15 @@ const char* const kSquare =
 TEST(CliTriangulate, WritesEveryFormat) {
   TempDir dir;
   const std::string in = dir.write("sq.poly", kSquare);
-  const CliOutcome r = run_cli(dir, {"triangulate", in, "-q30", "-a", "0.01", "--check", "-o",
-                                     dir.file("out.node"), "-o", dir.file("out.vtu"), "-o",
-                                     dir.file("out.msh"), "-o", dir.file("out.svg"),
-                                     "--quality-svg", dir.file("q.svg")});
+  const CliOutcome r =
+      run_cli(dir, {"triangulate", in, "-q30", "-a", "0.01", "--check", "-o", dir.file("out.node"),
+                    "-o", dir.file("out.vtu"), "-o", dir.file("out.msh"), "-o", dir.file("out.svg"),
+                    "--quality-svg", dir.file("q.svg")});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("check            valid"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("0 triangles below it"), std::string::npos) << r.out;
-  for (const char* f : {"out.node", "out.ele", "out.poly", "out.edge", "out.vtu", "out.msh",
-                        "out.svg", "q.svg"}) {
+  for (const char* f :
+       {"out.node", "out.ele", "out.poly", "out.edge", "out.vtu", "out.msh", "out.svg", "q.svg"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.file(f))) << f;
   }
   EXPECT_NE(slurp(dir.file("out.msh")).find("\"marker_7\""), std::string::npos);
@@ -46,15 +46,14 @@ TEST(CliTriangulate, QWithoutValueAndNodeInput) {
 
 TEST(CliTriangulate, Demo) {
   TempDir dir;
-  const CliOutcome r = run_cli(dir, {"triangulate", "--demo", "--check", "-o",
-                                     dir.file("mos.msh"), "-o", dir.file("mos.svg")});
+  const CliOutcome r = run_cli(dir, {"triangulate", "--demo", "--check", "-o", dir.file("mos.msh"),
+                                     "-o", dir.file("mos.svg")});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("bound            30.000 degrees: 0 triangles below it"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("bound            30.000 degrees: 0 triangles below it"), std::string::npos)
       << r.out;
   const std::string msh = slurp(dir.file("mos.msh"));
-  for (const char* g : {"\"marker_2\"", "\"marker_3\"", "\"marker_4\"", "\"marker_5\"",
-                        "\"region_4\""}) {
+  for (const char* g :
+       {"\"marker_2\"", "\"marker_3\"", "\"marker_4\"", "\"marker_5\"", "\"region_4\""}) {
     EXPECT_NE(msh.find(g), std::string::npos) << g;
   }
 }

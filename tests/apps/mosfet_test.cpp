@@ -11,12 +11,12 @@
 #include <set>
 #include <string>
 
+#include "delmesh/geom/measures.hpp"
 #include "delmesh/mesh/check.hpp"
+#include "delmesh/refine/refine.hpp"
 #include "delmesh/surface/plc_check.hpp"
 #include "delmesh/volume/check_mesh.hpp"
 #include "delmesh/volume/mesh.hpp"
-#include "delmesh/geom/measures.hpp"
-#include "delmesh/refine/refine.hpp"
 
 namespace {
 
@@ -95,7 +95,6 @@ TEST(Mosfet, MarkersAndRegions) {
   EXPECT_EQ(zmin, -1.0);
 }
 
-
 void expect_mesh_matches_geometry(const Plc& plc, const MeshResult& r) {
   const CheckResult valid = check(r.mesh, CheckLevel::Delaunay);
   EXPECT_TRUE(valid.ok()) << valid.message();
@@ -159,6 +158,5 @@ TEST(Mosfet, RefinesThinOxideToTheBound) {
   // A tet of ratio <= 2 in a layer of thickness 1/50 has edges of that order: many of them.
   EXPECT_GT(oxide, 1000u);
 }
-
 
 }  // namespace

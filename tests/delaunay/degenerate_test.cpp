@@ -135,7 +135,9 @@ TEST(DegenerateDelaunay, IntegerPointsOnSphere) {
   }
 }
 
-TEST(DegenerateDelaunay, RandomPointsOnSphere) { build_and_check(random_sphere(100000, 11)); }
+TEST(DegenerateDelaunay, RandomPointsOnSphere) {
+  build_and_check(random_sphere(100000, 11));
+}
 
 TEST(DegenerateDelaunay, TwoParallelPlanes) {
   // Random points in two planes: the sphere through any three points of one plane and one of
@@ -212,7 +214,8 @@ TEST(DegenerateDelaunay, PointsWithin1e12OfCubeFaces) {
     p.insert(p.end(), q, q + 3);
   }
   // The corners themselves, so the hull is the cube up to 1e-12.
-  for (int c = 0; c < 8; ++c) p.insert(p.end(), {double(c & 1), double((c >> 1) & 1), double(c >> 2)});
+  for (int c = 0; c < 8; ++c)
+    p.insert(p.end(), {double(c & 1), double((c >> 1) & 1), double(c >> 2)});
   build_and_check(p);
 }
 

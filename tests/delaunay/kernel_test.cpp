@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "delaunay/filters.hpp"
-#include "delmesh/delaunay/delaunay.hpp"
 #include "delaunay/hilbert_sort.hpp"
+#include "delmesh/delaunay/delaunay.hpp"
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/mesh/check.hpp"
 

@@ -8,10 +8,10 @@
 
 #include <numeric>
 
-#include "front/point_octree.hpp"
 #include "delmesh/front/regrid.hpp"
 #include "delmesh/mesh/check.hpp"
 #include "front/front_test_util.hpp"
+#include "front/point_octree.hpp"
 
 namespace delmesh {
 namespace {
@@ -86,8 +86,8 @@ TEST(AdvanceFront, FillsBigTetWithDelaunayTets) {
 }
 
 TEST(AdvanceFront, CosphericalLatticeAndClusters) {
-  for (const auto& xyz : {test::lattice_points(6), test::cluster_points(600, 3),
-                          test::two_plane_points(300, 5)}) {
+  for (const auto& xyz :
+       {test::lattice_points(6), test::cluster_points(600, 3), test::two_plane_points(300, 5)}) {
     TetMesh m = filled_big_tet(xyz);
     const CheckResult r = check(m, CheckLevel::Delaunay);
     EXPECT_TRUE(r.ok()) << r.message();
@@ -226,8 +226,7 @@ TEST(Regrid, InsertedPointGivesDelaunayMesh) {
     std::vector<TetId> cavity;
     for (TetId t = 0; t < m.num_tet_slots(); ++t) {
       if (m.is_deleted(t) || m.is_ghost(t)) continue;
-      const VertexId a = m.vertex(t, 0), b = m.vertex(t, 1), c = m.vertex(t, 2),
-                     d = m.vertex(t, 3);
+      const VertexId a = m.vertex(t, 0), b = m.vertex(t, 1), c = m.vertex(t, 2), d = m.vertex(t, 3);
       if (geom::insphere_sos(m.point(a), m.point(b), m.point(c), m.point(d), p, a, b, c, d, id) ==
           Sign::Positive)
         cavity.push_back(t);

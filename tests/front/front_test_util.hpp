@@ -178,8 +178,8 @@ inline std::size_t brute_force_violations(const TetMesh& m, const std::vector<Ve
     const VertexId a = m.vertex(t, 0), b = m.vertex(t, 1), c = m.vertex(t, 2), d = m.vertex(t, 3);
     for (const VertexId q : pts) {
       if (q == a || q == b || q == c || q == d) continue;
-      if (geom::insphere_sos(m.point(a), m.point(b), m.point(c), m.point(d), m.point(q), a, b, c,
-                             d, q) == Sign::Positive)
+      if (geom::insphere_sos(m.point(a), m.point(b), m.point(c), m.point(d), m.point(q), a, b, c, d,
+                             q) == Sign::Positive)
         ++bad;
     }
   }

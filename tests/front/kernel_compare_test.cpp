@@ -22,8 +22,8 @@ void expect_same_as_kernel(const std::vector<double>& xyz, const std::string& na
   const DelaunayResult fr = delaunay_front(xyz, {}, {}, &stats);
   EXPECT_EQ(fr.duplicate_of, bw.duplicate_of);
   const auto a = sorted_tets(bw.mesh), b = sorted_tets(fr.mesh);
-  EXPECT_EQ(test::tet_difference(a, b), 0u) << a.size() << " kernel tets, " << b.size()
-                                           << " front tets";
+  EXPECT_EQ(test::tet_difference(a, b), 0u)
+      << a.size() << " kernel tets, " << b.size() << " front tets";
   EXPECT_EQ(stats.tets, b.size());
   const CheckResult c = check(fr.mesh, CheckLevel::Delaunay);
   EXPECT_TRUE(c.ok()) << c.message();
@@ -32,7 +32,8 @@ void expect_same_as_kernel(const std::vector<double>& xyz, const std::string& na
 }
 
 TEST(FrontVsKernel, Lattices) {
-  for (int n : {10, 12, 15}) expect_same_as_kernel(test::lattice_points(n), "lattice " + std::to_string(n));
+  for (int n : {10, 12, 15})
+    expect_same_as_kernel(test::lattice_points(n), "lattice " + std::to_string(n));
 }
 
 TEST(FrontVsKernel, Sphere) {
@@ -42,7 +43,9 @@ TEST(FrontVsKernel, Sphere) {
   expect_same_as_kernel(test::exact_sphere_points(325), "exact sphere r^2=325");
 }
 
-TEST(FrontVsKernel, Clusters) { expect_same_as_kernel(test::cluster_points(5000, 2), "clusters"); }
+TEST(FrontVsKernel, Clusters) {
+  expect_same_as_kernel(test::cluster_points(5000, 2), "clusters");
+}
 
 TEST(FrontVsKernel, Duplicates) {
   expect_same_as_kernel(test::duplicate_points(3000, 700, 3), "duplicates");
@@ -54,7 +57,8 @@ TEST(FrontVsKernel, TwoPlanes) {
 
 TEST(FrontVsKernel, Uniform) {
   for (std::uint64_t seed = 0; seed < 3; ++seed)
-    expect_same_as_kernel(test::uniform_points(20000, 100 + seed), "uniform " + std::to_string(seed));
+    expect_same_as_kernel(test::uniform_points(20000, 100 + seed),
+                          "uniform " + std::to_string(seed));
 }
 
 // --- cavities that are not the hull ----------------------------------------------------------

@@ -101,8 +101,8 @@ TEST(Constructions, CircumcenterIsPermutationInvariant) {
     const Vec3 c0 = tet_circumcenter(t[0], t[1], t[2], t[3]);
     const Vec3 c1 = tet_circumcenter(t[2], t[0], t[3], t[1]);
     const double r = tet_circumradius(t[0], t[1], t[2], t[3]);
-    const double tol = 4 * kK * kU * tet_conditioning(t[0], t[1], t[2], t[3]) * r +
-                       4 * kU * norm(c0);
+    const double tol =
+        4 * kK * kU * tet_conditioning(t[0], t[1], t[2], t[3]) * r + 4 * kU * norm(c0);
     EXPECT_LE(norm(sub(c0, c1)), tol);
   }
 }
@@ -137,9 +137,10 @@ TEST(Constructions, TetCircumcenterAgainstRationals) {
       wr.add(err_r, unit_c);
     }
     EXPECT_GT(n, 1000) << family_name(fam);
-    std::printf("[tet circumcenter] %-16s n=%5d  max kappa %.2e  worst |c-c*|/(u kappa R) %.2f"
-                "  worst |R-R*|/(u kappa R) %.2f\n",
-                family_name(fam), n, worst_kappa, wc.ratio, wr.ratio);
+    std::printf(
+        "[tet circumcenter] %-16s n=%5d  max kappa %.2e  worst |c-c*|/(u kappa R) %.2f"
+        "  worst |R-R*|/(u kappa R) %.2f\n",
+        family_name(fam), n, worst_kappa, wc.ratio, wr.ratio);
   }
 }
 
@@ -172,9 +173,10 @@ TEST(Constructions, TriangleCircumcenterAgainstRationals) {
       wr.add(err_r, unit_c);
     }
     EXPECT_GT(n, 1000) << family_name(fam);
-    std::printf("[tri circumcenter] %-16s n=%5d  max kappa %.2e  worst |c-c*|/(u kappa R) %.2f"
-                "  worst |R-R*|/(u kappa R) %.2f\n",
-                family_name(fam), n, worst_kappa, wc.ratio, wr.ratio);
+    std::printf(
+        "[tri circumcenter] %-16s n=%5d  max kappa %.2e  worst |c-c*|/(u kappa R) %.2f"
+        "  worst |R-R*|/(u kappa R) %.2f\n",
+        family_name(fam), n, worst_kappa, wc.ratio, wr.ratio);
   }
 }
 

@@ -139,11 +139,13 @@ TEST(Measures, VolumeAndAreaAgainstRationals) {
       if (!std::isfinite(ka) || ka > 1e12) continue;
       const double area = triangle_area(tr[0], tr[1], tr[2]);
       const double unit_a = kU * ka * a_exact;
-      ASSERT_LE(std::fabs(area - a_exact), kK * unit_a + kU * a_exact) << family_name(fam) << " " << it;
+      ASSERT_LE(std::fabs(area - a_exact), kK * unit_a + kU * a_exact)
+          << family_name(fam) << " " << it;
       worst_a = std::max(worst_a, std::fabs(area - a_exact) / unit_a);
     }
-    std::printf("[volume/area] %-16s worst |V-V*|/(u kappa V) %.2f   worst |A-A*|/(u kappa A) %.2f\n",
-                family_name(fam), worst_v, worst_a);
+    std::printf(
+        "[volume/area] %-16s worst |V-V*|/(u kappa V) %.2f   worst |A-A*|/(u kappa A) %.2f\n",
+        family_name(fam), worst_v, worst_a);
   }
 }
 
@@ -158,8 +160,7 @@ TEST(Measures, TriangleAnglesAgainstRationals) {
         const Q3 o = q3(t[i]);
         const Q3 u = qsub(q3(t[(i + 1) % 3]), o), v = qsub(q3(t[(i + 2) % 3]), o);
         const Q3 n = qcross(u, v);
-        const long double ref =
-            std::atan2(sqrt_ld(qdot(n, n)), to_ld(qdot(u, v))) * 180.0L / kPiL;
+        const long double ref = std::atan2(sqrt_ld(qdot(n, n)), to_ld(qdot(u, v))) * 180.0L / kPiL;
         const double err_rad = static_cast<double>(std::fabs(ang[i] - ref) * kPiL / 180.0L);
         ASSERT_LE(err_rad, kK * kU + 1e-17 * std::fabs(ang[i])) << family_name(fam) << " " << it;
         worst = std::max(worst, err_rad / kU);
@@ -183,10 +184,9 @@ TEST(Measures, DihedralAnglesAgainstRationals) {
       if (!std::isfinite(kappa) || kappa > 1e12) continue;
       ++n;
       // Outward normals (for positive orientation), face f opposite vertex f.
-      const Q3 nq[4] = {qcross(qsub(p[2], p[1]), qsub(p[3], p[1])),
-                        qcross(qsub(p[3], p[0]), qsub(p[2], p[0])),
-                        qcross(qsub(p[1], p[0]), qsub(p[3], p[0])),
-                        qcross(qsub(p[2], p[0]), qsub(p[1], p[0]))};
+      const Q3 nq[4] = {
+          qcross(qsub(p[2], p[1]), qsub(p[3], p[1])), qcross(qsub(p[3], p[0]), qsub(p[2], p[0])),
+          qcross(qsub(p[1], p[0]), qsub(p[3], p[0])), qcross(qsub(p[2], p[0]), qsub(p[1], p[0]))};
       const auto ang = tet_dihedral_angles(t[0], t[1], t[2], t[3]);
       const long double adet = std::fabs(to_ld(det));
       long double lo = 1e9L, hi = -1;
@@ -251,10 +251,9 @@ TEST(Measures, RadiusRatioAgainstRationals) {
     if (!exact_tet_circumcenter(t, ce)) continue;
     const Q3 p[4] = {q3(t[0]), q3(t[1]), q3(t[2]), q3(t[3])};
     const mpq_class det = qdet(qsub(p[1], p[0]), qsub(p[2], p[0]), qsub(p[3], p[0]));
-    const Q3 nq[4] = {qcross(qsub(p[2], p[1]), qsub(p[3], p[1])),
-                      qcross(qsub(p[3], p[0]), qsub(p[2], p[0])),
-                      qcross(qsub(p[1], p[0]), qsub(p[3], p[0])),
-                      qcross(qsub(p[2], p[0]), qsub(p[1], p[0]))};
+    const Q3 nq[4] = {
+        qcross(qsub(p[2], p[1]), qsub(p[3], p[1])), qcross(qsub(p[3], p[0]), qsub(p[2], p[0])),
+        qcross(qsub(p[1], p[0]), qsub(p[3], p[0])), qcross(qsub(p[2], p[0]), qsub(p[1], p[0]))};
     mpf_class s(0, 200);
     for (const auto& n : nq) s += sqrt(mpf_class(qdot(n, n), 200));
     const Q3 da = qsub(p[0], ce);
@@ -302,7 +301,8 @@ TEST(Measures, ScaleInvariantBitForBit) {
         EXPECT_EQ(qs.radius_ratio, q.radius_ratio);
         EXPECT_EQ(tet_dihedral_angles(s[0], s[1], s[2], s[3]), dih);
         EXPECT_EQ(triangle_angles(s[0], s[1], s[2]), ta);
-        EXPECT_EQ(tet_conditioning(s[0], s[1], s[2], s[3]), tet_conditioning(t[0], t[1], t[2], t[3]));
+        EXPECT_EQ(tet_conditioning(s[0], s[1], s[2], s[3]),
+                  tet_conditioning(t[0], t[1], t[2], t[3]));
         const Sphere css = tet_circumsphere(s[0], s[1], s[2], s[3]);
         const Sphere iss = tet_insphere(s[0], s[1], s[2], s[3]);
         const Sphere tss = diametral_sphere(s[0], s[1], s[2]);

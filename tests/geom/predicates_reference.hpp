@@ -24,8 +24,12 @@
 
 namespace delmesh::geom::testing {
 
-inline int sign_int(const mpz_class& v) { return sgn(v); }
-inline int sign_int(const mpq_class& v) { return sgn(v); }
+inline int sign_int(const mpz_class& v) {
+  return sgn(v);
+}
+inline int sign_int(const mpq_class& v) {
+  return sgn(v);
+}
 
 /// Number of cases per predicate: DELMESH_PREDICATE_CASES overrides the default.
 inline long case_count(long default_count) {
@@ -278,8 +282,8 @@ enum class Kind {
 };
 
 inline const char* kind_name(Kind k) {
-  static const char* names[] = {"uniform",    "uniform-scaled",    "mixed-magnitudes",
-                                "degenerate", "near-degenerate",   "nearly-on-surface",
+  static const char* names[] = {"uniform",    "uniform-scaled",  "mixed-magnitudes",
+                                "degenerate", "near-degenerate", "nearly-on-surface",
                                 "small-grid"};
   return names[static_cast<int>(k)];
 }
@@ -393,8 +397,7 @@ class Generator {
       }
       for (int i = 0; i < npts_; ++i) {
         const long s = int_in(-big, big), t = int_in(-big, big);
-        for (int k = 0; k < dim_; ++k)
-          c.p[i][k] = static_cast<double>(o[k] + s * u[k] + t * v[k]);
+        for (int k = 0; k < dim_; ++k) c.p[i][k] = static_cast<double>(o[k] + s * u[k] + t * v[k]);
       }
       if (variant == 3) {
         // A duplicate point or a repeated coordinate pattern.
@@ -404,7 +407,8 @@ class Generator {
     } else {
       // Cocircular (incircle) or cospherical (insphere) lattice points.
       const auto& spheres = lattice_spheres(dim_);
-      const auto& pts = spheres[static_cast<std::size_t>(int_in(0, static_cast<int>(spheres.size()) - 1))];
+      const auto& pts =
+          spheres[static_cast<std::size_t>(int_in(0, static_cast<int>(spheres.size()) - 1))];
       long center[3];
       for (int k = 0; k < 3; ++k) center[k] = int_in(-1000, 1000);
       for (int i = 0; i < npts_; ++i) {

@@ -31,10 +31,16 @@ enum class Pred { Orient2d, Orient3d, Incircle, Insphere };
 int npoints(Pred p) {
   return p == Pred::Orient2d ? 3 : (p == Pred::Insphere ? 5 : 4);
 }
-int dimension(Pred p) { return (p == Pred::Orient2d || p == Pred::Incircle) ? 2 : 3; }
-bool lifted(Pred p) { return p == Pred::Incircle || p == Pred::Insphere; }
+int dimension(Pred p) {
+  return (p == Pred::Orient2d || p == Pred::Incircle) ? 2 : 3;
+}
+bool lifted(Pred p) {
+  return p == Pred::Incircle || p == Pred::Insphere;
+}
 /// The predicate is +det or -det of its matrix [[p, (|p|^2), 1]] (predicates.hpp conventions).
-int outer_sign(Pred p) { return (p == Pred::Orient3d || p == Pred::Insphere) ? -1 : 1; }
+int outer_sign(Pred p) {
+  return (p == Pred::Orient3d || p == Pred::Insphere) ? -1 : 1;
+}
 
 /// Determinant of a small integer matrix by Laplace expansion along the first row.
 mpz_class determinant(const std::vector<std::vector<mpz_class>>& m) {
@@ -48,7 +54,10 @@ mpz_class determinant(const std::vector<std::vector<mpz_class>>& m) {
       for (std::size_t k = 0; k < n; ++k)
         if (k != j) sub[i - 1].push_back(m[i][k]);
     const mpz_class t = m[0][j] * determinant(sub);
-    if (j % 2 == 0) sum += t; else sum -= t;
+    if (j % 2 == 0)
+      sum += t;
+    else
+      sum -= t;
   }
   return sum;
 }
@@ -109,8 +118,7 @@ int sos_brute_force(Pred p, const double* const* pts, const std::uint64_t* ids, 
   // rank[i] = rank of ids[i]; row_of_rank[r] = i.
   std::vector<int> row_of_rank(static_cast<std::size_t>(n));
   std::iota(row_of_rank.begin(), row_of_rank.end(), 0);
-  std::sort(row_of_rank.begin(), row_of_rank.end(),
-            [&](int x, int y) { return ids[x] < ids[y]; });
+  std::sort(row_of_rank.begin(), row_of_rank.end(), [&](int x, int y) { return ids[x] < ids[y]; });
   const int cols = lifted(p) ? d + 2 : d + 1;
   std::vector<std::vector<mpz_class>> m(static_cast<std::size_t>(n),
                                         std::vector<mpz_class>(static_cast<std::size_t>(cols)));
@@ -235,10 +243,18 @@ void check_against_brute_force(Pred p, long count, std::uint64_t seed) {
   std::printf("\n");
 }
 
-TEST(SosBruteForce, Orient2d) { check_against_brute_force(Pred::Orient2d, 100000, 1); }
-TEST(SosBruteForce, Orient3d) { check_against_brute_force(Pred::Orient3d, 100000, 2); }
-TEST(SosBruteForce, Incircle) { check_against_brute_force(Pred::Incircle, 100000, 3); }
-TEST(SosBruteForce, Insphere) { check_against_brute_force(Pred::Insphere, 50000, 4); }
+TEST(SosBruteForce, Orient2d) {
+  check_against_brute_force(Pred::Orient2d, 100000, 1);
+}
+TEST(SosBruteForce, Orient3d) {
+  check_against_brute_force(Pred::Orient3d, 100000, 2);
+}
+TEST(SosBruteForce, Incircle) {
+  check_against_brute_force(Pred::Incircle, 100000, 3);
+}
+TEST(SosBruteForce, Insphere) {
+  check_against_brute_force(Pred::Insphere, 50000, 4);
+}
 
 /// Never Zero: orient*_sos on any input (even coincident points); incircle/insphere_sos whenever
 /// the first three/four points are not collinear/coplanar, and Zero exactly when all points are.
@@ -259,10 +275,9 @@ void check_never_zero_and_exact(Pred p, long count, std::uint64_t seed) {
     if (e == Sign::Zero) ++zero_cases;
     bool may_be_zero = false;
     if (p == Pred::Incircle) {
-      may_be_zero = orient2d(q[0], q[1], q[2]) == Sign::Zero &&
-                    orient2d(q[0], q[1], q[3]) == Sign::Zero &&
-                    orient2d(q[0], q[2], q[3]) == Sign::Zero &&
-                    orient2d(q[1], q[2], q[3]) == Sign::Zero;
+      may_be_zero =
+          orient2d(q[0], q[1], q[2]) == Sign::Zero && orient2d(q[0], q[1], q[3]) == Sign::Zero &&
+          orient2d(q[0], q[2], q[3]) == Sign::Zero && orient2d(q[1], q[2], q[3]) == Sign::Zero;
     } else if (p == Pred::Insphere) {
       may_be_zero = orient3d(q[0], q[1], q[2], q[3]) == Sign::Zero &&
                     orient3d(q[0], q[1], q[2], q[4]) == Sign::Zero &&
@@ -277,10 +292,18 @@ void check_never_zero_and_exact(Pred p, long count, std::uint64_t seed) {
   EXPECT_GT(zero_cases, count / 4) << "the inputs should be mostly degenerate";
 }
 
-TEST(SosNeverZero, Orient2d) { check_never_zero_and_exact(Pred::Orient2d, 200000, 11); }
-TEST(SosNeverZero, Orient3d) { check_never_zero_and_exact(Pred::Orient3d, 200000, 12); }
-TEST(SosNeverZero, Incircle) { check_never_zero_and_exact(Pred::Incircle, 200000, 13); }
-TEST(SosNeverZero, Insphere) { check_never_zero_and_exact(Pred::Insphere, 200000, 14); }
+TEST(SosNeverZero, Orient2d) {
+  check_never_zero_and_exact(Pred::Orient2d, 200000, 11);
+}
+TEST(SosNeverZero, Orient3d) {
+  check_never_zero_and_exact(Pred::Orient3d, 200000, 12);
+}
+TEST(SosNeverZero, Incircle) {
+  check_never_zero_and_exact(Pred::Incircle, 200000, 13);
+}
+TEST(SosNeverZero, Insphere) {
+  check_never_zero_and_exact(Pred::Insphere, 200000, 14);
+}
 
 /// All permutations of the (point, index) pairs: the sign times the permutation's parity is
 /// constant.
@@ -298,8 +321,8 @@ void check_permutations(Pred p, long count, std::uint64_t seed) {
     do {
       int inversions = 0;
       for (int i = 0; i < n; ++i)
-        for (int j = i + 1; j < n; ++j) inversions += perm[static_cast<std::size_t>(i)] >
-                                                      perm[static_cast<std::size_t>(j)];
+        for (int j = i + 1; j < n; ++j)
+          inversions += perm[static_cast<std::size_t>(i)] > perm[static_cast<std::size_t>(j)];
       const double* q[5];
       std::uint64_t pid[5];
       for (int i = 0; i < n; ++i) {
@@ -316,10 +339,18 @@ void check_permutations(Pred p, long count, std::uint64_t seed) {
   EXPECT_EQ(bad, 0) << "over " << perms << " permutations";
 }
 
-TEST(SosPermutation, Orient2d) { check_permutations(Pred::Orient2d, 20000, 21); }
-TEST(SosPermutation, Orient3d) { check_permutations(Pred::Orient3d, 8000, 22); }
-TEST(SosPermutation, Incircle) { check_permutations(Pred::Incircle, 8000, 23); }
-TEST(SosPermutation, Insphere) { check_permutations(Pred::Insphere, 2000, 24); }
+TEST(SosPermutation, Orient2d) {
+  check_permutations(Pred::Orient2d, 20000, 21);
+}
+TEST(SosPermutation, Orient3d) {
+  check_permutations(Pred::Orient3d, 8000, 22);
+}
+TEST(SosPermutation, Incircle) {
+  check_permutations(Pred::Incircle, 8000, 23);
+}
+TEST(SosPermutation, Insphere) {
+  check_permutations(Pred::Insphere, 2000, 24);
+}
 
 /// Two tetrahedra abcd and bace (both positively oriented) share the face abc; the local Delaunay
 /// test must give the same answer from both sides: e in sphere(abcd) iff d in sphere(bace).

@@ -4,6 +4,8 @@
 /// uniform, scaled, mixed-magnitude, exactly degenerate, near-degenerate (1-2 ulp) and
 /// nearly-on-surface inputs. Zero disagreements are required.
 
+#include "delmesh/geom/predicates.hpp"
+
 #include <gmpxx.h>
 #include <gtest/gtest.h>
 
@@ -12,7 +14,6 @@
 #include <cstdio>
 #include <random>
 
-#include "delmesh/geom/predicates.hpp"
 #include "geom/expansion.hpp"
 #include "geom/predicates_reference.hpp"
 
@@ -82,8 +83,9 @@ TEST(PredicateRange, CoordinateInRange) {
 TEST(PredicateRange, ExtremeCorners) {
   Reference ref;
   const double big = kMaxCoordinate, small = kMinNonzeroCoordinate;
-  const double vals[] = {0.0, small, -small, big, -big, std::nextafter(big, 0.0),
-                         std::nextafter(small, 1.0), 1.0, -1.0};
+  const double vals[] = {
+      0.0, small, -small, big, -big, std::nextafter(big, 0.0), std::nextafter(small, 1.0),
+      1.0, -1.0};
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> pick(0, 8);
   long bad = 0;
@@ -204,13 +206,12 @@ void run_against_reference(const char* name, int npts, int dim, std::uint64_t se
     if (got != want) {
       ++bad[k];
       if (reported++ < 5)
-        ADD_FAILURE() << name << " (" << testing::kind_name(static_cast<Kind>(k)) << ") got "
-                      << got << " want " << want << " for\n"
+        ADD_FAILURE() << name << " (" << testing::kind_name(static_cast<Kind>(k)) << ") got " << got
+                      << " want " << want << " for\n"
                       << c.str(npts, dim);
     }
   }
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   long total_bad = 0;
   std::printf("%s: %ld cases in %.1f s\n", name, count, secs);
   for (int k = 0; k < nk; ++k) {
@@ -359,8 +360,7 @@ TEST(PredicateExact, IntegerRangeLimits) {
     if (got != want) {
       if (bad++ < 5) {
         const char* name = !sphere ? "orient3d" : (it % 4 == 2 ? "incircle" : "insphere");
-        ADD_FAILURE() << name << " got " << got << " want " << want << " for\n"
-                      << c.str(npts, 3);
+        ADD_FAILURE() << name << " got " << got << " want " << want << " for\n" << c.str(npts, 3);
       }
     }
   }

@@ -22,12 +22,18 @@ enum class Family { Uniform, FarFromOrigin, Needle, Cap, Sliver, NearFlat };
 
 inline const char* family_name(Family f) {
   switch (f) {
-    case Family::Uniform: return "uniform";
-    case Family::FarFromOrigin: return "far-from-origin";
-    case Family::Needle: return "needle";
-    case Family::Cap: return "cap";
-    case Family::Sliver: return "sliver";
-    case Family::NearFlat: return "near-flat";
+    case Family::Uniform:
+      return "uniform";
+    case Family::FarFromOrigin:
+      return "far-from-origin";
+    case Family::Needle:
+      return "needle";
+    case Family::Cap:
+      return "cap";
+    case Family::Sliver:
+      return "sliver";
+    case Family::NearFlat:
+      return "near-flat";
   }
   return "?";
 }
@@ -40,7 +46,9 @@ class SimplexSampler {
  public:
   explicit SimplexSampler(std::uint64_t seed) : rng_(seed) {}
 
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   /// 10^x for x uniform in [lo, hi].
   double log_uniform(double lo, double hi) { return std::pow(10.0, uniform(lo, hi)); }
   P3 point(double r) { return {uniform(-r, r), uniform(-r, r), uniform(-r, r)}; }
@@ -48,7 +56,8 @@ class SimplexSampler {
   /// A random rotation applied to p, then a translation.
   P3 place(const P3& p, const std::array<std::array<double, 3>, 3>& rot, const P3& t) {
     P3 q;
-    for (int i = 0; i < 3; ++i) q[i] = rot[i][0] * p[0] + rot[i][1] * p[1] + rot[i][2] * p[2] + t[i];
+    for (int i = 0; i < 3; ++i)
+      q[i] = rot[i][0] * p[0] + rot[i][1] * p[1] + rot[i][2] * p[2] + t[i];
     return q;
   }
 
@@ -166,13 +175,21 @@ class SimplexSampler {
 
 using Q3 = std::array<mpq_class, 3>;
 
-inline Q3 q3(const P3& p) { return {mpq_class(p[0]), mpq_class(p[1]), mpq_class(p[2])}; }
-inline Q3 qsub(const Q3& a, const Q3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline mpq_class qdot(const Q3& a, const Q3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Q3 q3(const P3& p) {
+  return {mpq_class(p[0]), mpq_class(p[1]), mpq_class(p[2])};
+}
+inline Q3 qsub(const Q3& a, const Q3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline mpq_class qdot(const Q3& a, const Q3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 inline Q3 qcross(const Q3& a, const Q3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-inline mpq_class qdet(const Q3& a, const Q3& b, const Q3& c) { return qdot(a, qcross(b, c)); }
+inline mpq_class qdet(const Q3& a, const Q3& b, const Q3& c) {
+  return qdot(a, qcross(b, c));
+}
 
 /// sqrt of a non-negative rational, to 200 bits, rounded to double.
 inline double qsqrt(const mpq_class& q) {
@@ -186,7 +203,9 @@ inline long double to_ld(const mpf_class& f) {
   const mpf_class rest(f - hi, 200);
   return static_cast<long double>(hi) + static_cast<long double>(rest.get_d());
 }
-inline long double to_ld(const mpq_class& q) { return to_ld(mpf_class(q, 200)); }
+inline long double to_ld(const mpq_class& q) {
+  return to_ld(mpf_class(q, 200));
+}
 inline long double sqrt_ld(const mpq_class& q) {
   mpf_class f(q, 200);
   return to_ld(mpf_class(sqrt(f), 200));

@@ -91,9 +91,9 @@ TEST(AngleCache, KeptAnglesStayCurrentThroughEveryOperation) {
           break;
         case 3:
           for (int e = 0; e < 6 && !done; ++e)
-            done = improve_detail::remove_edge_of(ctx, t, geom::kTetEdges[e][0],
-                                                  geom::kTetEdges[e][1], 3,
-                                                  improve_detail::kMaxEdgeRing, changed, target);
+            done =
+                improve_detail::remove_edge_of(ctx, t, geom::kTetEdges[e][0], geom::kTetEdges[e][1],
+                                               3, improve_detail::kMaxEdgeRing, changed, target);
           break;
         default:
           for (int f = 0; f < 4 && !done; ++f)
@@ -110,9 +110,10 @@ TEST(AngleCache, KeptAnglesStayCurrentThroughEveryOperation) {
         expect_kept_angles_current(ctx, "after operation " + std::to_string(kind));
     }
   }
-  std::printf("accepted: %zu smoothed, %zu perturbed, %zu inserted, %zu edge removals, %zu "
-              "multi-face\n",
-              accepted[0], accepted[1], accepted[2], accepted[3], accepted[4]);
+  std::printf(
+      "accepted: %zu smoothed, %zu perturbed, %zu inserted, %zu edge removals, %zu "
+      "multi-face\n",
+      accepted[0], accepted[1], accepted[2], accepted[3], accepted[4]);
   for (int k = 0; k < 5; ++k) EXPECT_GT(accepted[k], 0u) << "operation " << k << " never ran";
   EXPECT_GT(expect_kept_angles_current(ctx, "at the end"), r.mesh.num_live_tets() / 2);
   const CheckResult c = check(r.mesh, CheckLevel::Geometry);

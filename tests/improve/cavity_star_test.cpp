@@ -2,6 +2,8 @@
 // octahedron split around its centre, with and without the centre as the moving vertex; the
 // bound of star_angle_bound against the best star (the octahedron's centre, 54.74 degrees) and
 // against stars of random points; the compass search finding that best point from off-centre.
+#include "improve/cavity_star.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "delmesh/mesh/check.hpp"
-#include "improve/cavity_star.hpp"
 #include "improve/improve_detail.hpp"
 #include "improve/improve_test_util.hpp"
 

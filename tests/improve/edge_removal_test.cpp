@@ -13,8 +13,8 @@
 
 #include "delmesh/geom/predicates.hpp"
 #include "delmesh/mesh/check.hpp"
-#include "improve/improve_test_util.hpp"
 #include "improve/improve_detail.hpp"
+#include "improve/improve_test_util.hpp"
 #include "improve/topology.hpp"
 
 namespace delmesh {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "delmesh/mesh/check.hpp"
-#include "improve/improve_test_util.hpp"
 #include "improve/improve_detail.hpp"
+#include "improve/improve_test_util.hpp"
 #include "improve/topology.hpp"
 
 namespace delmesh {

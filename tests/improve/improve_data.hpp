@@ -110,8 +110,7 @@ inline ImproveStats improve_and_check(const fs::path& p, double ratio,
       p.filename().c_str(), ratio, s.tets_before, s.tets_after, s.min_dihedral_before,
       s.min_dihedral_after, s.below_before[1], s.below_after[1], options.min_dihedral_degrees,
       s.bad_before, s.bad_after, s.flips23, s.flips32, s.flips44, s.edge_removals,
-      s.multi_face_removals, s.smoothed, s.perturbed, s.inserted, s.compound, s.passes,
-      s.seconds);
+      s.multi_face_removals, s.smoothed, s.perturbed, s.inserted, s.compound, s.passes, s.seconds);
   std::fflush(stdout);
   return s;
 }

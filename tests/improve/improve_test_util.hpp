@@ -128,7 +128,6 @@ inline std::map<std::array<VertexId, 3>, int> boundary_faces(const MeshResult& r
   return out;
 }
 
-
 // --- stars of one vertex, measures, refined inputs ---------------------------------------
 
 /// A MeshResult holding the given tets (each reoriented to be positive), linked by their

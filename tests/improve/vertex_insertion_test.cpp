@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "delmesh/mesh/check.hpp"
-#include "improve/improve_test_util.hpp"
 #include "improve/improve_detail.hpp"
+#include "improve/improve_test_util.hpp"
 
 namespace delmesh {
 namespace {
@@ -25,10 +25,10 @@ using test::context_of;
 /// ring around that edge. Every face without a neighbour is a boundary face (marker 1).
 MeshResult roof(double h) {
   const std::vector<std::array<double, 3>> p = {
-      {-1, 0, 0},  // a
-      {0, -1, h},  // b
-      {0, 1, h},   // c
-      {1, 0, 0},   // d
+      {-1, 0, 0},     // a
+      {0, -1, h},     // b
+      {0, 1, h},      // c
+      {1, 0, 0},      // d
       {0, -0.6, -1},  // P, below (a,b,d)
       {0, 0.6, -1},   // Q, below (a,c,d)
   };

@@ -69,9 +69,9 @@ void expect_same_boundary_and_volume(const MeshResult& r, const MeshResult& befo
 }
 
 TEST(VertexRelocation, ReachesTheOptimumSmoothingCannot) {
-  for (const auto& below : {std::array<double, 3>{0.05, -0.1, -0.3},
-                            std::array<double, 3>{-0.2, 0.15, -0.5},
-                            std::array<double, 3>{0, 0, -0.1}}) {
+  for (const auto& below :
+       {std::array<double, 3>{0.05, -0.1, -0.3}, std::array<double, 3>{-0.2, 0.15, -0.5},
+        std::array<double, 3>{0, 0, -0.1}}) {
     MeshResult r = split_octahedron(below);
     const MeshResult before = r;
     // Smoothing alone, on a copy: the vertex stays inside the lower pyramid.
@@ -116,7 +116,8 @@ TEST(VertexRelocation, FixedAndSegmentVerticesAreRefused) {
   const MeshResult before = r;
   improve_detail::Context ctx = improve_detail::make_context(r);
   std::vector<TetId> changed;
-  for (VertexId v = 0; v < 6; ++v) EXPECT_FALSE(improve_detail::relocate_vertex(ctx, v, 0, changed, 15));
+  for (VertexId v = 0; v < 6; ++v)
+    EXPECT_FALSE(improve_detail::relocate_vertex(ctx, v, 0, changed, 15));
   r.segments = {4, 6, 6, 5};
   ctx = improve_detail::make_context(r);
   ASSERT_EQ(ctx.freedom[6], Freedom::Segment);
@@ -172,7 +173,8 @@ TEST(VertexRelocation, RefinedMeshStaysConforming) {
   // the gain test (as a compound operation's first step does), then the slide of every
   // subsegment vertex of those tets to the middle of its interval: the conformity checker
   // (without the Delaunay test) reports nothing new, region volumes included.
-  for (const char* rel : {"tetgen-tests/tetgen/example.poly", "multi-region-gmsh/multi_solid.stl"}) {
+  for (const char* rel :
+       {"tetgen-tests/tetgen/example.poly", "multi-region-gmsh/multi_solid.stl"}) {
     Plc plc;
     MeshResult r;
     std::string problems;

@@ -32,11 +32,11 @@ const char* kMsh22 =
     "$PhysicalNames\n2\n3 7 \"steel part\"\n2 4 \"boundary_12\"\n$EndPhysicalNames\n"
     "$Nodes\n5\n10 0 0 0\n20 1 0 0\n30 0 1 0\n40 0 0 1\n50 1 1 1\n$EndNodes\n"
     "$Elements\n5\n"
-    "1 15 2 0 1 10\n"                // a point element: skipped
-    "2 1 2 0 1 10 20\n"              // a line: skipped
-    "3 2 2 4 1 10 30 20\n"           // a triangle of physical 4 = boundary_12
-    "4 4 2 7 1 10 20 30 40\n"        // tet of physical 7 (not region_N: the tag itself)
-    "5 4 2 0 9 20 30 40 50\n"        // no physical: the entity tag 9
+    "1 15 2 0 1 10\n"          // a point element: skipped
+    "2 1 2 0 1 10 20\n"        // a line: skipped
+    "3 2 2 4 1 10 30 20\n"     // a triangle of physical 4 = boundary_12
+    "4 4 2 7 1 10 20 30 40\n"  // tet of physical 7 (not region_N: the tag itself)
+    "5 4 2 0 9 20 30 40 50\n"  // no physical: the entity tag 9
     "$EndElements\n"
     "$NodeData\n1\n\"t\"\n$EndNodeData\n";
 
@@ -44,9 +44,9 @@ const char* kMsh41 =
     "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
     "$PhysicalNames\n2\n3 1 \"region_10\"\n3 2 \"region_20\"\n$EndPhysicalNames\n"
     "$Entities\n0 0 1 2\n"
-    "1 0 0 0 1 1 1 0 0\n"                // surface 1, no physical group
-    "1 0 0 0 1 1 1 1 1 0\n"              // volume 1 -> physical 1 -> region_10
-    "2 0 0 0 1 1 1 1 2 1 -1\n"           // volume 2 -> physical 2 -> region_20
+    "1 0 0 0 1 1 1 0 0\n"       // surface 1, no physical group
+    "1 0 0 0 1 1 1 1 1 0\n"     // volume 1 -> physical 1 -> region_10
+    "2 0 0 0 1 1 1 1 2 1 -1\n"  // volume 2 -> physical 2 -> region_20
     "$EndEntities\n"
     "$Nodes\n2 5 1 5\n3 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n0 1 0\n3 2 0 2\n4\n5\n0 0 1\n1 1 1\n"
     "$EndNodes\n"
@@ -88,13 +88,13 @@ TEST(ReadMsh, ParametricNodesAndSecondOrderElements) {
   // Nodes on a surface entity with parametric coordinates (u v), a 10-node tet and a 6-node
   // triangle: the corners are kept.
   TempDir dir;
-  const std::string path = dir.write(
-      "p.msh",
-      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
-      "$Nodes\n2 5 1 5\n3 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n0 1 0\n2 1 1 2\n4\n5\n"
-      "0 0 1 0.5 0.5\n1 1 1 0.25 0.75\n$EndNodes\n"
-      "$Elements\n2 2 1 2\n2 1 9 1\n1 1 2 3 1 2 3\n3 1 11 1\n2 1 2 3 4 1 2 3 4 5 1\n"
-      "$EndElements\n");
+  const std::string path =
+      dir.write("p.msh",
+                "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+                "$Nodes\n2 5 1 5\n3 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n0 1 0\n2 1 1 2\n4\n5\n"
+                "0 0 1 0.5 0.5\n1 1 1 0.25 0.75\n$EndNodes\n"
+                "$Elements\n2 2 1 2\n2 1 9 1\n1 1 2 3 1 2 3\n3 1 11 1\n2 1 2 3 4 1 2 3 4 5 1\n"
+                "$EndElements\n");
   BoundaryFaces faces;
   TetMesh m = delmesh::io::read_mesh(path, &faces);
   ASSERT_EQ(m.num_vertices(), 5u);
@@ -151,11 +151,13 @@ TEST(ReadMeditMesh, TetrahedraTrianglesAndSkippedSections) {
   EXPECT_EQ(faces.marker[0], 6);
   EXPECT_NE(faces.face[0], delmesh::kNone);
 
-  std::string e = read_error(dir.write("surf.mesh", "MeshVersionFormatted 1\nDimension 3\n"
-                                                    "Vertices\n3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n"
-                                                    "Triangles\n1\n1 2 3 0\nEnd\n"));
+  std::string e = read_error(dir.write("surf.mesh",
+                                       "MeshVersionFormatted 1\nDimension 3\n"
+                                       "Vertices\n3\n0 0 0 0\n1 0 0 0\n0 1 0 0\n"
+                                       "Triangles\n1\n1 2 3 0\nEnd\n"));
   EXPECT_NE(e.find("no `Tetrahedra`"), std::string::npos) << e;
-  e = read_error(dir.write("bad.mesh", "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 0\n"
-                                       "1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 5 0\n"));
+  e = read_error(dir.write("bad.mesh",
+                           "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 0\n"
+                           "1 0 0 0\n0 1 0 0\n0 0 1 0\nTetrahedra\n1\n1 2 3 5 0\n"));
   EXPECT_NE(e.find("bad.mesh:11: vertex index 5 is out of range"), std::string::npos) << e;
 }

@@ -46,10 +46,12 @@ TetMesh cube5(bool regions) {
     const double p[3] = {double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)};
     m.add_vertex(p);
   }
-  const VertexId tets[5][4] = {{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 3, 6}, {4, 0, 5, 6}, {7, 3, 5, 6}};
+  const VertexId tets[5][4] = {
+      {0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 3, 6}, {4, 0, 5, 6}, {7, 3, 5, 6}};
   for (const auto& t : tets) {
     VertexId v[4] = {t[0], t[1], t[2], t[3]};
-    if (volume6(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) < 0) std::swap(v[2], v[3]);
+    if (volume6(m.point(v[0]), m.point(v[1]), m.point(v[2]), m.point(v[3])) < 0)
+      std::swap(v[2], v[3]);
     m.new_tet(v[0], v[1], v[2], v[3]);
   }
   if (regions) m.tet_region = {2, 1, 1, 1, 1};
@@ -137,7 +139,8 @@ TEST(BoundaryFaces, NoRegionsAndGivenMarkers) {
   for (std::size_t h = 0; h < markers.size(); ++h) markers[h] = int(h) + 100;
   BoundaryFaces given = boundary_faces(m, markers);
   ASSERT_EQ(given.size(), 12u);
-  for (std::size_t i = 0; i < given.size(); ++i) EXPECT_EQ(given.marker[i], int(given.face[i]) + 100);
+  for (std::size_t i = 0; i < given.size(); ++i)
+    EXPECT_EQ(given.marker[i], int(given.face[i]) + 100);
   EXPECT_THROW(boundary_faces(m, std::vector<int>(3, 0)), std::runtime_error);
 }
 
@@ -496,7 +499,9 @@ TEST(MeshWriters, DispatchAndErrors) {
 }
 
 /// Runs `command` through the shell; true when it exits with 0.
-bool run(const std::string& command) { return std::system(command.c_str()) == 0; }
+bool run(const std::string& command) {
+  return std::system(command.c_str()) == 0;
+}
 
 TEST(MeshWriters, ReadByMeshio) {
   if (!run("/usr/bin/python3 -c 'import meshio' >/dev/null 2>&1")) {
@@ -506,7 +511,8 @@ TEST(MeshWriters, ReadByMeshio) {
   TetMesh m = random_delaunay(1000, 11);
   m.tet_region.assign(m.num_tet_slots(), 0);
   for (TetId t = 0; t < m.num_tet_slots(); ++t) {
-    if (!m.is_deleted(t) && !m.is_ghost(t)) m.tet_region[t] = m.point(m.vertex(t, 0))[2] < 0 ? 3 : 4;
+    if (!m.is_deleted(t) && !m.is_ghost(t))
+      m.tet_region[t] = m.point(m.vertex(t, 0))[2] < 0 ? 3 : 4;
   }
   const BoundaryFaces b = boundary_faces(m);
   write_msh(m, dir.file("m.msh"));

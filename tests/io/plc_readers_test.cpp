@@ -2,16 +2,15 @@
 // ../shared/data, and small files written here for every error message.
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <array>
 #include <bit>
-#include <limits>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -27,8 +26,8 @@ namespace {
 
 const fs::path kShared = DELMESH_SHARED_DATA;
 
-#define REQUIRE_SHARED()                                                              \
-  do {                                                                                \
+#define REQUIRE_SHARED()                                                                \
+  do {                                                                                  \
     if (!fs::exists(kShared)) GTEST_SKIP() << "shared data folder absent: " << kShared; \
   } while (0)
 
@@ -57,7 +56,6 @@ std::string read_error(const std::string& path) {
   }
   return "";
 }
-
 
 }  // namespace
 
@@ -167,8 +165,9 @@ TEST(PlcReadPoly, Errors) {
   e = read_error(write_file("bad5.poly", "3 3\n0 0 0 0\n1 nan 0 0\n2 0 1 0\n"));
   EXPECT_NE(e.find("bad5.poly:3: coordinate nan is not a finite number"), std::string::npos) << e;
   e = read_error(write_file("bad6.poly", "3 3\n0 0 0 0\n1 1e300 0 0\n2 0 1 0\n"));
-  EXPECT_NE(e.find("bad6.poly:3: coordinate 1.0000000000000001e+300 is outside the supported range"),
-            std::string::npos)
+  EXPECT_NE(
+      e.find("bad6.poly:3: coordinate 1.0000000000000001e+300 is outside the supported range"),
+      std::string::npos)
       << e;
   e = read_error(write_file("bad7.poly", "3 3\n0 0 0 0\n1 1 0 0\n2 0 1 0\n2\n1\n3 0 1 2\n"));
   EXPECT_NE(e.find("bad7.poly:7: unexpected end of file, expected facet 2 of 2"), std::string::npos)
@@ -188,8 +187,10 @@ TEST(PlcReadOff, CgalAndMeshlabFiles) {
   struct Case {
     const char* file;
     std::size_t v, f;
-  } cases[] = {{"cgal/am.off", 3662, 7320},        {"cgal/cubes.off", 14, 24},
-               {"cgal/step.off", 10, 16},          {"cgal/u_arch.off", 12365, 24726},
+  } cases[] = {{"cgal/am.off", 3662, 7320},
+               {"cgal/cubes.off", 14, 24},
+               {"cgal/step.off", 10, 16},
+               {"cgal/u_arch.off", 12365, 24726},
                {"meshlab/casting.off", 5096, 10224}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);
@@ -207,14 +208,16 @@ TEST(PlcReadOff, HeaderVariantsAndPolygons) {
   ASSERT_EQ(plc.num_facets(), 2u);
   EXPECT_EQ(plc.polygon(0).size(), 4u);
   EXPECT_EQ(plc.polygon(1)[1], 4u);
-  plc = read_plc(write_file("c.off", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n0 1 0 1 0 0 1\n3 0 1 2\n"));
+  plc = read_plc(
+      write_file("c.off", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n0 1 0 1 0 0 1\n3 0 1 2\n"));
   EXPECT_EQ(plc.num_points(), 3u);
   std::string e = read_error(write_file("bad.off", "OFX\n"));
   EXPECT_NE(e.find("bad.off:1: expected the header OFF"), std::string::npos) << e;
   e = read_error(write_file("bad2.off", "OFF\n3 1 0\n0 0 0\n1 0\n"));
   EXPECT_NE(e.find("bad2.off:4: expected 3 coordinates"), std::string::npos) << e;
   e = read_error(write_file("bad3.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n"));
-  EXPECT_NE(e.find("bad3.off:6: vertex index 5 is out of range (3 vertices"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad3.off:6: vertex index 5 is out of range (3 vertices"), std::string::npos)
+      << e;
   e = read_error(write_file("bad4.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
   EXPECT_NE(e.find("unexpected end of file, expected face 2 of 2"), std::string::npos) << e;
   e = read_error(write_file("bad5.off", "OFF\n3 1 0\n0 0 inf\n"));
@@ -303,7 +306,8 @@ TEST(PlcReadStl, MultiRegionSolidsGiveMarkers) {
 TEST(PlcReadStl, BinaryWithSolidHeaderAndMerging) {
   std::vector<std::array<float, 9>> tris = {{0, 0, 0, 1, 0, 0, 0, 1, 0},
                                             {1, 0, 0, -0.0f, 1, 0, 0, 0, 1}};
-  Plc plc = read_plc(write_file("solidheader.stl", binary_stl("solid pretending to be text", tris)));
+  Plc plc =
+      read_plc(write_file("solidheader.stl", binary_stl("solid pretending to be text", tris)));
   EXPECT_EQ(plc.num_facets(), 2u);
   EXPECT_EQ(plc.num_points(), 4u);  // (1,0,0) and (0,1,0) = (-0,1,0) shared
   EXPECT_EQ(plc.polygon(1)[0], 1u);
@@ -311,7 +315,9 @@ TEST(PlcReadStl, BinaryWithSolidHeaderAndMerging) {
   std::string data = binary_stl("binary", tris);
   data.pop_back();
   std::string e = read_error(write_file("short.stl", data));
-  EXPECT_NE(e.find("binary STL of the wrong size: the header announces 2 triangles"), std::string::npos) << e;
+  EXPECT_NE(e.find("binary STL of the wrong size: the header announces 2 triangles"),
+            std::string::npos)
+      << e;
   tris[0][4] = std::numeric_limits<float>::infinity();
   e = read_error(write_file("inf.stl", binary_stl("x", tris)));
   EXPECT_NE(e.find("triangle 1 of 2"), std::string::npos) << e;
@@ -321,17 +327,19 @@ TEST(PlcReadStl, AsciiSolidsAndErrors) {
   const std::string tri =
       "facet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n"
       " endloop\nendfacet\n";
-  Plc plc = read_plc(write_file("two.stl", "solid a\n" + tri + "endsolid a\nSOLID b\n" + tri +
-                                               "ENDSOLID b\n"));
+  Plc plc = read_plc(
+      write_file("two.stl", "solid a\n" + tri + "endsolid a\nSOLID b\n" + tri + "ENDSOLID b\n"));
   ASSERT_EQ(plc.num_facets(), 2u);
   EXPECT_EQ(plc.num_points(), 3u);
   EXPECT_EQ(plc.facet_markers[0], 1);
   EXPECT_EQ(plc.facet_markers[1], 2);
-  std::string e = read_error(write_file("bad.stl", "solid a\nfacet normal 0 0 1\n outer loop\n"
-                                                   "  vertex 0 0\n"));
+  std::string e = read_error(write_file("bad.stl",
+                                        "solid a\nfacet normal 0 0 1\n outer loop\n"
+                                        "  vertex 0 0\n"));
   EXPECT_NE(e.find("bad.stl:4: expected `vertex x y z`"), std::string::npos) << e;
-  e = read_error(write_file("bad2.stl", "solid a\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n"
-                                        "  vertex 1 0 0\n endloop\nendfacet\n"));
+  e = read_error(write_file("bad2.stl",
+                            "solid a\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n"
+                            "  vertex 1 0 0\n endloop\nendfacet\n"));
   EXPECT_NE(e.find("bad2.stl:6: a facet loop has 2 vertices, expected 3"), std::string::npos) << e;
   e = read_error(write_file("bad3.stl", "solid a\nfacet normal 0 0 1\n inner loop\n"));
   EXPECT_NE(e.find("bad3.stl:3: expected `outer loop`"), std::string::npos) << e;
@@ -353,7 +361,8 @@ TEST(PlcReadPly, MeshlabScrewdriverAscii) {
 namespace {
 
 std::string ply_binary(bool big) {
-  std::string h = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+  std::string h = std::string("ply\nformat ") +
+                  (big ? "binary_big_endian" : "binary_little_endian") +
                   " 1.0\ncomment test\nelement vertex 4\nproperty double x\nproperty float y\n"
                   "property float z\nproperty uchar red\nelement face 2\n"
                   "property list uchar int vertex_indices\nproperty int flags\nend_header\n";
@@ -404,8 +413,9 @@ TEST(PlcReadPly, AsciiErrors) {
   EXPECT_NE(e.find("bad.ply:13: face 1: vertex index 3 is out of range"), std::string::npos) << e;
   e = read_error(write_file("bad2.ply", head + "0 0 0\n1 zz 0\n"));
   EXPECT_NE(e.find("bad2.ply:11: expected a coordinate, got 'zz'"), std::string::npos) << e;
-  e = read_error(write_file("bad3.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                        "property float y\nend_header\n"));
+  e = read_error(write_file("bad3.ply",
+                            "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                            "property float y\nend_header\n"));
   EXPECT_NE(e.find("bad3.ply:3: element `vertex` lacks one of the properties x, y, z"),
             std::string::npos)
       << e;
@@ -429,7 +439,8 @@ TEST(PlcReadObj, CornerFormsAndNegativeIndices) {
   EXPECT_EQ(plc.polygon(2)[1], 2u);
   EXPECT_EQ(plc.polygon(2)[2], 3u);
   std::string e = read_error(write_file("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"));
-  EXPECT_NE(e.find("bad.obj:4: vertex index 9 is out of range (3 vertices)"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad.obj:4: vertex index 9 is out of range (3 vertices)"), std::string::npos)
+      << e;
   e = read_error(write_file("bad2.obj", "v 0 0 0\nf 1 -3 1\n"));
   EXPECT_NE(e.find("bad2.obj:2: relative vertex index -3"), std::string::npos) << e;
   e = read_error(write_file("bad3.obj", "v 0 0\n"));
@@ -452,20 +463,23 @@ TEST(PlcReadMedit, CgalElephant) {
 }
 
 TEST(PlcReadMedit, CaseInsensitiveAndErrors) {
-  Plc plc = read_plc(write_file("a.mesh",
-                                "meshversionformatted 2\ndimension\n3\nvertices 4\n0 0 0 1\n1 0 0 1\n"
-                                "0 1 0 1\n0 0 1 1\nEdges 1 1 2 0\nTRIANGLES 2\n1 2 3 7\n1 2 4 8\n"
-                                "Quadrilaterals 1\n1 2 3 4 9\nTetrahedra 1\n1 2 3 4 0\nEnd\n"));
+  Plc plc =
+      read_plc(write_file("a.mesh",
+                          "meshversionformatted 2\ndimension\n3\nvertices 4\n0 0 0 1\n1 0 0 1\n"
+                          "0 1 0 1\n0 0 1 1\nEdges 1 1 2 0\nTRIANGLES 2\n1 2 3 7\n1 2 4 8\n"
+                          "Quadrilaterals 1\n1 2 3 4 9\nTetrahedra 1\n1 2 3 4 0\nEnd\n"));
   EXPECT_EQ(plc.num_points(), 4u);
   ASSERT_EQ(plc.num_facets(), 3u);
   EXPECT_EQ(plc.facet_markers[1], 8);
   EXPECT_EQ(plc.polygon(2).size(), 4u);
   std::string e = read_error(write_file("bad.mesh", "MeshVersionFormatted 1\nDimension 2\n"));
   EXPECT_NE(e.find("bad.mesh:2: expected Dimension 3, got 2"), std::string::npos) << e;
-  e = read_error(write_file("bad2.mesh", "Dimension 3\nVertices 1\n0 0 0 0\nTriangles 1\n1 1 2 0\n"));
+  e = read_error(
+      write_file("bad2.mesh", "Dimension 3\nVertices 1\n0 0 0 0\nTriangles 1\n1 1 2 0\n"));
   EXPECT_NE(e.find("bad2.mesh:5: vertex index 2 is out of range"), std::string::npos) << e;
   e = read_error(write_file("bad3.mesh", "Dimension 3\nFoo 1\n"));
-  EXPECT_NE(e.find("bad3.mesh:2: unknown or unsupported Medit keyword 'Foo'"), std::string::npos) << e;
+  EXPECT_NE(e.find("bad3.mesh:2: unknown or unsupported Medit keyword 'Foo'"), std::string::npos)
+      << e;
 }
 
 TEST(PlcReadPlc, ExtraPointsFromNodeFile) {
@@ -497,13 +511,16 @@ TEST(PlcReadRobustness, TruncatedAndCorruptedFiles) {
     samples.push_back({".stl", slurp(kShared / "thingi10k-small/holes/567029.stl")});  // binary
   }
   samples.push_back({".ply", ply_binary(false)});
-  samples.push_back({".ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                             "property float y\nproperty float z\nelement face 1\n"
-                             "property list uchar int vertex_indices\nend_header\n"
-                             "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"});
-  samples.push_back({".obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -1 -2 -3\n"});
-  samples.push_back({".mesh", "MeshVersionFormatted 1\nDimension 3\nVertices 3\n0 0 0 1\n1 0 0 1\n"
-                              "0 1 0 1\nTriangles 1\n1 2 3 4\nEnd\n"});
+  samples.push_back({".ply",
+                     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                     "property float y\nproperty float z\nelement face 1\n"
+                     "property list uchar int vertex_indices\nend_header\n"
+                     "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"});
+  samples.push_back(
+      {".obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nf -1 -2 -3\n"});
+  samples.push_back({".mesh",
+                     "MeshVersionFormatted 1\nDimension 3\nVertices 3\n0 0 0 1\n1 0 0 1\n"
+                     "0 1 0 1\nTriangles 1\n1 2 3 4\nEnd\n"});
   std::uint64_t state = 12345;
   auto next = [&state] {
     state = state * 6364136223846793005ull + 1442695040888963407ull;

@@ -27,7 +27,8 @@ double signed_volume(const Plc& plc) {
       const double* b = plc.point(loop[k]);
       const double* c = plc.point(loop[k + 1]);
       v += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-            a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+            a[2] * (b[0] * c[1] - b[1] * c[0])) /
+           6;
     }
   }
   return v;
@@ -67,7 +68,8 @@ TEST(PlyTristrips, BinaryStripsBothEndians) {
                     "property float z\nelement tristrips 2\n"
                     "property list int int vertex_indices\nend_header\n";
     auto put = [&](std::uint32_t u) {
-      for (int i = 0; i < 4; ++i) h.push_back(static_cast<char>((u >> (big ? 24 - 8 * i : 8 * i)) & 0xFF));
+      for (int i = 0; i < 4; ++i)
+        h.push_back(static_cast<char>((u >> (big ? 24 - 8 * i : 8 * i)) & 0xFF));
     };
     // A tetrahedron. Strip 1 gives (0 1 2) and (2 1 3), the second with its first two
     // vertices swapped; strip 2 gives (0 2 3), then after the restart a strip that starts with
@@ -102,9 +104,8 @@ TEST(PlyTristrips, RefusesAPlyWithoutFacesOrStrips) {
                                                "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
                                                "4 0 1 1 2\n"));
   EXPECT_NE(e.find("`tristrips` element holds no triangle"), std::string::npos) << e;
-  e = read_error(dir.write("range.ply", head +
-                                            "element tristrips 1\nproperty list int int "
-                                            "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
-                                            "4 0 1 2 -5\n"));
+  e = read_error(dir.write("range.ply", head + "element tristrips 1\nproperty list int int "
+                                               "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                                               "4 0 1 2 -5\n"));
   EXPECT_NE(e.find("range.ply:13: tristrips 1: vertex index -5"), std::string::npos) << e;
 }

@@ -47,8 +47,7 @@ TEST(ReaderFuzzRegressions, EachInputIsACleanReadError) {
     } catch (const delmesh::io::ReadError& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
-      EXPECT_TRUE(std::regex_search(what.substr(path.size()), std::regex("^:[0-9]+: ")))
-          << what;
+      EXPECT_TRUE(std::regex_search(what.substr(path.size()), std::regex("^:[0-9]+: "))) << what;
       if (auto want = expected.find(name); want != expected.end()) {
         EXPECT_NE(what.find(want->second), std::string::npos) << what;
       }

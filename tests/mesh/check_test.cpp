@@ -78,15 +78,17 @@ bool has_error(const CheckResult& r, const std::string& key) {
                      [&](const std::string& e) { return e.rfind(key, 0) == 0; });
 }
 
-#define EXPECT_ERROR(result, key)                                                   \
-  do {                                                                              \
-    const CheckResult r_ = (result);                                                \
+#define EXPECT_ERROR(result, key)                                                              \
+  do {                                                                                         \
+    const CheckResult r_ = (result);                                                           \
     EXPECT_TRUE(has_error(r_, key)) << "expected \"" << (key) << "\", got:\n" << r_.message(); \
   } while (0)
 
 const std::vector<P3> kUnitTet = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 
-TetMesh one_tet() { return make_mesh(kUnitTet, {{0, 1, 2, 3}}); }
+TetMesh one_tet() {
+  return make_mesh(kUnitTet, {{0, 1, 2, 3}});
+}
 
 /// Triangle in z = 0 around the origin with apexes at +-h: two tets (Delaunay for h = 2) or
 /// three tets around the apex edge (Delaunay for h = 1/2).
@@ -103,7 +105,8 @@ std::vector<P3> cube() {
   return p;
 }
 /// Five tets: the regular tet on the even corners and four corner tets.
-const std::vector<Tet> kCubeFive = {{0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 6, 3}, {4, 0, 5, 6}, {7, 3, 6, 5}};
+const std::vector<Tet> kCubeFive = {
+    {0, 3, 5, 6}, {1, 0, 3, 5}, {2, 0, 6, 3}, {4, 0, 5, 6}, {7, 3, 6, 5}};
 /// Six tets around the diagonal 0-7.
 std::vector<Tet> cube_six() {
   const VertexId ring[6] = {1, 3, 2, 6, 4, 5};
@@ -494,7 +497,7 @@ TEST(ConvexHullVolume, SimpleShapes) {
   std::vector<double> octa = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
   EXPECT_DOUBLE_EQ(convex_hull_volume(octa), 4.0 / 3);
   octa.insert(octa.end(), octa.begin(), octa.end());  // duplicates
-  octa.insert(octa.end(), {0, 0, 0, 0.5, 0, 0});       // interior, and on a face's plane
+  octa.insert(octa.end(), {0, 0, 0, 0.5, 0, 0});      // interior, and on a face's plane
   EXPECT_DOUBLE_EQ(convex_hull_volume(octa), 4.0 / 3);
 }
 

@@ -127,7 +127,8 @@ TEST(Traversal, EdgeRingIsOrientedAndClosed) {
     for (int i = 0; i < n; ++i) {
       const VertexId r0 = ring[i], r1 = ring[(i + 1) % n];
       EXPECT_EQ(geom::orient3d(m.point(0), m.point(1), m.point(r0), m.point(r1)), Sign::Positive);
-      for (VertexId v : {VertexId(0), VertexId(1), r0, r1}) EXPECT_GE(local_index(m, tets[i], v), 0);
+      for (VertexId v : {VertexId(0), VertexId(1), r0, r1})
+        EXPECT_GE(local_index(m, tets[i], v), 0);
     }
     // The same ring with the edge reversed runs the other way.
     std::vector<TetId> back_tets;
@@ -139,12 +140,11 @@ TEST(Traversal, EdgeRingIsOrientedAndClosed) {
                                m.point(back_ring[(i + 1) % n])),
                 Sign::Positive);
     // Too many tets, or a face the caller does not let the walk cross.
-    EXPECT_FALSE(edge_ring(m, t, ia, ib, std::size_t(n - 1), tets, ring,
-                           [](TetId, int) { return true; }));
+    EXPECT_FALSE(
+        edge_ring(m, t, ia, ib, std::size_t(n - 1), tets, ring, [](TetId, int) { return true; }));
     const TetId stop = TetId((t + 1) % n);
-    EXPECT_FALSE(edge_ring(m, t, ia, ib, 16, tets, ring, [&](TetId cur, int f) {
-      return (m.adjacent(cur, f) >> 2) != stop;
-    }));
+    EXPECT_FALSE(edge_ring(m, t, ia, ib, 16, tets, ring,
+                           [&](TetId cur, int f) { return (m.adjacent(cur, f) >> 2) != stop; }));
   }
 }
 
@@ -183,8 +183,8 @@ TEST(Traversal, MarkedSearchReachesTheStarAndClearsItsMarks) {
   EXPECT_EQ(seen.front(), 0u);
   // Stop at a face: the search ends at the start.
   EXPECT_EQ(marked_search(
-                m, 3, [](TetId) { return false; },
-                [](TetId, int) { return SearchStep::Stop; }, stack, seen),
+                m, 3, [](TetId) { return false; }, [](TetId, int) { return SearchStep::Stop; },
+                stack, seen),
             3u);
   for (TetId t = 0; t < m.num_tet_slots(); ++t) EXPECT_EQ(m.tet_flags[t] & kTetMarked, 0);
   EXPECT_TRUE(check(m, CheckLevel::Geometry).ok());

@@ -266,8 +266,7 @@ TEST(Refine, FullTriangulationHandedOver) {
     EXPECT_FALSE(d.stats.handed_over) << name;
     EXPECT_TRUE(d.stats.crossing) << name;
     Outcome e = run(plc, o, name + ", renumbered", keeping_full(), [](MeshResult& r) {
-      std::swap_ranges(r.full_triangulation.coords.begin(),
-                       r.full_triangulation.coords.begin() + 3,
+      std::swap_ranges(r.full_triangulation.coords.begin(), r.full_triangulation.coords.begin() + 3,
                        r.full_triangulation.coords.begin() + 3);
     });
     EXPECT_FALSE(e.stats.handed_over) << name;
@@ -349,8 +348,9 @@ TEST(Refine, SliverAware) {
   const CheckResult d = check(b.mesh.mesh, CheckLevel::Delaunay);
   EXPECT_TRUE(d.ok()) << d.message();
   const std::size_t na = below(a.mesh.mesh, 10), nb = below(b.mesh.mesh, 10);
-  std::printf("[refine] example.poly q1.414: tets below 10 degrees %zu of %zu, sliver-aware %zu of %zu\n",
-              na, a.mesh.mesh.num_live_tets(), nb, b.mesh.mesh.num_live_tets());
+  std::printf(
+      "[refine] example.poly q1.414: tets below 10 degrees %zu of %zu, sliver-aware %zu of %zu\n",
+      na, a.mesh.mesh.num_live_tets(), nb, b.mesh.mesh.num_live_tets());
   EXPECT_LT(nb, na);
 }
 
@@ -381,11 +381,11 @@ TEST(Refine, SizeTargets) {
   for (TetId t = 0; t < m.num_tet_slots(); ++t) {
     double longest = 0, dist = 0;
     for (const auto& e : geom::kTetEdges)
-      longest = std::max(longest, geom::distance(m.point(m.vertex(t, e[0])),
-                                                 m.point(m.vertex(t, e[1]))));
-    for (int i = 0; i < 4; ++i) dist += 0.25 * geom::norm(geom::Vec3{m.point(m.vertex(t, i))[0],
-                                                                      m.point(m.vertex(t, i))[1],
-                                                                      m.point(m.vertex(t, i))[2]});
+      longest =
+          std::max(longest, geom::distance(m.point(m.vertex(t, e[0])), m.point(m.vertex(t, e[1]))));
+    for (int i = 0; i < 4; ++i)
+      dist += 0.25 * geom::norm(geom::Vec3{m.point(m.vertex(t, i))[0], m.point(m.vertex(t, i))[1],
+                                           m.point(m.vertex(t, i))[2]});
     too_long += longest > 0.2 * (1 + 1e-12);
     if (dist < 0.15) near_sum += longest, ++near;
     if (dist > 0.8) far_sum += longest, ++far;

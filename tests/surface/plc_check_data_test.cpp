@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,8 +26,8 @@ namespace {
 
 const fs::path kShared = DELMESH_SHARED_DATA;
 
-#define REQUIRE_SHARED()                                                              \
-  do {                                                                                \
+#define REQUIRE_SHARED()                                                                \
+  do {                                                                                  \
     if (!fs::exists(kShared)) GTEST_SKIP() << "shared data folder absent: " << kShared; \
   } while (0)
 
@@ -110,10 +110,10 @@ TEST(PlcCheckData, ThingiDefectClassesGiveTheirProblem) {
     } else if (cls == "non_manifold") {
       // Thingi10K's "non-manifold" covers edges in more than two triangles, vertices joining
       // separate fans, and inconsistent orientation; some files also degenerate or intersect.
-      const std::size_t specific =
-          r.count(K::NonManifoldEdge) + r.triple_lines + r.count(K::NonManifoldVertex) +
-          r.count(K::InconsistentOrientation) + r.count(K::DegenerateFacet) +
-          r.count(K::IntersectingFacets);
+      const std::size_t specific = r.count(K::NonManifoldEdge) + r.triple_lines +
+                                   r.count(K::NonManifoldVertex) +
+                                   r.count(K::InconsistentOrientation) +
+                                   r.count(K::DegenerateFacet) + r.count(K::IntersectingFacets);
       EXPECT_GT(specific, 0u) << r.summary();
       ++n_nonman;
     } else if (cls == "multiple_components" && st.closed && !degenerate) {
@@ -148,17 +148,20 @@ TEST(PlcCheckData, TetgenAndCgalInputs) {
   }
   // TetGen's example: two boxes inside a box, touching its walls (facet holes), 8 edges in three
   // facets.
-  PlcCheckReport ex = check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/tetgen/example.poly").string()));
+  PlcCheckReport ex =
+      check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/tetgen/example.poly").string()));
   EXPECT_EQ(ex.count(K::NonManifoldEdge), 0u) << ex.summary();
   EXPECT_EQ(ex.triple_lines, 8u) << ex.summary();
   // CGAL's cubes.off: two cubes sharing an edge (4 facets on it).
-  PlcCheckReport cubes = check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/cgal/cubes.off").string()));
+  PlcCheckReport cubes =
+      check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/cgal/cubes.off").string()));
   EXPECT_FALSE(cubes.has_errors()) << cubes.summary();
   EXPECT_EQ(cubes.count(K::NonManifoldEdge), 0u) << cubes.summary();
   EXPECT_EQ(cubes.triple_lines, 1u);
   // CGAL's elephant.mesh (two subdomains): one triangle of the interface lacks a neighbour —
   // counted independently of delmesh: edge (759, 981) (1-based) is in one triangle only.
-  PlcCheckReport el = check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/cgal/elephant.mesh").string()));
+  PlcCheckReport el =
+      check_plc(delmesh::io::read_plc((kShared / "tetgen-tests/cgal/elephant.mesh").string()));
   ASSERT_EQ(el.count(K::OpenEdge), 1u) << el.summary();
   EXPECT_EQ(el.count(K::NonManifoldEdge) + el.triple_lines, 2u);
   for (const auto& p : el.problems)

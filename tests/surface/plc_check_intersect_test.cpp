@@ -22,8 +22,8 @@ namespace {
 /// Points of a jittered 2D grid (n x n, integer coordinates plus small multiples of 1/8, so many
 /// triples are collinear and many triangles share edges) mapped into the plane spanned by u and
 /// v (exactly, for integer-valued u and v); plus `extra` points off the plane by +-1/4.
-std::vector<double> plane_points(int n, std::array<double, 3> u, std::array<double, 3> v,
-                                 int extra, std::mt19937& rng) {
+std::vector<double> plane_points(int n, std::array<double, 3> u, std::array<double, 3> v, int extra,
+                                 std::mt19937& rng) {
   std::vector<double> pts;
   std::uniform_int_distribution<int> jitter(-2, 2);
   for (int i = 0; i < n; ++i)
@@ -90,7 +90,8 @@ TEST(PlcCheckIntersect, CheapRejectionsKeepTheExactAnswer) {
     const std::vector<std::uint32_t> tris = random_triangles(pts, n, 400, rng);
     for (std::size_t i = 0; 3 * i < tris.size(); ++i) {
       for (std::size_t j = i + 1; 3 * j < tris.size(); ++j) {
-        const bool fast = pcd::triangles_intersect_improperly(pts.data(), &tris[3 * i], &tris[3 * j]);
+        const bool fast =
+            pcd::triangles_intersect_improperly(pts.data(), &tris[3 * i], &tris[3 * j]);
         const bool exact =
             pcd::triangles_intersect_improperly_exact(pts.data(), &tris[3 * i], &tris[3 * j]);
         ASSERT_EQ(fast, exact) << "plane " << plane << " triangles " << i << " " << j;
@@ -111,7 +112,8 @@ TEST(PlcCheckIntersect, PairSearchFindsEveryOverlappingPairOnce) {
   const std::vector<std::uint32_t> tris = random_triangles(pts, n, 700, rng);
   const std::size_t nt = tris.size() / 3;
   std::vector<std::uint32_t> group(nt);
-  for (std::size_t t = 0; t < nt; ++t) group[t] = static_cast<std::uint32_t>(t / 3);  // some pairs skipped
+  for (std::size_t t = 0; t < nt; ++t)
+    group[t] = static_cast<std::uint32_t>(t / 3);  // some pairs skipped
   // Brute force: box overlap, different groups, exact test.
   auto box = [&](std::size_t t, int k, bool hi) {
     double m = pts[3 * tris[3 * t] + k];
@@ -137,7 +139,9 @@ TEST(PlcCheckIntersect, PairSearchFindsEveryOverlappingPairOnce) {
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> found;
   const std::size_t tested = pcd::find_intersecting_triangles(
-      pts.data(), tris, group, [&](std::uint32_t i, std::uint32_t j) { found.push_back({i, j}); });
+      pts.data(), tris, group, [&](std::uint32_t i, std::uint32_t j) {
+        found.push_back({i, j});
+      });
   EXPECT_EQ(tested, overlapping);
   const std::set<std::pair<std::uint32_t, std::uint32_t>> got(found.begin(), found.end());
   EXPECT_EQ(got.size(), found.size()) << "a pair reported twice";

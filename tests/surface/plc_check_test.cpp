@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <set>
-#include <cmath>
 
 #include "surface/plc_check_intersect.hpp"
 
@@ -54,7 +54,9 @@ void add_tet(Plc& plc, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::u
   plc.add_triangle(c, a, d);
 }
 
-std::string dump(const PlcCheckReport& r) { return r.summary(); }
+std::string dump(const PlcCheckReport& r) {
+  return r.summary();
+}
 
 }  // namespace
 
@@ -139,8 +141,10 @@ TEST(PlcCheck, DegenerateFacets) {
   bool saw_line = false, saw_few = false;
   for (const auto& p : r.problems) {
     if (p.kind != K::DegenerateFacet) continue;
-    saw_few |= p.message.find("facet 12, polygon 0: fewer than 3 distinct vertices") != std::string::npos;
-    saw_line |= p.message.find("facet 13, polygon 0: all vertices on one line") != std::string::npos;
+    saw_few |=
+        p.message.find("facet 12, polygon 0: fewer than 3 distinct vertices") != std::string::npos;
+    saw_line |=
+        p.message.find("facet 13, polygon 0: all vertices on one line") != std::string::npos;
   }
   EXPECT_TRUE(saw_few && saw_line) << dump(r);
 }
@@ -174,7 +178,8 @@ TEST(PlcCheck, OpenBoundaryListsEdges) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> open;
   for (const auto& p : r.problems)
     if (p.kind == K::OpenEdge) open.insert({p.vertices[0], p.vertices[1]});
-  EXPECT_EQ((std::set<std::pair<std::uint32_t, std::uint32_t>>{{0, 1}, {0, 2}, {1, 3}, {2, 3}}), open);
+  EXPECT_EQ((std::set<std::pair<std::uint32_t, std::uint32_t>>{{0, 1}, {0, 2}, {1, 3}, {2, 3}}),
+            open);
   EXPECT_NE(dump(r).find("open edge 0 (0, 0, 0) - 1 (1, 0, 0) is used only by facet"),
             std::string::npos)
       << dump(r);
@@ -221,9 +226,8 @@ TEST(PlcCheck, OnlyFacetsFoldedAtAnEdgeMakeItNonManifold) {
     double x, y, z;
     std::size_t non_manifold, triple;
   };
-  for (const Case c : {Case{0.5, 0.5, 0.5, 0, 1}, Case{0.5, -0.5, 0, 0, 1},
-                       Case{0.5, 0.5, 0, 1, 0}, Case{0.5, 0, -0.5, 0, 1},
-                       Case{0.5, 0, 0.5, 1, 0}}) {
+  for (const Case c : {Case{0.5, 0.5, 0.5, 0, 1}, Case{0.5, -0.5, 0, 0, 1}, Case{0.5, 0.5, 0, 1, 0},
+                       Case{0.5, 0, -0.5, 0, 1}, Case{0.5, 0, 0.5, 1, 0}}) {
     SCOPED_TRACE(testing::Message() << c.x << " " << c.y << " " << c.z);
     Plc plc = cube_quads();
     plc.add_point(c.x, c.y, c.z);
@@ -306,20 +310,20 @@ bool improper(const std::vector<double>& pts, std::array<std::uint32_t, 3> a,
 TEST(PlcCheckTriangles, SharedVertexAndEdgeRules) {
   // 0..2: triangle in z=0; 3: above; 4: below; 5: in plane, other side of edge 0-1;
   // 6: in plane, same side as 2; 7: inside edge 0-1; 8: above; 9, 10: far away.
-  std::vector<double> p = {0, 0, 0, 2, 0, 0, 0, 2, 0, 0.5, 0.5, 1, 0.5, 0.5, -1, 1, -1, 0,
-                           1, 1, 0, 1, 0, 0, 1, -1, 1, 5, 5, 0, 5, 6, 1};
-  EXPECT_FALSE(improper(p, {0, 1, 2}, {0, 1, 3}));  // shared edge, not coplanar
-  EXPECT_FALSE(improper(p, {0, 1, 2}, {0, 1, 5}));  // shared edge, coplanar, opposite sides
-  EXPECT_TRUE(improper(p, {0, 1, 2}, {0, 1, 6}));   // folded onto each other
-  EXPECT_TRUE(improper(p, {0, 1, 2}, {2, 1, 0}));   // the same triangle twice
-  EXPECT_FALSE(improper(p, {0, 1, 2}, {0, 3, 8}));  // shared vertex only
-  EXPECT_TRUE(improper(p, {0, 1, 2}, {0, 3, 4}));   // shared vertex 0, 3-4 pierces 0-1-2
-  EXPECT_TRUE(improper(p, {0, 1, 2}, {1, 3, 4}));   // shared vertex 1, likewise
-  EXPECT_TRUE(improper(p, {0, 1, 2}, {7, 3, 8}));   // touches edge 0-1 at a non-shared point
-  EXPECT_FALSE(improper(p, {0, 1, 2}, {3, 9, 10})); // apart
-  EXPECT_TRUE(improper(p, {0, 1, 2}, {7, 6, 5}));   // coplanar overlap, no shared vertex
-  EXPECT_TRUE(improper(p, {0, 1, 2}, {3, 4, 9}));   // pierced by the edge 3-4
-  EXPECT_FALSE(improper(p, {0, 1, 2}, {8, 9, 10})); // vertex 9 in the plane but outside
+  std::vector<double> p = {0, 0, 0, 2, 0, 0, 0, 2, 0,  0.5, 0.5, 1, 0.5, 0.5, -1, 1, -1,
+                           0, 1, 1, 0, 1, 0, 0, 1, -1, 1,   5,   5, 0,   5,   6,  1};
+  EXPECT_FALSE(improper(p, {0, 1, 2}, {0, 1, 3}));   // shared edge, not coplanar
+  EXPECT_FALSE(improper(p, {0, 1, 2}, {0, 1, 5}));   // shared edge, coplanar, opposite sides
+  EXPECT_TRUE(improper(p, {0, 1, 2}, {0, 1, 6}));    // folded onto each other
+  EXPECT_TRUE(improper(p, {0, 1, 2}, {2, 1, 0}));    // the same triangle twice
+  EXPECT_FALSE(improper(p, {0, 1, 2}, {0, 3, 8}));   // shared vertex only
+  EXPECT_TRUE(improper(p, {0, 1, 2}, {0, 3, 4}));    // shared vertex 0, 3-4 pierces 0-1-2
+  EXPECT_TRUE(improper(p, {0, 1, 2}, {1, 3, 4}));    // shared vertex 1, likewise
+  EXPECT_TRUE(improper(p, {0, 1, 2}, {7, 3, 8}));    // touches edge 0-1 at a non-shared point
+  EXPECT_FALSE(improper(p, {0, 1, 2}, {3, 9, 10}));  // apart
+  EXPECT_TRUE(improper(p, {0, 1, 2}, {7, 6, 5}));    // coplanar overlap, no shared vertex
+  EXPECT_TRUE(improper(p, {0, 1, 2}, {3, 4, 9}));    // pierced by the edge 3-4
+  EXPECT_FALSE(improper(p, {0, 1, 2}, {8, 9, 10}));  // vertex 9 in the plane but outside
 }
 
 namespace {
@@ -333,7 +337,9 @@ Plc torus(int n, int m) {
       const double u = 2 * kPi * i / n, v = 2 * kPi * j / m;
       plc.add_point((3 + std::cos(v)) * std::cos(u), (3 + std::cos(v)) * std::sin(u), std::sin(v));
     }
-  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(((i + n) % n) * m + (j + m) % m); };
+  auto id = [&](int i, int j) {
+    return static_cast<std::uint32_t>(((i + n) % n) * m + (j + m) % m);
+  };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
       plc.add_triangle(id(i, j), id(i + 1, j), id(i + 1, j + 1));

@@ -35,7 +35,8 @@ TEST(Plc, ValidateIndicesNamesTheProblem) {
     plc.validate_indices();
     FAIL() << "no exception";
   } catch (const delmesh::Error& e) {
-    EXPECT_NE(std::string(e.what()).find("polygon 0 uses vertex 3 of 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("polygon 0 uses vertex 3 of 1"), std::string::npos)
+        << e.what();
   }
   Plc bad;
   bad.points = {0, 0};

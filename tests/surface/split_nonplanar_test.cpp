@@ -72,7 +72,9 @@ TEST(SplitNonplanar, QuadTakesTheDiagonalWithTheBetterTriangles) {
   }
   delmesh::PlcCheckOptions o;
   o.require_closed = false;
-  EXPECT_EQ(delmesh::check_plc(plc, o).counts[static_cast<int>(delmesh::PlcProblemKind::NonPlanarFacet)], 0u);
+  EXPECT_EQ(
+      delmesh::check_plc(plc, o).counts[static_cast<int>(delmesh::PlcProblemKind::NonPlanarFacet)],
+      0u);
 }
 
 TEST(SplitNonplanar, NonConvexPolygonByEars) {

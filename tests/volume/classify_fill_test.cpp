@@ -134,7 +134,6 @@ MeshResult run(const Synthetic& s, FillMethod fill, const Plc& seeds) {
   return res;
 }
 
-
 /// Both fills, the checkers, front == insert; returns the insert result.
 MeshResult run_both(const Synthetic& s, const Plc& seeds) {
   MeshResult ins = run(s, FillMethod::Insert, seeds);

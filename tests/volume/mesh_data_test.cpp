@@ -168,8 +168,7 @@ TEST(VolumeMeshData, NearlyTouchingPartsStopAtTheSteinerLimit) {
     EXPECT_NE(what.find("Steiner points"), std::string::npos) << what;
     EXPECT_NE(what.find("facet 9"), std::string::npos) << what;
   }
-  const double secs =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(secs, 120.0);  // about 1.2 s in Release; generous for sanitizer builds
 }
 

@@ -62,8 +62,8 @@ TEST(VolumeMesh, OneBox) {
     bool edge = false;
     for (std::size_t t = 0; t < r.mesh.num_tet_slots(); ++t) {
       int hits = 0;
-      for (int j = 0; j < 4; ++j) hits += r.mesh.tet_vertices[4 * t + j] == a ||
-                                          r.mesh.tet_vertices[4 * t + j] == b;
+      for (int j = 0; j < 4; ++j)
+        hits += r.mesh.tet_vertices[4 * t + j] == a || r.mesh.tet_vertices[4 * t + j] == b;
       edge = edge || hits == 2;
     }
     EXPECT_TRUE(edge) << "segment " << a << "-" << b << " is not a mesh edge";

@@ -41,9 +41,9 @@ struct DelaunayStats {
   /// Exact-stage fallbacks of the inline filters (orient3d / insphere), for tuning.
   std::size_t exact_orient_calls = 0;
   std::size_t exact_insphere_calls = 0;
-  std::size_t walk_steps = 0;      ///< tets visited by point location, over all points
-  std::size_t cavity_tets = 0;     ///< tets deleted by all insertions
-  std::size_t outside_tests = 0;   ///< tets tested and found not in conflict, over all insertions
+  std::size_t walk_steps = 0;     ///< tets visited by point location, over all points
+  std::size_t cavity_tets = 0;    ///< tets deleted by all insertions
+  std::size_t outside_tests = 0;  ///< tets tested and found not in conflict, over all insertions
 };
 
 /// Raised for input that is not a point set (non-finite coordinates, size not a multiple of 3)

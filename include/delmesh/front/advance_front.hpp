@@ -104,8 +104,9 @@ FrontStats advance_front(TetMesh& mesh, std::span<const FaceId> front,
 /// into the region to fill. Each triangle (a,b,c) gets a ghost tet (a,c,b,kGhost), whose face 3
 /// reads (a,b,c); ghosts sharing an edge are linked to each other, each to one running along
 /// the edge the other way (at an edge of more than two triangles, pairs in input order, which
-/// is consistent but not the angular order around the edge). Returns the ghosts' faces 3, ready for advance_front; after the
-/// fill the region is closed by ghosts like a point-set triangulation's hull.
+/// is consistent but not the angular order around the edge). Returns the ghosts' faces 3, ready for
+/// advance_front; after the fill the region is closed by ghosts like a point-set triangulation's
+/// hull.
 std::vector<FaceId> ghost_front(TetMesh& mesh, std::span<const VertexId> triangles);
 
 }  // namespace delmesh

@@ -28,7 +28,6 @@ FrontStats refill_interior(TetMesh& mesh, std::span<const VertexId> duplicate_of
 /// `delaunay()`, FrontError if the fill fails (which would be a bug).
 DelaunayResult delaunay_front(std::span<const double> xyz,
                               const DelaunayOptions& delaunay_options = {},
-                              const FrontOptions& front_options = {},
-                              FrontStats* stats = nullptr);
+                              const FrontOptions& front_options = {}, FrontStats* stats = nullptr);
 
 }  // namespace delmesh

@@ -47,7 +47,7 @@ struct RegridResult {
 /// Strong guarantee: on any exception (RegridError, FrontError) the mesh is as before, except
 /// for the order of its free list.
 RegridResult regrid(TetMesh& mesh, std::span<const TetId> cavity,
-                    std::span<const double> insert_xyz = {},
-                    std::span<const VertexId> remove = {}, const FrontOptions& options = {});
+                    std::span<const double> insert_xyz = {}, std::span<const VertexId> remove = {},
+                    const FrontOptions& options = {});
 
 }  // namespace delmesh

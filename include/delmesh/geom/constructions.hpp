@@ -59,17 +59,33 @@ struct Sphere {
 
 // --- small vector helpers (inline; used across the geometry code) ------------------------------
 
-inline Vec3 sub(const double* a, const double* b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-inline Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-inline Vec3 scale(const Vec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-inline double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Vec3 sub(const double* a, const double* b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+inline Vec3 add(const Vec3& a, const Vec3& b) {
+  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+inline Vec3 scale(const Vec3& a, double s) {
+  return {a[0] * s, a[1] * s, a[2] * s};
+}
+inline double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-inline double norm2(const Vec3& a) { return dot(a, a); }
-inline double norm(const Vec3& a) { return std::sqrt(norm2(a)); }
-inline double distance(const double* a, const double* b) { return norm(sub(a, b)); }
+inline double norm2(const Vec3& a) {
+  return dot(a, a);
+}
+inline double norm(const Vec3& a) {
+  return std::sqrt(norm2(a));
+}
+inline double distance(const double* a, const double* b) {
+  return norm(sub(a, b));
+}
 
 // --- segments ----------------------------------------------------------------------------------
 
@@ -130,7 +146,9 @@ double tet_conditioning(const double* a, const double* b, const double* c, const
 
 // --- Vec3 / Vec2 overloads ---------------------------------------------------------------------
 
-inline Vec3 midpoint(const Vec3& a, const Vec3& b) { return midpoint(a.data(), b.data()); }
+inline Vec3 midpoint(const Vec3& a, const Vec3& b) {
+  return midpoint(a.data(), b.data());
+}
 inline Sphere diametral_sphere(const Vec3& a, const Vec3& b) {
   return diametral_sphere(a.data(), b.data());
 }

@@ -83,9 +83,9 @@ double tet_radius_ratio(const double* a, const double* b, const double* c, const
 /// All the measures of one tet, sharing the work (one pass over the edges and faces).
 /// Each field equals what the individual function returns for the same input.
 struct TetQuality {
-  double volume = 0;             ///< signed volume (tet_signed_volume)
-  double circumradius = 0;       ///< tet_circumradius
-  double inradius = 0;           ///< tet_inradius (>= 0)
+  double volume = 0;        ///< signed volume (tet_signed_volume)
+  double circumradius = 0;  ///< tet_circumradius
+  double inradius = 0;      ///< tet_inradius (>= 0)
   double shortest_edge = 0;
   double longest_edge = 0;
   double min_dihedral = 0;       ///< degrees

@@ -7,9 +7,10 @@
 /// rest go to an exact stage: integer arithmetic (128 bits or several 64-bit limbs) when the
 /// coordinate differences are exact and span a narrow integer range, else floating-point
 /// expansions (two-sum, two-product via FMA; Shewchuk 1997, "Adaptive precision floating-point
-/// arithmetic and fast robust geometric predicates"). The `_sos` variants add Simulation of Simplicity (Edelsbrunner & Mücke 1990):
-/// ties are broken by a symbolic perturbation ordered by the caller's point indices, so every
-/// algorithm in the project makes the same decision on the same points.
+/// arithmetic and fast robust geometric predicates"). The `_sos` variants add Simulation of
+/// Simplicity (Edelsbrunner & Mücke 1990): ties are broken by a symbolic perturbation ordered by
+/// the caller's point indices, so every algorithm in the project makes the same decision on the
+/// same points.
 ///
 /// Sign conventions (right-handed coordinates):
 ///   orient2d(a,b,c)      > 0  iff a,b,c are counterclockwise;   = det[b-a; c-a]
@@ -144,8 +145,12 @@ inline constexpr double kInsphereBound = 1152.0 * kUnitRoundoff * (1.0 + 0x1p-40
 /// absolute errors of underflowing products stay under 2^-60 of it. docs/predicates.md §2.
 inline constexpr double kInsphereLo = 0x1p-192;
 
-inline double max2(double x, double y) { return x > y ? x : y; }
-inline double min2(double x, double y) { return x < y ? x : y; }
+inline double max2(double x, double y) {
+  return x > y ? x : y;
+}
+inline double min2(double x, double y) {
+  return x < y ? x : y;
+}
 inline double max3(double x, double y, double z) {
   const double m = x > y ? x : y;
   return m > z ? m : z;

@@ -7,12 +7,13 @@
 /// of tets around an edge replaced by the best triangulation of the ring polygon, as HXT's);
 /// multi-face removal; smoothing of a vertex to maximise the smallest dihedral angle of its
 /// star (not Laplace); random perturbation of a sliver's vertex; insertion of a new interior
-/// vertex in a small cavity around a tet nothing else mends (Klingner & Shewchuk 2007). A pass serves a queue of the
-/// tets whose smallest dihedral angle is below the target, worst first, trying the operations
-/// in order and accepting only a change that raises the worst angle of the tets it replaces;
-/// passes repeat until the target is met, a pass gains nothing, or the time budget is spent.
-/// Then compound operations (a new vertex inserted even where its star alone is no better,
-/// followed by local passes; undone unless the mesh gains) try the tets still below the target.
+/// vertex in a small cavity around a tet nothing else mends (Klingner & Shewchuk 2007). A pass
+/// serves a queue of the tets whose smallest dihedral angle is below the target, worst first,
+/// trying the operations in order and accepting only a change that raises the worst angle of the
+/// tets it replaces; passes repeat until the target is met, a pass gains nothing, or the time
+/// budget is spent. Then compound operations (a new vertex inserted even where its star alone is no
+/// better, followed by local passes; undone unless the mesh gains) try the tets still below the
+/// target.
 ///
 /// Invariants (tests/improve/ check them on every input): no tet inverted (exact orient3d);
 /// every surface triangle stays a face, with its marker (topological operations never touch a

@@ -42,8 +42,8 @@ struct BoundaryFaces {
 /// Markers are kHullMarker / kInterfaceMarker unless `face_marker` is given: then it holds one
 /// marker per face handle (4 × num_tet_slots() entries) and face 4t+f gets face_marker[4t+f].
 /// Adjacency is used when the mesh has any; otherwise faces are matched by their vertices.
-/// Throws delmesh::Error (InvalidArgument) when tet_region or face_marker has the wrong size, or a face is
-/// shared by more than two tets.
+/// Throws delmesh::Error (InvalidArgument) when tet_region or face_marker has the wrong size, or a
+/// face is shared by more than two tets.
 BoundaryFaces boundary_faces(const TetMesh& mesh, std::span<const int> face_marker = {});
 
 /// Gmsh MSH 4.1 ASCII (`$MeshFormat 4.1 0 8`), as specified in the Gmsh reference manual,

@@ -88,8 +88,8 @@ struct QualityReport {
 
 /// Quality statistics of the real tets of `mesh`. O(slots + vertices) time; one double per
 /// real tet of scratch memory (for the percentiles).
-/// Throws delmesh::Error (InvalidArgument) when the per-tet arrays disagree in size (tet_vertices shorter
-/// than 4 per slot, or tet_region non-empty with a size other than the slot count).
+/// Throws delmesh::Error (InvalidArgument) when the per-tet arrays disagree in size (tet_vertices
+/// shorter than 4 per slot, or tet_region non-empty with a size other than the slot count).
 QualityReport quality_report(const TetMesh& mesh);
 
 /// A multi-line, human-readable summary in the style of TetGen's quality statistics.

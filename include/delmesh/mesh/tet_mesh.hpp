@@ -57,15 +57,15 @@ enum TetFlag : std::uint8_t {
 
 struct TetMesh {
   // --- vertices ---------------------------------------------------------------------------
-  std::vector<double> coords;           ///< 3 per vertex
-  std::vector<TetId> vertex_tet;        ///< a live tet incident to each vertex (hint), or kNone
+  std::vector<double> coords;     ///< 3 per vertex
+  std::vector<TetId> vertex_tet;  ///< a live tet incident to each vertex (hint), or kNone
 
   // --- tetrahedra -------------------------------------------------------------------------
-  std::vector<VertexId> tet_vertices;   ///< 4 per tet
-  std::vector<FaceId> tet_adjacent;     ///< 4 per tet: 4t'+f' across face f, or kNone
-  std::vector<std::uint8_t> tet_flags;  ///< TetFlag bits, 1 per tet
-  std::vector<std::int32_t> tet_region; ///< region tag per tet; empty when regions are unused
-  std::vector<TetId> free_tets;         ///< deleted slots, reused by new_tet()
+  std::vector<VertexId> tet_vertices;    ///< 4 per tet
+  std::vector<FaceId> tet_adjacent;      ///< 4 per tet: 4t'+f' across face f, or kNone
+  std::vector<std::uint8_t> tet_flags;   ///< TetFlag bits, 1 per tet
+  std::vector<std::int32_t> tet_region;  ///< region tag per tet; empty when regions are unused
+  std::vector<TetId> free_tets;          ///< deleted slots, reused by new_tet()
 
   // --- size ---------------------------------------------------------------------------------
   std::size_t num_vertices() const { return coords.size() / 3; }

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
 /// Traversal of a TetMesh by adjacency: local indices, the star of a vertex, a tet at an edge,
-/// a marked depth-first search, the ring of tets around an edge (DESIGN.md §2: once, in the mesh layer, for every layer
-/// that walks the mesh). Numbering as in tet_mesh.hpp.
+/// a marked depth-first search, the ring of tets around an edge (DESIGN.md §2: once, in the mesh
+/// layer, for every layer that walks the mesh). Numbering as in tet_mesh.hpp.
 
 #include <cstddef>
 #include <cstdint>

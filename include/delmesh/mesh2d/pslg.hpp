@@ -16,17 +16,17 @@ using Index = std::uint32_t;
 inline constexpr Index kNone = 0xFFFFFFFFu;
 
 struct Region {
-  double x = 0, y = 0;     ///< a point inside the region
-  double attribute = 0;    ///< regional attribute given to the region's triangles
-  double max_area = -1;    ///< area bound of the region's triangles; <= 0: none
+  double x = 0, y = 0;   ///< a point inside the region
+  double attribute = 0;  ///< regional attribute given to the region's triangles
+  double max_area = -1;  ///< area bound of the region's triangles; <= 0: none
 };
 
 struct Pslg {
-  std::vector<double> points;          ///< 2 per vertex: x, y
-  std::vector<int> point_markers;      ///< per vertex (may be empty: all 0)
-  std::vector<Index> segments;         ///< 2 per segment: vertex indices
-  std::vector<int> segment_markers;    ///< per segment (may be empty: all 1, Triangle's default)
-  std::vector<double> holes;           ///< 2 per hole point
+  std::vector<double> points;        ///< 2 per vertex: x, y
+  std::vector<int> point_markers;    ///< per vertex (may be empty: all 0)
+  std::vector<Index> segments;       ///< 2 per segment: vertex indices
+  std::vector<int> segment_markers;  ///< per segment (may be empty: all 1, Triangle's default)
+  std::vector<double> holes;         ///< 2 per hole point
   std::vector<Region> regions;
 
   std::size_t num_points() const { return points.size() / 2; }

@@ -14,13 +14,15 @@ namespace delmesh::mesh2d {
 
 struct Quality2D {
   std::size_t triangles = 0;
-  double min_angle = 0, max_angle = 0;       ///< degrees, over all angles
+  double min_angle = 0, max_angle = 0;  ///< degrees, over all angles
   double min_area = 0, max_area = 0;
   double shortest_edge = 0, longest_edge = 0;
-  std::array<std::size_t, 18> angle_histogram{};      ///< every angle, 10-degree bins
-  std::array<std::size_t, 12> min_angle_histogram{};  ///< smallest angle per triangle, 5-degree bins (0-60)
-  std::size_t below(double degrees) const;  ///< triangles whose smallest angle is below (needs mins)
-  std::vector<double> min_angles;           ///< per triangle
+  std::array<std::size_t, 18> angle_histogram{};  ///< every angle, 10-degree bins
+  std::array<std::size_t, 12>
+      min_angle_histogram{};  ///< smallest angle per triangle, 5-degree bins (0-60)
+  std::size_t below(
+      double degrees) const;       ///< triangles whose smallest angle is below (needs mins)
+  std::vector<double> min_angles;  ///< per triangle
 };
 
 Quality2D quality2d(const Mesh2D& mesh);

@@ -57,10 +57,10 @@ struct Report2D {
   std::size_t duplicate_vertices = 0;  ///< exact duplicates merged onto the first copy
   std::size_t input_segments = 0;
   std::size_t segment_intersections = 0;  ///< vertices inserted where input segments cross
-  std::size_t steiner_points = 0;      ///< vertices added by conforming/refinement
+  std::size_t steiner_points = 0;         ///< vertices added by conforming/refinement
   std::size_t steiner_on_segments = 0;
   std::size_t triangles = 0;
-  double min_angle_degrees = 0;   ///< over the output triangles
+  double min_angle_degrees = 0;  ///< over the output triangles
   double max_angle_degrees = 0;
   /// Triangles left below the bound, by reason (quality refinement only).
   std::size_t bad_small_input_angle = 0;
@@ -72,15 +72,15 @@ struct Report2D {
 };
 
 struct Mesh2D {
-  std::vector<double> points;            ///< 2 per vertex; input vertices first, same order
-  std::vector<int> point_markers;        ///< input marker; a segment's marker on segments; 0 inside
-  std::vector<Index> triangles;          ///< 3 per triangle, counterclockwise
-  std::vector<Index> neighbors;          ///< 3 per triangle: across the edge opposite vertex i; kNone
+  std::vector<double> points;      ///< 2 per vertex; input vertices first, same order
+  std::vector<int> point_markers;  ///< input marker; a segment's marker on segments; 0 inside
+  std::vector<Index> triangles;    ///< 3 per triangle, counterclockwise
+  std::vector<Index> neighbors;    ///< 3 per triangle: across the edge opposite vertex i; kNone
   std::vector<double> triangle_attributes;  ///< regional attribute per triangle (0 without regions)
-  std::vector<int> triangle_regions;     ///< index into Pslg::regions per triangle; -1 for none
-  std::vector<Index> segments;           ///< 2 per subsegment
-  std::vector<int> segment_markers;      ///< per subsegment: its input segment's marker
-  std::vector<double> holes;             ///< the input's hole points (for .poly output)
+  std::vector<int> triangle_regions;        ///< index into Pslg::regions per triangle; -1 for none
+  std::vector<Index> segments;              ///< 2 per subsegment
+  std::vector<int> segment_markers;         ///< per subsegment: its input segment's marker
+  std::vector<double> holes;                ///< the input's hole points (for .poly output)
   Report2D report;
 
   std::size_t num_points() const { return points.size() / 2; }

@@ -69,7 +69,7 @@ struct RefineStats {
   std::size_t rejected = 0;        ///< circumcentres rejected for encroachment
   std::size_t sliver_points = 0;   ///< of volume_points, circumcentres of slivers
   std::size_t tets_before = 0, tets_after = 0;
-  std::size_t remaining_bad = 0;   ///< tets still above a bound at the end
+  std::size_t remaining_bad = 0;           ///< tets still above a bound at the end
   std::vector<RemainingBadTet> remaining;  ///< the first of them, with reasons
   bool steiner_limit_reached = false;
   /// Subfacets and subsegments removed from the tetrahedralization by a point inserted on

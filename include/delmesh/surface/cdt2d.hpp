@@ -76,7 +76,9 @@ class Cdt2dError : public Error {
  public:
   Cdt2dError(Cdt2dErrorKind kind, const std::string& what, std::uint32_t segment_a = kNoIndex,
              std::uint32_t segment_b = kNoIndex)
-      : Error(ErrorKind::InvalidInput, what), reason_(kind), segment_a_(segment_a),
+      : Error(ErrorKind::InvalidInput, what),
+        reason_(kind),
+        segment_a_(segment_a),
         segment_b_(segment_b) {}
   Cdt2dErrorKind reason() const { return reason_; }
   std::uint32_t segment_a() const { return segment_a_; }

@@ -46,8 +46,8 @@
 #include <string>
 #include <vector>
 
-#include "delmesh/error.hpp"
 #include "delmesh/delaunay/delaunay.hpp"
+#include "delmesh/error.hpp"
 #include "delmesh/surface/plc.hpp"
 
 namespace delmesh {
@@ -73,16 +73,16 @@ enum class SurfacePointKind : std::uint8_t {
 };
 
 struct ConformingStats {
-  std::size_t rounds = 0;              ///< Delaunay rounds (the last one finds nothing missing)
-  std::size_t segment_splits = 0;      ///< Steiner points on feature edges
-  std::size_t facet_splits = 0;        ///< Steiner points inside patches
-  std::size_t flips = 0;               ///< flippable edges flipped to match the tetrahedralization
-  std::size_t patches = 0;             ///< planar patches triangulated
-  std::size_t feature_edges = 0;       ///< feature edges of the input (before splitting)
-  double max_deviation = 0;            ///< largest distance of a Steiner point from its plane
+  std::size_t rounds = 0;          ///< Delaunay rounds (the last one finds nothing missing)
+  std::size_t segment_splits = 0;  ///< Steiner points on feature edges
+  std::size_t facet_splits = 0;    ///< Steiner points inside patches
+  std::size_t flips = 0;           ///< flippable edges flipped to match the tetrahedralization
+  std::size_t patches = 0;         ///< planar patches triangulated
+  std::size_t feature_edges = 0;   ///< feature edges of the input (before splitting)
+  double max_deviation = 0;        ///< largest distance of a Steiner point from its plane
   double triangulate_seconds = 0;
-  double delaunay_seconds = 0;         ///< all Delaunay rounds
-  double conform_seconds = 0;          ///< everything else in the rounds
+  double delaunay_seconds = 0;  ///< all Delaunay rounds
+  double conform_seconds = 0;   ///< everything else in the rounds
 };
 
 struct ConformingSurface {

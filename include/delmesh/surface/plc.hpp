@@ -59,18 +59,18 @@ struct PlcRegion {
 
 struct Plc {
   // --- points ---------------------------------------------------------------------------------
-  std::vector<double> points;                ///< #P by 3
-  std::vector<int> point_markers;            ///< #P or empty
-  int num_point_attributes = 0;              ///< columns of point_attributes
-  std::vector<double> point_attributes;      ///< #P by num_point_attributes
+  std::vector<double> points;            ///< #P by 3
+  std::vector<int> point_markers;        ///< #P or empty
+  int num_point_attributes = 0;          ///< columns of point_attributes
+  std::vector<double> point_attributes;  ///< #P by num_point_attributes
 
   // --- facets ---------------------------------------------------------------------------------
-  std::vector<std::uint32_t> polygon_vertices;         ///< concatenated polygon loops
-  std::vector<std::uint32_t> polygon_offsets{0};       ///< #Poly+1
-  std::vector<std::uint32_t> facet_polygon_offsets{0}; ///< #F+1, in polygons
-  std::vector<double> facet_holes;                     ///< #H_f by 3
-  std::vector<std::uint32_t> facet_hole_offsets{0};    ///< #F+1, in hole points
-  std::vector<int> facet_markers;                      ///< #F
+  std::vector<std::uint32_t> polygon_vertices;          ///< concatenated polygon loops
+  std::vector<std::uint32_t> polygon_offsets{0};        ///< #Poly+1
+  std::vector<std::uint32_t> facet_polygon_offsets{0};  ///< #F+1, in polygons
+  std::vector<double> facet_holes;                      ///< #H_f by 3
+  std::vector<std::uint32_t> facet_hole_offsets{0};     ///< #F+1, in hole points
+  std::vector<int> facet_markers;                       ///< #F
 
   // --- other constraints ----------------------------------------------------------------------
   std::vector<std::uint32_t> segments;  ///< #S by 2

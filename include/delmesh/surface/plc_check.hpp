@@ -8,17 +8,27 @@
 ///
 /// | kind               | severity | meaning                                                     |
 /// |--------------------|----------|-------------------------------------------------------------|
-/// | InvalidInput       | error    | array shapes, a vertex index out of range, a non-finite coordinate (nothing else is checked then) |
-/// | DuplicateVertex    | warning  | two points with exactly equal coordinates (merged by merge_duplicate_vertices) |
-/// | DegenerateFacet    | error    | a polygon of >= 3 entries with fewer than 3 distinct vertices, or all vertices on one line (zero area); a facet without any such polygon |
-/// | DuplicateFacet     | warning  | a facet of one polygon with the same vertex set as an earlier one (an interface listed by both of its regions); left out of the intersection test; remove_duplicate_facets drops it |
-/// | NonPlanarFacet     | error    | a vertex farther from the facet's plane than planarity_tolerance x facet diameter |
-/// | InvalidFacet       | error    | the facet cannot be triangulated in its plane: its loops cross each other, or its holes remove all of it |
-/// | OpenEdge           | error    | a polygon edge used by exactly one facet (a hole in the boundary) |
-/// | NonManifoldEdge    | warning  | an edge used by more than two facets of which two leave it on the same side (coplanar, folded onto each other there), so they cannot bound regions consistently; an edge in more than two facets that each leave it in their own direction is a triple line (the interfaces of several regions, internal facets, solids sharing an edge): counted in PlcCheckReport::triple_lines, not a problem |
-/// | InconsistentOrientation | warning | two single-polygon facets sharing an edge (used by just these two) both run along it in the same direction: one of them is flipped (harmless for meshing, fatal for inside/outside by orientation) |
-/// | NonManifoldVertex  | warning  | the facets around a vertex form several fans joined only at it (two solids touching at a point) |
-/// | IntersectingFacets | error    | two facets that meet other than along shared edges and vertices |
+/// | InvalidInput       | error    | array shapes, a vertex index out of range, a non-finite
+/// coordinate (nothing else is checked then) | | DuplicateVertex    | warning  | two points with
+/// exactly equal coordinates (merged by merge_duplicate_vertices) | | DegenerateFacet    | error |
+/// a polygon of >= 3 entries with fewer than 3 distinct vertices, or all vertices on one line (zero
+/// area); a facet without any such polygon | | DuplicateFacet     | warning  | a facet of one
+/// polygon with the same vertex set as an earlier one (an interface listed by both of its regions);
+/// left out of the intersection test; remove_duplicate_facets drops it | | NonPlanarFacet     |
+/// error    | a vertex farther from the facet's plane than planarity_tolerance x facet diameter |
+/// | InvalidFacet       | error    | the facet cannot be triangulated in its plane: its loops cross
+/// each other, or its holes remove all of it | | OpenEdge           | error    | a polygon edge
+/// used by exactly one facet (a hole in the boundary) | | NonManifoldEdge    | warning  | an edge
+/// used by more than two facets of which two leave it on the same side (coplanar, folded onto each
+/// other there), so they cannot bound regions consistently; an edge in more than two facets that
+/// each leave it in their own direction is a triple line (the interfaces of several regions,
+/// internal facets, solids sharing an edge): counted in PlcCheckReport::triple_lines, not a problem
+/// | | InconsistentOrientation | warning | two single-polygon facets sharing an edge (used by just
+/// these two) both run along it in the same direction: one of them is flipped (harmless for
+/// meshing, fatal for inside/outside by orientation) | | NonManifoldVertex  | warning  | the facets
+/// around a vertex form several fans joined only at it (two solids touching at a point) | |
+/// IntersectingFacets | error    | two facets that meet other than along shared edges and vertices
+/// |
 ///
 /// All decisions except planarity are exact: duplicates compare coordinates with ==, zero area
 /// and facet intersection use the exact predicates of geom/predicates.hpp. Vertices are compared
@@ -98,8 +108,8 @@ struct PlcCheckOptions {
 struct PlcCheckReport {
   std::vector<PlcProblem> problems;  ///< listed problems, grouped by kind in enum order
   std::array<std::size_t, kNumPlcProblemKinds> counts{};  ///< all problems found, per kind
-  std::size_t num_triangles_tested = 0;  ///< triangles the intersection test used
-  std::size_t num_pairs_tested = 0;      ///< triangle pairs tested exactly
+  std::size_t num_triangles_tested = 0;                   ///< triangles the intersection test used
+  std::size_t num_pairs_tested = 0;                       ///< triangle pairs tested exactly
   /// Edges used by more than two facets that bound regions consistently (each facet leaves
   /// the edge in its own direction): where three or more regions, or internal facets, meet.
   /// The normal case of a multi-region input, so counted rather than reported.

@@ -17,9 +17,9 @@
 namespace delmesh {
 
 struct SplitNonplanarReport {
-  std::size_t polygons_split = 0;   ///< facets replaced by triangles
-  std::size_t triangles_added = 0;  ///< facets appended (each split polygon of n vertices: n-3)
-  std::size_t not_triangulable = 0; ///< non-planar polygons left as they were (see below)
+  std::size_t polygons_split = 0;    ///< facets replaced by triangles
+  std::size_t triangles_added = 0;   ///< facets appended (each split polygon of n vertices: n-3)
+  std::size_t not_triangulable = 0;  ///< non-planar polygons left as they were (see below)
   /// For each facet appended by the split, the facet it was split from: facet
   /// plc.num_facets() - triangles_added + i comes from source_facet[i].
   std::vector<std::size_t> source_facet;

@@ -77,26 +77,26 @@ struct MeshOptions {
 };
 
 struct RegionSummary {
-  int id = 0;                 ///< the tag stored in TetMesh::tet_region
-  double attribute = 0;       ///< the PlcRegion attribute (id when there was none)
+  int id = 0;            ///< the tag stored in TetMesh::tet_region
+  double attribute = 0;  ///< the PlcRegion attribute (id when there was none)
   std::size_t tets = 0;
-  double volume = 0;          ///< sum of tet volumes
-  double max_volume = -1;     ///< PlcRegion::max_volume, or -1
+  double volume = 0;       ///< sum of tet volumes
+  double max_volume = -1;  ///< PlcRegion::max_volume, or -1
 };
 
 struct MeshStats {
-  std::size_t input_points = 0;          ///< points of the Plc as given
-  std::size_t merged_duplicates = 0;     ///< exact duplicate points merged
-  std::size_t removed_facets = 0;        ///< repeated facets dropped
-  std::size_t extra_points = 0;          ///< Plc::extra_points given
-  std::size_t extra_points_used = 0;     ///< of those, inside the domain (mesh vertices)
-  std::size_t segment_steiner = 0;       ///< Steiner points on feature edges
-  std::size_t facet_steiner = 0;         ///< Steiner points inside facets
-  std::size_t surface_triangles = 0;     ///< triangles of the conforming surface
-  std::size_t delaunay_rounds = 0;       ///< rounds of the conforming surface
-  std::size_t vertices = 0;              ///< vertices of the mesh
-  std::size_t tets = 0;                  ///< tets of the mesh
-  double max_surface_deviation = 0;      ///< ConformingStats::max_deviation
+  std::size_t input_points = 0;       ///< points of the Plc as given
+  std::size_t merged_duplicates = 0;  ///< exact duplicate points merged
+  std::size_t removed_facets = 0;     ///< repeated facets dropped
+  std::size_t extra_points = 0;       ///< Plc::extra_points given
+  std::size_t extra_points_used = 0;  ///< of those, inside the domain (mesh vertices)
+  std::size_t segment_steiner = 0;    ///< Steiner points on feature edges
+  std::size_t facet_steiner = 0;      ///< Steiner points inside facets
+  std::size_t surface_triangles = 0;  ///< triangles of the conforming surface
+  std::size_t delaunay_rounds = 0;    ///< rounds of the conforming surface
+  std::size_t vertices = 0;           ///< vertices of the mesh
+  std::size_t tets = 0;               ///< tets of the mesh
+  double max_surface_deviation = 0;   ///< ConformingStats::max_deviation
   double check_seconds = 0;
   double surface_seconds = 0;
   double classify_seconds = 0;

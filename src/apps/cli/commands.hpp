@@ -48,7 +48,7 @@ struct DemoCommand {
   bool json = false;
   bool check = true;
   bool quiet = false;
-  std::string poly;        ///< also write the transistor's PLC as a TetGen .poly file here
+  std::string poly;            ///< also write the transistor's PLC as a TetGen .poly file here
   double radius_edge = 1.414;  ///< refinement bound (TetGen's -q1.414); 0: no refinement
   double max_volume = -1;      ///< refinement volume bound; negative: none
   bool improve = true;         ///< improvement after refinement (--no-improve / --delaunay)
@@ -94,6 +94,5 @@ struct TriangulateCommand {
   bool check = false;
 };
 int run_triangulate(const TriangulateCommand& command);
-
 
 }  // namespace delmesh::cli

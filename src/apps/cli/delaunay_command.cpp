@@ -34,8 +34,9 @@ std::vector<std::string> output_files(const std::string& path) {
 int run_delaunay(const DelaunayCommand& command) {
   // Refuse an unknown output extension before doing any work.
   if (!command.output.empty() && !io::mesh_format_for(command.output)) {
-    throw Failure{kExitWriteError,
-                  command.output + ": unknown mesh format; expected .node, .ele, .face, .vtu, .msh or .mesh"};
+    throw Failure{
+        kExitWriteError,
+        command.output + ": unknown mesh format; expected .node, .ele, .face, .vtu, .msh or .mesh"};
   }
   Phases phases;
   Stopwatch read_watch;

@@ -63,10 +63,14 @@ std::string num(double v, const char* format = "%.6g") {
 
 const char* format_name(const std::string& path) {
   switch (io::mesh_format_for(path).value_or(io::MeshFormat::TetGen)) {
-    case io::MeshFormat::TetGen: return "TetGen .node/.ele";
-    case io::MeshFormat::Vtu: return "VTK XML unstructured grid (.vtu)";
-    case io::MeshFormat::Gmsh: return "Gmsh MSH (.msh)";
-    case io::MeshFormat::Medit: return "Medit (.mesh)";
+    case io::MeshFormat::TetGen:
+      return "TetGen .node/.ele";
+    case io::MeshFormat::Vtu:
+      return "VTK XML unstructured grid (.vtu)";
+    case io::MeshFormat::Gmsh:
+      return "Gmsh MSH (.msh)";
+    case io::MeshFormat::Medit:
+      return "Medit (.mesh)";
   }
   return "?";
 }
@@ -110,8 +114,9 @@ int run_info(const InfoCommand& command) {
 
   if (command.json) {
     JsonObject json;
-    json.add("command", "info").add("input", command.input).add("format",
-                                                                 format_name(command.input));
+    json.add("command", "info")
+        .add("input", command.input)
+        .add("format", format_name(command.input));
     json.add("vertices", std::uint64_t{mesh.num_vertices()})
         .add("used_vertices", std::uint64_t{q.num_used_vertices})
         .add("tets", std::uint64_t{q.num_tets})
@@ -188,8 +193,8 @@ int run_info(const InfoCommand& command) {
       below += std::to_string(q.num_min_dihedral_below[i]);
     }
     table.row("", "tets below 5 / 10 / 15 degrees: " + below);
-    table.row("radius-edge",
-              "max " + num(q.max_radius_edge, "%.4g") + ", mean " + num(q.mean_radius_edge, "%.4g"));
+    table.row("radius-edge", "max " + num(q.max_radius_edge, "%.4g") + ", mean " +
+                                 num(q.mean_radius_edge, "%.4g"));
     if (q.num_inverted + q.num_flat + q.num_invalid_tets > 0) {
       table.row("defects", std::to_string(q.num_inverted) + " inverted, " +
                                std::to_string(q.num_flat) + " flat, " +

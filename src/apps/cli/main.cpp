@@ -228,8 +228,8 @@ int main(int argc, char** argv) {
       "also write the transistor as a TetGen .poly file (input for other meshers)");
 
   QualityCommand quality;
-  CLI::App* quality_cmd =
-      app.add_subcommand("quality", "quality report of a tetrahedral mesh (.node/.ele/.face, .vtu, .msh, .mesh)");
+  CLI::App* quality_cmd = app.add_subcommand(
+      "quality", "quality report of a tetrahedral mesh (.node/.ele/.face, .vtu, .msh, .mesh)");
   quality_cmd->add_option("MESH", quality.input, "mesh file")->required();
   quality_cmd->add_flag("--json", quality.json, "print the report as one JSON object");
   quality_cmd->add_option("--svg", quality.svg,
@@ -262,7 +262,9 @@ int main(int argc, char** argv) {
                       "write the mesh (may be repeated): OUT.node (with .ele, .poly, .edge), "
                       "OUT.vtu, OUT.msh (Gmsh 2.2, physical groups), OUT.svg (picture)");
   CLI::Option* tri_q_opt =
-      tri_cmd->add_option("-q", tri_q, "quality: smallest angle ANGLE degrees (default 20.7; up to ~34)")
+      tri_cmd
+          ->add_option("-q", tri_q,
+                       "quality: smallest angle ANGLE degrees (default 20.7; up to ~34)")
           ->expected(0, 1)
           ->type_name("[ANGLE]");
   CLI::Option* tri_a_opt =
@@ -270,8 +272,10 @@ int main(int argc, char** argv) {
           ->expected(0, 1)
           ->type_name("[AREA]");
   tri_cmd->add_flag("-D", tri.conforming, "conforming Delaunay: every triangle Delaunay");
-  tri_cmd->add_flag("-c", tri.convex_hull, "keep the triangles between the segments and the convex hull");
-  tri_cmd->add_option("-S", tri.max_steiner, "at most N Steiner points (default: no practical limit)");
+  tri_cmd->add_flag("-c", tri.convex_hull,
+                    "keep the triangles between the segments and the convex hull");
+  tri_cmd->add_option("-S", tri.max_steiner,
+                      "at most N Steiner points (default: no practical limit)");
   tri_cmd->add_flag("--no-offcenters", tri_no_offcenters,
                     "insert circumcentres instead of Ungor's off-centres");
   tri_cmd->add_option("--quality-svg", tri.quality_svg, "write the angle histograms as an SVG");
@@ -279,9 +283,10 @@ int main(int argc, char** argv) {
                     "the built-in MOS transistor cross-section (substrate, wells, oxide, gate; "
                     "contacts as segment markers) instead of IN, refined to 30 degrees");
   tri_cmd->add_flag("--json", tri.json, "print one JSON object instead of text");
-  tri_cmd->add_flag("--check", tri.check,
-                    "run the validity checker (orientation, constrained Delaunay, segments covered, "
-                    "areas)");
+  tri_cmd->add_flag(
+      "--check", tri.check,
+      "run the validity checker (orientation, constrained Delaunay, segments covered, "
+      "areas)");
 
   try {
     // As parse(argc, argv) would, so usage messages name the program as it was called.
@@ -342,12 +347,16 @@ int main(int argc, char** argv) {
     return fail(kExitBadInput, e.what());
   } catch (const delmesh::Error& e) {
     switch (e.kind()) {
-      case delmesh::ErrorKind::Read: return fail(kExitReadError, e.what());
-      case delmesh::ErrorKind::Write: return fail(kExitWriteError, e.what());
+      case delmesh::ErrorKind::Read:
+        return fail(kExitReadError, e.what());
+      case delmesh::ErrorKind::Write:
+        return fail(kExitWriteError, e.what());
       case delmesh::ErrorKind::Cancelled:
         return fail(kExitInterrupted, "interrupted; no output written");
-      case delmesh::ErrorKind::Internal: return fail(kExitInternal, std::string("internal error: ") + e.what());
-      default: return fail(kExitBadInput, e.what());
+      case delmesh::ErrorKind::Internal:
+        return fail(kExitInternal, std::string("internal error: ") + e.what());
+      default:
+        return fail(kExitBadInput, e.what());
     }
   } catch (const std::bad_alloc&) {
     return fail(kExitInternal, "out of memory");

@@ -51,8 +51,7 @@ int run_mesh(const MeshCommand& command) {
   for (std::size_t i = 0; i < command.inputs.size(); ++i) {
     Plc part = io::read_plc(command.inputs[i]);
     const io::PlcFormat format = io::plc_format_for(command.inputs[i]);
-    if (!command.strict_planar && format != io::PlcFormat::Poly &&
-        format != io::PlcFormat::Smesh) {
+    if (!command.strict_planar && format != io::PlcFormat::Poly && format != io::PlcFormat::Smesh) {
       const std::size_t split = split_nonplanar_polygons(part).polygons_split;
       if (split > 0) {
         std::fprintf(stderr,
@@ -142,8 +141,8 @@ int run_mesh(const MeshCommand& command) {
   } else {
     TextTable table;
     if (nonplanar_split > 0) {
-      table.row("non-planar", std::to_string(nonplanar_split) +
-                                  " non-planar polygons split into triangles");
+      table.row("non-planar",
+                std::to_string(nonplanar_split) + " non-planar polygons split into triangles");
     }
     add_mesh_rows(table, run);
     // The mesh is written only where asked (docs/cli.md): say so, and how.

@@ -97,7 +97,9 @@ std::string progress_detail(const Progress& p) {
 
 }  // namespace
 
-bool interrupted() { return g_interrupted.load(); }
+bool interrupted() {
+  return g_interrupted.load();
+}
 
 StageLog::StageLog(bool quiet) : quiet_(quiet) {
   if (quiet_) return;

@@ -45,10 +45,10 @@ class StageLog {
   double interval_ = 0.2;
   Stopwatch watch_;
   std::string last_;
-  std::string detail_;        ///< the current stage's numbers, as text
-  double stage_start_ = 0;    ///< watch_ seconds when the current stage started
+  std::string detail_;         ///< the current stage's numbers, as text
+  double stage_start_ = 0;     ///< watch_ seconds when the current stage started
   double last_draw_ = -1e300;  ///< watch_ seconds of the last redraw
-  bool open_ = false;         ///< a live line is on the screen without its newline
+  bool open_ = false;          ///< a live line is on the screen without its newline
 };
 
 /// SIGINT while generate() runs: the first one sets a flag that makes StageLog's callback

@@ -24,11 +24,11 @@ struct Failure {
 /// Exit codes of the delmesh program (docs/cli.md). Usage errors keep CLI11's codes (>= 100).
 enum ExitCode : int {
   kExitOk = 0,
-  kExitReadError = 1,    ///< input missing, unreadable or malformed
-  kExitBadInput = 2,     ///< input read but unusable: < 4 points, all coplanar, non-finite
-  kExitWriteError = 3,   ///< an output file could not be written
-  kExitCheckFailed = 4,  ///< --check found an invalid mesh
-  kExitInternal = 5,     ///< anything else (out of memory, a bug)
+  kExitReadError = 1,      ///< input missing, unreadable or malformed
+  kExitBadInput = 2,       ///< input read but unusable: < 4 points, all coplanar, non-finite
+  kExitWriteError = 3,     ///< an output file could not be written
+  kExitCheckFailed = 4,    ///< --check found an invalid mesh
+  kExitInternal = 5,       ///< anything else (out of memory, a bug)
   kExitInterrupted = 130,  ///< SIGINT (Ctrl-C): stopped, nothing written (128 + SIGINT)
 };
 
@@ -44,7 +44,9 @@ class Stopwatch {
 };
 
 /// Peak resident set size of this process so far, bytes.
-inline std::uint64_t peak_rss_bytes() { return peak_memory_bytes(); }
+inline std::uint64_t peak_rss_bytes() {
+  return peak_memory_bytes();
+}
 
 /// Two-column text lines, the labels padded to a common width.
 class TextTable {

@@ -3,9 +3,8 @@
 #include <span>
 
 #include "apps/cli/commands.hpp"
-#include "delmesh/mesh/check.hpp"
-
 #include "delmesh/front/delaunay_front.hpp"
+#include "delmesh/mesh/check.hpp"
 
 namespace delmesh::cli {
 

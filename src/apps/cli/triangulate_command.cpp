@@ -91,8 +91,8 @@ int run_triangulate(const TriangulateCommand& command) {
     }
     std::printf("  angles           %.3f to %.3f degrees\n", q.min_angle, q.max_angle);
     if (options.quality) {
-      std::printf("  bound            %.3f degrees: %zu triangles below it", options.min_angle_degrees,
-                  bound_misses);
+      std::printf("  bound            %.3f degrees: %zu triangles below it",
+                  options.min_angle_degrees, bound_misses);
       if (bound_misses) {
         std::printf(" (%zu at small input angles, %zu Steiner limit, %zu precision)",
                     r.bad_small_input_angle, r.bad_steiner_limit, r.bad_precision);
@@ -103,15 +103,17 @@ int run_triangulate(const TriangulateCommand& command) {
     std::printf("  area             %.6g to %.6g\n", q.min_area, q.max_area);
     std::printf("  angle histogram  ");
     for (std::size_t b = 0; b < q.angle_histogram.size(); ++b) {
-      if (q.angle_histogram[b]) std::printf("%zu-%zu: %zu  ", 10 * b, 10 * b + 10, q.angle_histogram[b]);
+      if (q.angle_histogram[b])
+        std::printf("%zu-%zu: %zu  ", 10 * b, 10 * b + 10, q.angle_histogram[b]);
     }
     std::printf("\n  time             %.3f s (triangulation %.3f s, refinement %.3f s)\n", seconds,
                 r.seconds_cdt, r.seconds_refine);
     if (command.check) {
-      std::printf("  check            %s%s%s\n", valid ? "valid" : "INVALID: ",
-                  valid ? "" : first_problem.c_str(), "");
+      std::printf("  check            %s%s%s\n",
+                  valid ? "valid" : "INVALID: ", valid ? "" : first_problem.c_str(), "");
     }
-    for (const std::string& out : command.outputs) std::printf("  wrote            %s\n", out.c_str());
+    for (const std::string& out : command.outputs)
+      std::printf("  wrote            %s\n", out.c_str());
   }
   return valid ? kExitOk : kExitCheckFailed;
 }
