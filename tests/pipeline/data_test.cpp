@@ -164,6 +164,10 @@ struct GoldenCase {
   GenerateOptions options;
 };
 
+/// Without a bound and refined in Delaunay mode. The improvement is left out: it compares
+/// thousands of angles from the C library's trigonometry, whose last bit may differ between
+/// CPUs (glibc picks its implementation by CPU features), so its output is checked by its
+/// properties (tests/improve, the manifest test) instead.
 std::vector<GoldenCase> golden_cases() {
   std::vector<GoldenCase> cases;
   for (const char* f : {"two_boxes.poly", "holed_block.poly"}) {
@@ -171,7 +175,8 @@ std::vector<GoldenCase> golden_cases() {
     GenerateOptions q;
     q.radius_edge = 1.414;
     q.max_volume = 0.1;
-    cases.push_back({f, "q1.414a0.1", q});
+    q.delaunay = true;
+    cases.push_back({f, "q1.414a0.1-delaunay", q});
   }
   return cases;
 }
