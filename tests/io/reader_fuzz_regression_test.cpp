@@ -4,10 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <functional>
 #include <map>
-#include <regex>
 #include <string>
 
 #include "delmesh/io/error.hpp"
@@ -47,7 +47,14 @@ TEST(ReaderFuzzRegressions, EachInputIsACleanReadError) {
     } catch (const delmesh::io::ReadError& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind(path + ":", 0), 0u) << what;
-      EXPECT_TRUE(std::regex_search(what.substr(path.size()), std::regex("^:[0-9]+: "))) << what;
+      // "path:LINE: ...": a colon, a line number, a colon and a space.
+      const std::string rest = what.substr(path.size());
+      std::size_t digits = 1;
+      while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits])))
+        ++digits;
+      EXPECT_TRUE(rest.size() > digits + 1 && rest[0] == ':' && digits > 1 &&
+                  rest.compare(digits, 2, ": ") == 0)
+          << what;
       if (auto want = expected.find(name); want != expected.end()) {
         EXPECT_NE(what.find(want->second), std::string::npos) << what;
       }
