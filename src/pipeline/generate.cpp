@@ -12,20 +12,11 @@
 
 #include "delmesh/io/mesh_io.hpp"
 #include "delmesh/volume/check_mesh.hpp"
+#include "mesh/stopwatch.hpp"
 
 namespace delmesh {
 
 namespace {
-
-class Clock {
- public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 /// Forwards stage reports to the caller's callback, throwing CancelledError when it asks to
 /// stop (the stage that is running unwinds; generate() has changed nothing the caller owns).
@@ -35,14 +26,14 @@ class Reporter {
   bool active() const { return static_cast<bool>(callback_); }
   void operator()(Progress p) const {
     if (!callback_) return;
-    p.seconds = clock_.seconds();
+    p.seconds = seconds_since(start_);
     if (!callback_(p)) throw CancelledError();
   }
   void stage(const char* name) const { (*this)(Progress{name}); }
 
  private:
   const ProgressCallback& callback_;
-  Clock clock_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 /// `stage()`, with the standard exceptions the stage throws for a bad option
@@ -139,10 +130,10 @@ Mesh generate(const Plc& plc, const GenerateOptions& options) {
         report(Progress{"refine", inserted, 0, queued});
       };
     }
-    const Clock clock;
+    const auto t0 = std::chrono::steady_clock::now();
     rep.refine = as_error("refinement", [&] { return refine(result, ro); });
     rep.refined = true;
-    rep.stages.push_back({"refine", clock.seconds()});
+    rep.stages.push_back({"refine", seconds_since(t0)});
   }
 
   if (rep.refined && !options.delaunay) {
@@ -157,14 +148,14 @@ Mesh generate(const Plc& plc, const GenerateOptions& options) {
                         bad, worst});
       };
     }
-    const Clock clock;
+    const auto t0 = std::chrono::steady_clock::now();
     rep.improve = as_error("improvement", [&] { return improve(result, io); });
     rep.improved = true;
     const ImproveStats& is = rep.improve;
     rep.delaunay = is.flips23 + is.flips32 + is.flips44 + is.edge_removals +
                        is.multi_face_removals + is.smoothed + is.perturbed + is.inserted ==
                    0;
-    rep.stages.push_back({"improve", clock.seconds()});
+    rep.stages.push_back({"improve", seconds_since(t0)});
   }
   rep.surface = result.stats;
   rep.input_report = result.input_report;
@@ -176,17 +167,17 @@ Mesh generate(const Plc& plc, const GenerateOptions& options) {
 
   report.stage("quality");
   {
-    const Clock clock;
+    const auto t0 = std::chrono::steady_clock::now();
     rep.quality = quality_report(result.mesh);
-    rep.stages.push_back({"quality", clock.seconds()});
+    rep.stages.push_back({"quality", seconds_since(t0)});
   }
 
   if (options.check) {
     report.stage("verify");
-    const Clock clock;
+    const auto t0 = std::chrono::steady_clock::now();
     rep.verdict = out.check();
     rep.checked = true;
-    rep.stages.push_back({"verify", clock.seconds()});
+    rep.stages.push_back({"verify", seconds_since(t0)});
   }
   return out;
 }
